@@ -1,0 +1,17 @@
+# rsms_project_options: the warnings and sanitizers every target of ours links against.
+# Generated code (fastddsgen output) does not link this, so it is exempt from -Werror.
+add_library(rsms_project_options INTERFACE)
+target_compile_options(rsms_project_options INTERFACE -Wall -Wextra -Wpedantic -Werror)
+if(RSMS_SANITIZE)
+  target_compile_options(rsms_project_options INTERFACE
+    -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(rsms_project_options INTERFACE -fsanitize=address,undefined)
+endif()
+
+# rsms_add_library(name SOURCES ... DEPS ...): a project library with the project's options.
+function(rsms_add_library name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  add_library(${name} STATIC ${ARG_SOURCES})
+  target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(${name} PUBLIC ${ARG_DEPS} PRIVATE rsms_project_options)
+endfunction()

@@ -1,0 +1,1 @@
+# components: see ../shared/design/ARCHITECTURE.md §3 for what belongs here.

@@ -1,0 +1,1 @@
+# health: see ../shared/design/ARCHITECTURE.md §3 for what belongs here.

@@ -1,0 +1,1 @@
+# platform: see ../shared/design/ARCHITECTURE.md §3 for what belongs here.

@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# Installs everything RSMS needs to build and test, from Debian 12 packages only.
+# Idempotent: when every package is already there it prints nothing and touches nothing.
+# Works on a minimal Debian 12 (debootstrap --variant=minbase bookworm) as root, or with sudo.
+set -euo pipefail
+
+packages=(
+  # toolchain and build tools
+  build-essential cmake ninja-build ccache pkg-config git ca-certificates
+  # middleware: Fast DDS 2.9 + Fast CDR 1.0 + fastddsgen 2.3 (kept paired: GEN_API_VER), tools (shm clean)
+  libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools default-jre-headless
+  # maths, vision, runtime
+  libeigen3-dev libopencv-dev libboost-dev libboost-program-options-dev libsqlite3-dev
+  # tests and benchmarks
+  googletest libgtest-dev libgmock-dev libbenchmark-dev
+  # certification tooling (ground side): trace tool, coverage
+  python3 gcovr
+  # integration tests: pseudo-terminals, namespaces, captures
+  iproute2 procps
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  status=$(dpkg-query -W -f='${db:Status-Status}' "$p" 2>/dev/null || true)
+  [ "$status" = "installed" ] || missing+=("$p")
+done
+[ ${#missing[@]} -eq 0 ] && exit 0
+
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then
+  command -v sudo >/dev/null 2>&1 || { echo "setup: need root (or sudo) to install: ${missing[*]}" >&2; exit 1; }
+  SUDO=sudo
+fi
+echo "setup: installing ${#missing[@]} missing package(s): ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+echo "setup: done"

@@ -1,0 +1,1 @@
+# simulation: see ../shared/design/ARCHITECTURE.md §3 for what belongs here.

@@ -1,0 +1,174 @@
+// Round trip of every wire type through the generated Fast CDR code: what a writer serialises, a reader
+// gets back field for field; keyed types produce a key that depends on the key fields only.
+#include <gtest/gtest.h>
+
+#include <fastdds/rtps/common/InstanceHandle.h>
+#include <fastdds/rtps/common/SerializedPayload.h>
+
+#include "rsms_idl/BladeStatePubSubTypes.h"
+#include "rsms_idl/HealthStatusPubSubTypes.h"
+#include "rsms_idl/RotorHarmonicsPubSubTypes.h"
+#include "rsms_idl/StereoCentroidsPubSubTypes.h"
+#include "tests/support/requirement_tag.hpp"
+
+namespace {
+
+template <typename PubSubType, typename T>
+T round_trip(const T& sent) {
+  PubSubType type;
+  eprosima::fastrtps::rtps::SerializedPayload_t payload(type.m_typeSize);
+  T copy = sent;
+  EXPECT_TRUE(type.serialize(&copy, &payload));
+  T received;
+  EXPECT_TRUE(type.deserialize(&payload, &received));
+  return received;
+}
+
+template <typename PubSubType, typename T>
+eprosima::fastrtps::rtps::InstanceHandle_t key_of(T sample) {
+  PubSubType type;
+  eprosima::fastrtps::rtps::InstanceHandle_t handle;
+  EXPECT_TRUE(type.getKey(&sample, &handle, false));
+  return handle;
+}
+
+rsms::BladeState make_blade_state() {
+  rsms::BladeState s;
+  s.blade_id(3);
+  s.seq_no(123456789012ULL);
+  s.revolution(4242);
+  s.k(6);
+  s.azimuth_deg(308.5714);
+  s.trigger_time_ns(-17);
+  s.trigger_extrapolated(true);
+  s.lag_deg(-13.25);
+  s.flap_deg(17.75);
+  s.pitch_deg(-21.5);
+  s.t_mm({0.25, -0.5, 1.125});
+  s.sigma_lag_deg(0.011);
+  s.sigma_flap_deg(0.022);
+  s.sigma_pitch_deg(0.083);
+  s.status(rsms::sample_status::RECOVERED);
+  s.reason("disk C displaced: residual 1.9 mm with 8 disks, 0.02 mm with 7");
+  s.disks_used(7);
+  s.dropped_disk('C');
+  s.residual_mm(0.021);
+  s.host_latency_ns(85000);
+  return s;
+}
+
+}  // namespace
+
+TEST(IdlRoundTrip, BladeStateSurvivesSerialisation) {
+  RSMS_VERIFIES("LLR-IDL-001");
+  const rsms::BladeState sent = make_blade_state();
+  const rsms::BladeState received = round_trip<rsms::BladeStatePubSubType>(sent);
+  EXPECT_TRUE(received == sent);
+  EXPECT_EQ(received.status(), rsms::sample_status::RECOVERED);
+  EXPECT_EQ(received.dropped_disk(), 'C');
+  EXPECT_EQ(received.t_mm()[2], 1.125);
+  EXPECT_EQ(received.reason(), sent.reason());
+}
+
+TEST(IdlRoundTrip, StereoCentroidsSurvivesSerialisation) {
+  RSMS_VERIFIES("LLR-IDL-001");
+  rsms::StereoCentroids sent;
+  sent.blade_id(1);
+  sent.seq_no(99);
+  sent.revolution(14);
+  sent.k(1);
+  sent.triggers_per_rev(7);
+  sent.azimuth_deg(51.43);
+  sent.trigger_time_ns(1'700'000'000'123LL);
+  sent.complete(false);
+  sent.reason("camera-R: no frame 12 ms after trigger");
+  for (int i = 0; i < 8; ++i) {
+    rsms::Blob b;
+    b.x_px(100.25f + static_cast<float>(i));
+    b.y_px(200.5f - static_cast<float>(i));
+    b.area_px(80.0f + static_cast<float>(i));
+    sent.left().blobs().push_back(b);
+  }
+  sent.left().received(true);
+  sent.left().frame_counter(4000000000U);
+  sent.right().received(false);
+  sent.frame_bytes_time_ns(1'700'000'000'999LL);
+  const rsms::StereoCentroids received = round_trip<rsms::StereoCentroidsPubSubType>(sent);
+  EXPECT_TRUE(received == sent);
+  ASSERT_EQ(received.left().blobs().size(), 8u);
+  EXPECT_FLOAT_EQ(received.left().blobs()[7].x_px(), 107.25f);
+  EXPECT_TRUE(received.right().blobs().empty());
+}
+
+TEST(IdlRoundTrip, RotorHarmonicsSurvivesSerialisation) {
+  RSMS_VERIFIES("LLR-IDL-001");
+  rsms::RotorHarmonics sent;
+  sent.blade_id(0);
+  sent.revolution(77);
+  sent.revolution_start_ns(5'000'000'000LL);
+  sent.rpm(293.0);
+  sent.samples_expected(7);
+  sent.samples_used(6);
+  sent.determined(true);
+  sent.samples_missing(true);
+  sent.flap().mean_deg(4.5);
+  sent.flap().cos_deg({-1.25, 0.125});
+  sent.flap().sin_deg({0.75, -0.0625});
+  sent.lag().mean_deg(-2.0);
+  sent.pitch().mean_deg(8.0);
+  sent.tpp_longitudinal_tilt_deg(1.25);
+  sent.tpp_lateral_tilt_deg(-0.75);
+  const rsms::RotorHarmonics received = round_trip<rsms::RotorHarmonicsPubSubType>(sent);
+  EXPECT_TRUE(received == sent);
+  EXPECT_EQ(received.flap().cos_deg().size(), 2u);
+  EXPECT_DOUBLE_EQ(received.flap().sin_deg()[1], -0.0625);
+}
+
+TEST(IdlRoundTrip, HealthStatusSurvivesSerialisation) {
+  RSMS_VERIFIES("LLR-IDL-001");
+  rsms::HealthStatus sent;
+  sent.component_name("acquisition");
+  sent.unit_name("camera-L");
+  sent.seq_no(8);
+  sent.time_ns(123);
+  sent.state(rsms::health_state::DEGRADED);
+  sent.reason("missing-frame rate 2.1 % over 10 s (warn 1 %)");
+  sent.triggers(1000);
+  sent.valid(990);
+  sent.recovered(4);
+  sent.degraded(0);
+  sent.invalid(1);
+  sent.missing(5);
+  rsms::Counter c;
+  c.name("crc_rejects");
+  c.value(17);
+  sent.counters().push_back(c);
+  const rsms::HealthStatus received = round_trip<rsms::HealthStatusPubSubType>(sent);
+  EXPECT_TRUE(received == sent);
+  EXPECT_EQ(received.state(), rsms::health_state::DEGRADED);
+  ASSERT_EQ(received.counters().size(), 1u);
+  EXPECT_EQ(received.counters()[0].value(), 17u);
+}
+
+TEST(IdlKeys, BladeStateKeyIsTheBladeIdOnly) {
+  RSMS_VERIFIES("LLR-IDL-002");
+  rsms::BladeState a = make_blade_state();
+  rsms::BladeState b = make_blade_state();
+  b.flap_deg(-3.0);
+  b.seq_no(1);
+  EXPECT_EQ(key_of<rsms::BladeStatePubSubType>(a), key_of<rsms::BladeStatePubSubType>(b));
+  b.blade_id(4);
+  EXPECT_NE(key_of<rsms::BladeStatePubSubType>(a), key_of<rsms::BladeStatePubSubType>(b));
+}
+
+TEST(IdlKeys, HealthStatusKeyIsComponentAndUnit) {
+  RSMS_VERIFIES("LLR-IDL-002");
+  rsms::HealthStatus a;
+  a.component_name("acquisition");
+  a.unit_name("camera-L");
+  rsms::HealthStatus b = a;
+  b.state(rsms::health_state::FAILED);
+  EXPECT_EQ(key_of<rsms::HealthStatusPubSubType>(a), key_of<rsms::HealthStatusPubSubType>(b));
+  b.unit_name("camera-R");
+  EXPECT_NE(key_of<rsms::HealthStatusPubSubType>(a), key_of<rsms::HealthStatusPubSubType>(b));
+}

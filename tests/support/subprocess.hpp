@@ -1,0 +1,16 @@
+#pragma once
+// Runs a real program for integration tests and captures what it printed.
+#include <string>
+#include <vector>
+
+namespace rsms::test {
+
+struct ProcessResult {
+  int exit_code = -1;  // the program's exit status, or 128 + signal when it was killed
+  std::string output;  // standard output and standard error, interleaved
+};
+
+// Runs `program` with `args` (no shell: arguments are passed as they are) and waits for it.
+ProcessResult run_process(const std::string& program, const std::vector<std::string>& args);
+
+}  // namespace rsms::test

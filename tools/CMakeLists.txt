@@ -1,0 +1,2 @@
+# Ground tools: the rsms command line. The only place that wires everything together.
+add_subdirectory(rsms)
