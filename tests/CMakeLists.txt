@@ -6,14 +6,29 @@ add_library(rsms_test_support STATIC support/requirement_tag.cpp support/subproc
 target_include_directories(rsms_test_support PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rsms_test_support PUBLIC GTest::gtest PRIVATE rsms_project_options)
 
+# Every gtest case writes its XML (with the requirements it verifies) into build/test-results/; the
+# requirement checker reads them after the last test (CTest fixture rsms_results).
+set(RSMS_TEST_RESULTS_DIR ${CMAKE_BINARY_DIR}/test-results)
+
 # rsms_add_test(name SOURCES ... DEPS ...): a gtest binary of the project's.
 function(rsms_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} rsms_test_support GTest::gmock GTest::gtest_main
                         rsms_project_options)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+    PROPERTIES TIMEOUT 600 FIXTURES_REQUIRED rsms_results
+               ENVIRONMENT "GTEST_OUTPUT=xml:${RSMS_TEST_RESULTS_DIR}/")
 endfunction()
+
+# The requirement checker: on the sources and data (a test of its own), and on the XML of this run (last).
+set(checker ${PROJECT_SOURCE_DIR}/certification/tools/check_requirements.py)
+add_test(NAME requirements.results_cleared COMMAND ${CMAKE_COMMAND} -E rm -rf ${RSMS_TEST_RESULTS_DIR})
+set_tests_properties(requirements.results_cleared PROPERTIES FIXTURES_SETUP rsms_results)
+add_test(NAME requirements.sources_and_data COMMAND ${Python3_EXECUTABLE} ${checker} --root ${PROJECT_SOURCE_DIR})
+add_test(NAME requirements.recorded_in_results
+         COMMAND ${Python3_EXECUTABLE} ${checker} --root ${PROJECT_SOURCE_DIR} --results ${RSMS_TEST_RESULTS_DIR} --quiet)
+set_tests_properties(requirements.recorded_in_results PROPERTIES FIXTURES_CLEANUP rsms_results)
 
 add_subdirectory(idl)
 add_subdirectory(tools)

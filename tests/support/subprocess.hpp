@@ -11,6 +11,8 @@ struct ProcessResult {
 };
 
 // Runs `program` with `args` (no shell: arguments are passed as they are) and waits for it.
-ProcessResult run_process(const std::string& program, const std::vector<std::string>& args);
+// `extra_env` entries ("NAME=value") are added to this process's environment for the child.
+ProcessResult run_process(const std::string& program, const std::vector<std::string>& args,
+                          const std::vector<std::string>& extra_env = {});
 
 }  // namespace rsms::test
