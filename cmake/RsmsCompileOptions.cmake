@@ -4,7 +4,10 @@ add_library(rsms_project_options INTERFACE)
 target_compile_options(rsms_project_options INTERFACE -Wall -Wextra -Wpedantic -Werror)
 if(RSMS_SANITIZE)
   target_compile_options(rsms_project_options INTERFACE
-    -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+    -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
+    # GCC 12 reports false maybe-uninitialized warnings inside libstdc++ (std::function, std::regex) when
+    # the sanitizers instrument it; they stay warnings in this build only.
+    -Wno-error=maybe-uninitialized)
   target_link_options(rsms_project_options INTERFACE -fsanitize=address,undefined)
 endif()
 
