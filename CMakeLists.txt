@@ -13,6 +13,7 @@ endif()
 option(RSMS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(RSMS_BUILD_TESTS "Build the test suite" ON)
 option(RSMS_BUILD_BENCH "Build the benchmarks" ON)
+option(RSMS_CLANG_TIDY "Run clang-tidy (.clang-tidy) on project code while compiling" OFF)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)

@@ -11,6 +11,12 @@ if(RSMS_SANITIZE)
   target_link_options(rsms_project_options INTERFACE -fsanitize=address,undefined)
 endif()
 
+# clang-tidy on project code only: generated code (idl/) sets CXX_CLANG_TIDY off for itself.
+if(RSMS_CLANG_TIDY)
+  find_program(CLANG_TIDY_PROGRAM clang-tidy REQUIRED)
+  set(CMAKE_CXX_CLANG_TIDY ${CLANG_TIDY_PROGRAM} --quiet)
+endif()
+
 # rsms_add_library(name SOURCES ... DEPS ...): a project library with the project's options.
 function(rsms_add_library name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})

@@ -18,7 +18,7 @@ std::string read_file(const std::filesystem::path& path) {
 }
 
 std::filesystem::path fresh_dir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("rsms-" + name + "-" + std::to_string(getpid()));
+  auto dir = std::filesystem::temp_directory_path() / ("rsms-" + name + "-" + std::to_string(getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;

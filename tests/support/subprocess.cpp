@@ -7,8 +7,6 @@
 #include <array>
 #include <stdexcept>
 
-extern char** environ;
-
 namespace rsms::test {
 
 ProcessResult run_process(const std::string& program, const std::vector<std::string>& args,
@@ -23,11 +21,13 @@ ProcessResult run_process(const std::string& program, const std::vector<std::str
   posix_spawn_file_actions_addclose(&actions, pipe_fds[0]);
 
   std::vector<char*> argv;
+  argv.reserve(args.size() + 2);
   argv.push_back(const_cast<char*>(program.c_str()));
   for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
 
   std::vector<char*> envp;
+  envp.reserve(extra_env.size() + 64);
   for (const std::string& e : extra_env) envp.push_back(const_cast<char*>(e.c_str()));
   for (char** e = environ; *e != nullptr; ++e) envp.push_back(*e);
   envp.push_back(nullptr);
