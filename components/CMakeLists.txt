@@ -1,1 +1,2 @@
 # components: see ../shared/design/ARCHITECTURE.md §3 for what belongs here.
+add_subdirectory(acquisition)
