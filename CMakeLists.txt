@@ -54,3 +54,4 @@ endif()
 if(RSMS_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+add_subdirectory(fuzz)  # libFuzzer targets, only with -DRSMS_FUZZ=ON and clang

@@ -17,6 +17,8 @@ packages=(
   python3 gcovr
   # integration tests: pseudo-terminals, namespaces, captures
   iproute2 procps
+  # fuzzing (fuzz/, -DRSMS_FUZZ=ON): clang with the libFuzzer runtime
+  clang libclang-rt-14-dev
 )
 
 missing=()

@@ -1,1 +1,1 @@
-rsms_add_test(rsms_acquisition_tests SOURCES crc16_test.cpp frame_codec_test.cpp trigger_generator_test.cpp DEPS rsms_acquisition)
+rsms_add_test(rsms_acquisition_tests SOURCES crc16_test.cpp frame_codec_test.cpp trigger_generator_test.cpp stereo_assembler_test.cpp DEPS rsms_acquisition)
