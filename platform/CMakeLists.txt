@@ -1,1 +1,2 @@
 # platform: see ../shared/design/ARCHITECTURE.md §3 for what belongs here.
+add_subdirectory(dds)

@@ -1,0 +1,108 @@
+#pragma once
+// A DataReader of one RSMS topic with its XML profile. Samples and bus events are handed to the owner's
+// handlers ON A FAST DDS THREAD (or, intraprocess, on the writer's thread): handlers must only post the work
+// to the owning component's strand, never do it there (ARCHITECTURE §3, DDS-NOTES).
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+
+#include <cstdio>
+#include <functional>
+#include <string>
+
+#include "platform/dds/bus_event.hpp"
+#include "platform/dds/participant.hpp"
+
+namespace rsms::dds {
+
+// Renders an instance or writer handle as hex, so a bus event names its writer.
+inline std::string handle_to_string(const eprosima::fastrtps::rtps::InstanceHandle_t& handle) {
+  std::string out;
+  char byte[3];
+  for (std::size_t i = 0; i < 16; ++i) {  // an RTPS GUID: 12-byte prefix + 4-byte entity id
+    std::snprintf(byte, sizeof byte, "%02x", static_cast<unsigned>(handle.value[i]));
+    out += byte;
+  }
+  return out;
+}
+
+template <typename PubSubType>
+class TypedReader {
+ public:
+  using Sample = typename PubSubType::type;
+  struct Handlers {
+    std::function<void(Sample&&)> on_sample;        // one call per valid sample, in order of arrival
+    std::function<void(const BusEvent&)> on_event;  // optional
+  };
+
+  TypedReader(DdsParticipant& participant, const TopicSpec& spec, Handlers handlers)
+      : subscriber_(participant.subscriber()), listener_(spec.topic_name, std::move(handlers)) {
+    auto* topic = participant.topic(spec, eprosima::fastdds::dds::TypeSupport(new PubSubType()));
+    eprosima::fastdds::dds::DataReaderQos qos;
+    if (subscriber_->get_datareader_qos_from_profile(spec.reader_profile, qos) !=
+        eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+      throw DdsError(std::string("no DDS reader profile '") + spec.reader_profile + "'");
+    }
+    reader_ = subscriber_->create_datareader(topic, qos, &listener_);
+    if (reader_ == nullptr) throw DdsError(std::string("cannot create a DDS reader on ") + spec.topic_name);
+  }
+  ~TypedReader() {
+    reader_->set_listener(nullptr);
+    subscriber_->delete_datareader(reader_);
+  }
+  TypedReader(const TypedReader&) = delete;
+  TypedReader& operator=(const TypedReader&) = delete;
+
+  int matched_writers() const {
+    eprosima::fastdds::dds::SubscriptionMatchedStatus status;
+    reader_->get_subscription_matched_status(status);
+    return status.current_count;
+  }
+
+ private:
+  class Listener : public eprosima::fastdds::dds::DataReaderListener {
+   public:
+    Listener(std::string topic, Handlers handlers) : topic_(std::move(topic)), handlers_(std::move(handlers)) {}
+
+    void on_data_available(eprosima::fastdds::dds::DataReader* reader) override {
+      eprosima::fastdds::dds::SampleInfo info;
+      Sample sample;
+      while (reader->take_next_sample(&sample, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+        if (info.valid_data && handlers_.on_sample) handlers_.on_sample(std::move(sample));
+        sample = Sample();
+      }
+    }
+    void on_subscription_matched(eprosima::fastdds::dds::DataReader*,
+                                 const eprosima::fastdds::dds::SubscriptionMatchedStatus& status) override {
+      emit(status.current_count_change >= 0 ? BusEvent::Kind::kWriterMatched : BusEvent::Kind::kWriterUnmatched,
+           handle_to_string(status.last_publication_handle), status.current_count);
+    }
+    void on_requested_deadline_missed(eprosima::fastdds::dds::DataReader*,
+                                      const eprosima::fastdds::dds::RequestedDeadlineMissedStatus& status) override {
+      emit(BusEvent::Kind::kDeadlineMissed, handle_to_string(status.last_instance_handle), status.total_count);
+    }
+    void on_liveliness_changed(eprosima::fastdds::dds::DataReader*,
+                               const eprosima::fastdds::dds::LivelinessChangedStatus& status) override {
+      const std::string writer = handle_to_string(status.last_publication_handle);
+      if (status.not_alive_count_change > 0) emit(BusEvent::Kind::kLivelinessLost, writer, status.not_alive_count);
+      if (status.alive_count_change > 0) emit(BusEvent::Kind::kLivelinessRecovered, writer, status.alive_count);
+    }
+    void on_sample_lost(eprosima::fastdds::dds::DataReader*,
+                        const eprosima::fastdds::dds::SampleLostStatus& status) override {
+      emit(BusEvent::Kind::kSampleLost, "", status.total_count);
+    }
+
+   private:
+    void emit(BusEvent::Kind kind, std::string writer, std::int32_t count) {
+      if (handlers_.on_event) handlers_.on_event(BusEvent{kind, topic_, std::move(writer), count});
+    }
+    std::string topic_;
+    Handlers handlers_;
+  };
+
+  eprosima::fastdds::dds::Subscriber* subscriber_;
+  Listener listener_;
+  eprosima::fastdds::dds::DataReader* reader_ = nullptr;
+};
+
+}  // namespace rsms::dds
