@@ -33,4 +33,5 @@ set_tests_properties(requirements.recorded_in_results PROPERTIES FIXTURES_CLEANU
 add_subdirectory(idl)
 add_subdirectory(tools)
 add_subdirectory(certification)
+add_subdirectory(platform/dds)
 add_subdirectory(components/acquisition)
