@@ -1,2 +1,3 @@
 # components: see ../shared/design/ARCHITECTURE.md §3 for what belongs here.
 add_subdirectory(acquisition)
+add_subdirectory(estimation)

@@ -2,7 +2,7 @@
 # (build/generated/rsms_idl/) and is never committed. Users include "rsms_idl/BladeState.h" and so on.
 find_program(FASTDDSGEN fastddsgen REQUIRED)
 
-set(RSMS_IDL_FILES BladeState StereoCentroids RotorHarmonics HealthStatus)
+set(RSMS_IDL_FILES BladeState StereoCentroids RotorHarmonics HealthStatus SessionConfiguration)
 set(generated_root ${CMAKE_BINARY_DIR}/generated)
 set(generated_dir ${generated_root}/rsms_idl)
 set(generated_sources)

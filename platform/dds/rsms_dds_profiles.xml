@@ -126,5 +126,20 @@
         </resourceLimitsQos>
       </topic>
     </data_reader>
+    <!-- SessionConfiguration: once at start; kept for late joiners (the recorder stores it with the data). -->
+    <data_writer profile_name="rsms.SessionConfiguration.writer">
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
+      </qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+    </data_writer>
+    <data_reader profile_name="rsms.SessionConfiguration.reader">
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
+      </qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos></topic>
+    </data_reader>
   </profiles>
 </dds>

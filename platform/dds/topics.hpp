@@ -14,6 +14,8 @@ inline constexpr TopicSpec kStereoCentroidsTopic{"rsms/StereoCentroids", "rsms.S
 inline constexpr TopicSpec kBladeStateTopic{"rsms/BladeState", "rsms.BladeState.writer", "rsms.BladeState.reader"};
 inline constexpr TopicSpec kRotorHarmonicsTopic{"rsms/RotorHarmonics", "rsms.RotorHarmonics.writer",
                                                 "rsms.RotorHarmonics.reader"};
+inline constexpr TopicSpec kSessionConfigurationTopic{"rsms/SessionConfiguration", "rsms.SessionConfiguration.writer",
+                                                      "rsms.SessionConfiguration.reader"};
 inline constexpr TopicSpec kHealthStatusTopic{"rsms/HealthStatus", "rsms.HealthStatus.writer",
                                               "rsms.HealthStatus.reader"};
 

@@ -8,6 +8,7 @@
 #include "rsms_idl/BladeStatePubSubTypes.h"
 #include "rsms_idl/HealthStatusPubSubTypes.h"
 #include "rsms_idl/RotorHarmonicsPubSubTypes.h"
+#include "rsms_idl/SessionConfigurationPubSubTypes.h"
 #include "rsms_idl/StereoCentroidsPubSubTypes.h"
 #include "tests/support/requirement_tag.hpp"
 
@@ -148,6 +149,29 @@ TEST(IdlRoundTrip, HealthStatusSurvivesSerialisation) {
   EXPECT_EQ(received.state(), rsms::health_state::DEGRADED);
   ASSERT_EQ(received.counters().size(), 1u);
   EXPECT_EQ(received.counters()[0].value(), 17u);
+}
+
+TEST(IdlRoundTrip, SessionConfigurationSurvivesSerialisation) {
+  RSMS_VERIFIES("LLR-IDL-001");
+  rsms::SessionConfiguration sent;
+  sent.session_name("rsms-run");
+  sent.start_time_ns(42);
+  sent.start_wall_time_ns(1'797'000'000'000'000'000LL);
+  sent.software_version("0.1.0");
+  sent.source_revision("58f25a0");
+  sent.triggers_per_rev(7);
+  sent.nominal_rpm(293.0);
+  sent.calibration_yaml(std::string("%YAML:1.0\n---\nimage_width: 640\n") + std::string(3000, '#'));
+  sent.target_yaml("pattern: C\n");
+  sent.config_yaml("rpm: 293\n");
+  // Unbounded strings: the payload must be sized for this sample, not for the type's minimum.
+  rsms::SessionConfigurationPubSubType type;
+  eprosima::fastrtps::rtps::SerializedPayload_t payload(type.getSerializedSizeProvider(&sent)());
+  ASSERT_TRUE(type.serialize(&sent, &payload));
+  rsms::SessionConfiguration received;
+  ASSERT_TRUE(type.deserialize(&payload, &received));
+  EXPECT_TRUE(received == sent);
+  EXPECT_EQ(received.calibration_yaml().size(), sent.calibration_yaml().size());
 }
 
 TEST(IdlKeys, BladeStateKeyIsTheBladeIdOnly) {

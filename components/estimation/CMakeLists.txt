@@ -1,0 +1,20 @@
+# rsms_estimation: the measurement core (pure C++: Eigen, OpenCV maths; no I/O except the file loaders).
+# One source per line so that engineers adding files do not collide.
+rsms_add_library(rsms_estimation
+  SOURCES
+    attitude_solver.cpp
+    blade_angles.cpp
+    calibration_file.cpp
+    config_error.cpp
+    file_storage_reader.cpp
+    harmonics.cpp
+    lens_model.cpp
+    pose_uncertainty.cpp
+    target_file.cpp
+    target_model.cpp
+    triangulator.cpp
+  DEPS
+    Eigen3::Eigen
+    opencv_core
+    opencv_calib3d
+)

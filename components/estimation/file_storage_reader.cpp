@@ -1,0 +1,97 @@
+#include "components/estimation/file_storage_reader.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <utility>
+
+#include "components/estimation/config_error.hpp"
+
+namespace rsms::estimation {
+
+std::string format_number(double value) {
+  if (std::isnan(value)) return "nan";  // printf may say "-nan"; the sign of a NaN means nothing
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.6g", value);
+  return buffer;
+}
+
+FileStorageReader::FileStorageReader(std::string path) : path_(std::move(path)) {
+  try {
+    storage_.open(path_, cv::FileStorage::READ | cv::FileStorage::FORMAT_YAML);
+  } catch (const cv::Exception& e) {
+    throw ConfigError(path_, "", "is not a valid OpenCV FileStorage YAML file", e.err, "");
+  }
+  if (!storage_.isOpened()) throw ConfigError(path_, "", "cannot be opened", "", "a readable YAML file");
+}
+
+void FileStorageReader::reject_unknown_keys(std::initializer_list<std::string_view> allowed) const {
+  const cv::FileNode root = storage_.root();
+  if (!root.isMap()) throw ConfigError(path_, "", "is not a map of keys", "", "");
+  for (const cv::FileNode& child : root) {
+    const std::string name = child.name();
+    if (std::find(allowed.begin(), allowed.end(), name) == allowed.end()) {
+      std::string list;
+      for (std::string_view a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
+      throw ConfigError(path_, name, "is not a known key", "", "one of " + list);
+    }
+  }
+}
+
+cv::FileNode FileStorageReader::node(const std::string& key) const {
+  cv::FileNode n = storage_[key];
+  if (n.empty() || n.isNone()) throw ConfigError(path_, key, "is missing", "", "");
+  return n;
+}
+
+int FileStorageReader::read_int(const std::string& key) const {
+  const cv::FileNode n = node(key);
+  if (!n.isInt()) throw ConfigError(path_, key, "is not an integer", "", "an integer");
+  return static_cast<int>(n);
+}
+
+double FileStorageReader::read_finite_double(const std::string& key) const {
+  const cv::FileNode n = node(key);
+  if (!n.isReal() && !n.isInt()) throw ConfigError(path_, key, "is not a number", "", "a finite number");
+  const double value = static_cast<double>(n);
+  if (!std::isfinite(value)) throw ConfigError(path_, key, "is not finite", format_number(value), "a finite number");
+  return value;
+}
+
+std::string FileStorageReader::read_string(const std::string& key) const {
+  const cv::FileNode n = node(key);
+  if (!n.isString()) throw ConfigError(path_, key, "is not a string", "", "a string");
+  return static_cast<std::string>(n);
+}
+
+cv::Mat FileStorageReader::read_matrix(const std::string& key, int rows, int cols) const {
+  const cv::FileNode n = node(key);
+  const std::string expected = std::to_string(rows) + "x" + std::to_string(cols) + " opencv-matrix";
+  cv::Mat raw;
+  try {
+    if (!n.isMap()) throw cv::Exception();
+    n >> raw;
+  } catch (const cv::Exception&) {
+    throw ConfigError(path_, key, "is not a matrix", "", expected);
+  }
+  if (raw.empty() || raw.channels() != 1) throw ConfigError(path_, key, "is not a matrix", "", expected);
+  if (raw.rows != rows || raw.cols != cols) {
+    throw ConfigError(path_, key, "has the wrong size", std::to_string(raw.rows) + "x" + std::to_string(raw.cols),
+                      std::to_string(rows) + "x" + std::to_string(cols));
+  }
+  cv::Mat m;
+  raw.convertTo(m, CV_64F);
+  for (int r = 0; r < rows; ++r) {
+    for (int c = 0; c < cols; ++c) {
+      const double v = m.at<double>(r, c);
+      if (!std::isfinite(v)) {
+        throw ConfigError(path_, key, "is not finite",
+                          "element (" + std::to_string(r) + "," + std::to_string(c) + ") = " + format_number(v),
+                          "finite numbers");
+      }
+    }
+  }
+  return m;
+}
+
+}  // namespace rsms::estimation
