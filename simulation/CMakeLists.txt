@@ -1,1 +1,6 @@
-# simulation: see ../shared/design/ARCHITECTURE.md §3 for what belongs here.
+# simulation: ground-side virtual rig (see ../shared/design/ARCHITECTURE.md §3). Never linked by airborne code.
+rsms_add_library(rsms_simulation
+  SOURCES table3_poses.cpp virtual_installation.cpp centroid_projector.cpp accuracy_campaign.cpp
+  DEPS rsms_estimation opencv_core Eigen3::Eigen)
+target_compile_definitions(rsms_simulation PRIVATE
+  RSMS_VIRTUAL_RIG_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/config/virtual_rig.yaml")

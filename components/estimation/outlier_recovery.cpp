@@ -1,0 +1,293 @@
+#include "components/estimation/outlier_recovery.hpp"
+
+#include <opencv2/calib3d.hpp>
+#include <opencv2/core.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include "components/estimation/lens_model.hpp"
+
+namespace rsms::estimation {
+namespace {
+
+constexpr std::size_t kN = kDiskCount;
+
+int count_used(const DiskAssignment& a) {
+  int n = 0;
+  for (std::size_t i = 0; i < kN; ++i) n += (a.left[i] >= 0 && a.right[i] >= 0) ? 1 : 0;
+  return n;
+}
+
+bool angles_agree(const BladeAngles& a, const BladeAngles& b, double tol_deg) {
+  return std::abs(a.lag_deg - b.lag_deg) <= tol_deg && std::abs(a.flap_deg - b.flap_deg) <= tol_deg &&
+         std::abs(a.pitch_deg - b.pitch_deg) <= tol_deg;
+}
+
+bool plausible(const BladeAngles& a, double max_abs_deg) {
+  return std::abs(a.lag_deg) <= max_abs_deg && std::abs(a.flap_deg) <= max_abs_deg &&
+         std::abs(a.pitch_deg) <= max_abs_deg;
+}
+
+std::string format(const char* fmt, double a, double b = 0.0, double c = 0.0) {
+  char text[200];
+  std::snprintf(text, sizeof text, fmt, a, b, c);
+  return text;
+}
+
+// Monocular pose of the target from one image's eight labelled blobs, and the prediction of every disk in
+// the other image. Returns false when PnP fails or the image's own labels are not self-consistent.
+bool predict_other_image(const StereoModel& model, const TargetModel& target, bool from_left,
+                         std::span<const Eigen::Vector2d> uv, const DiskLabels& labels, double gate_px,
+                         std::array<Eigen::Vector2d, kN>& predicted) {
+  const CameraIntrinsics& cam = from_left ? model.left : model.right;
+  std::vector<cv::Point3d> object(kN);
+  std::vector<cv::Point2d> image(kN);
+  for (std::size_t i = 0; i < kN; ++i) {
+    const auto& p = target.p_f0_hub[i];
+    object[i] = {p.x(), p.y(), p.z()};
+    const auto& q = uv[static_cast<std::size_t>(labels[i])];
+    image[i] = {q.x(), q.y()};
+  }
+  cv::Matx33d K;
+  cv::Matx<double, 1, 5> D;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) K(r, c) = cam.K(r, c);
+  for (int i = 0; i < 5; ++i) D(0, i) = cam.D(i);
+  cv::Vec3d rvec, tvec;
+  bool ok = false;
+  try {
+    ok = cv::solvePnP(object, image, K, D, rvec, tvec, false, cv::SOLVEPNP_IPPE);
+  } catch (const cv::Exception&) {
+    ok = false;
+  }
+  if (!ok) return false;
+  cv::Matx33d Rcv;
+  cv::Rodrigues(rvec, Rcv);
+  Eigen::Isometry3d cam_T_obj = Eigen::Isometry3d::Identity();
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) cam_T_obj.linear()(r, c) = Rcv(r, c);
+    cam_T_obj.translation()(r) = tvec(r);
+  }
+  double sum_sq = 0.0;
+  for (std::size_t i = 0; i < kN; ++i) {
+    const Eigen::Vector3d p_cam = cam_T_obj * target.p_f0_hub[i];
+    if (!(p_cam.z() > 0.0)) return false;
+    sum_sq += (project_to_pixel(cam, p_cam).uv - uv[static_cast<std::size_t>(labels[i])]).squaredNorm();
+  }
+  // A wrong blob among the eight shows as a PnP misfit; half the gate keeps the prediction well inside it.
+  if (std::sqrt(sum_sq / kN) > 0.5 * gate_px) return false;
+  const Eigen::Isometry3d other_T_cam = from_left ? model.left_T_right.inverse() : model.left_T_right;
+  const CameraIntrinsics& other = from_left ? model.right : model.left;
+  for (std::size_t i = 0; i < kN; ++i) {
+    const Eigen::Vector3d p_other = other_T_cam * (cam_T_obj * target.p_f0_hub[i]);
+    if (!(p_other.z() > 0.0)) return false;
+    predicted[i] = project_to_pixel(other, p_other).uv;
+  }
+  return true;
+}
+
+// Labels the blobs of an image by nearest predicted disk. A disk gets a blob only when exactly one blob lies
+// within the gate and no other blob is within twice the gate (no ambiguity).
+std::array<int, kN> label_by_prediction(std::span<const Eigen::Vector2d> uv,
+                                        const std::array<Eigen::Vector2d, kN>& predicted, double gate_px) {
+  std::array<int, kN> blob_of{-1, -1, -1, -1, -1, -1, -1, -1};
+  for (std::size_t d = 0; d < kN; ++d) {
+    int best = -1, near = 0;
+    double best_dist = 1e300;
+    for (std::size_t b = 0; b < uv.size(); ++b) {
+      const double dist = (uv[b] - predicted[d]).norm();
+      if (dist < 2.0 * gate_px) ++near;
+      if (dist < best_dist) best_dist = dist, best = static_cast<int>(b);
+    }
+    if (best_dist <= gate_px && near == 1) blob_of[d] = best;
+  }
+  return blob_of;
+}
+
+struct Decision {
+  bool accepted = false;
+  int winner = -1;
+  std::string reason;
+};
+
+Decision decide(const std::vector<SolvedAssignment>& hyps, const RecoveryParameters& p) {
+  Decision d;
+  int w = -1;
+  for (std::size_t i = 0; i < hyps.size(); ++i) {
+    const auto& h = hyps[i];
+    if (!h.fit.valid || h.count < p.min_disks) continue;
+    if (w < 0 || h.fit.rms_residual_mm < hyps[static_cast<std::size_t>(w)].fit.rms_residual_mm) w = static_cast<int>(i);
+  }
+  if (w < 0) {
+    d.reason = "no disk set of at least " + std::to_string(p.min_disks) + " disks could be formed";
+    return d;
+  }
+  const SolvedAssignment& W = hyps[static_cast<std::size_t>(w)];
+  const double rw = W.fit.rms_residual_mm;
+  if (rw > p.max_residual_mm) {
+    d.reason = format("no consistent disk set: best rigid-fit residual %.3f mm > bound %.3f mm", rw, p.max_residual_mm);
+    return d;
+  }
+  if (!plausible(W.fit.angles, p.max_abs_angle_deg)) {
+    d.reason = format("best disk set gives an implausible pose (lag %.1f, flap %.1f, pitch %.1f deg)",
+                      W.fit.angles.lag_deg, W.fit.angles.flap_deg, W.fit.angles.pitch_deg);
+    return d;
+  }
+  int chosen = w;
+  for (std::size_t i = 0; i < hyps.size(); ++i) {
+    const auto& h = hyps[i];
+    if (!h.fit.valid || h.count < p.min_disks) continue;
+    if (angles_agree(h.fit.angles, W.fit.angles, p.pose_agreement_deg)) {
+      const auto& c = hyps[static_cast<std::size_t>(chosen)];
+      if (h.fit.rms_residual_mm <= p.max_residual_mm && h.count > c.count) chosen = static_cast<int>(i);
+      continue;
+    }
+    const double r = h.fit.rms_residual_mm;
+    if (r <= p.max_residual_mm || r < p.ambiguity_ratio * rw) {
+      d.reason = format("ambiguous: two disk sets fit (residuals %.3f and %.3f mm) with poses %.2f deg apart", rw, r,
+                        std::max({std::abs(h.fit.angles.lag_deg - W.fit.angles.lag_deg),
+                                  std::abs(h.fit.angles.flap_deg - W.fit.angles.flap_deg),
+                                  std::abs(h.fit.angles.pitch_deg - W.fit.angles.pitch_deg)}));
+      return d;
+    }
+  }
+  d.accepted = true;
+  d.winner = chosen;
+  return d;
+}
+
+}  // namespace
+
+SolvedAssignment solve_assignment(const StereoModel& model, const TargetModel& target,
+                                  std::span<const Eigen::Vector2d> uv_left, std::span<const Eigen::Vector2d> uv_right,
+                                  const DiskAssignment& assignment, TriangulationMethod method) {
+  SolvedAssignment s;
+  s.assignment = assignment;
+  std::array<Eigen::Vector3d, kN> p_hub{};
+  for (std::size_t i = 0; i < kN; ++i) {
+    const int l = assignment.left[i], r = assignment.right[i];
+    if (l < 0 || r < 0) continue;
+    TriangulatedPoint tp =
+        triangulate_point(model, uv_left[static_cast<std::size_t>(l)], uv_right[static_cast<std::size_t>(r)], method);
+    if (!tp.valid) continue;
+    const auto k = static_cast<std::size_t>(s.count++);
+    p_hub[k] = tp.p_hub;
+    s.points[k] = tp;
+    s.p_f0[k] = target.p_f0_hub[i];
+    s.disk[k] = static_cast<int>(i);
+  }
+  const auto n = static_cast<std::size_t>(s.count);
+  if (n >= 3) s.fit = fit_attitude_svd(std::span(s.p_f0.data(), n), std::span(p_hub.data(), n));
+  return s;
+}
+
+RecoveryResult recover_sample(const StereoModel& model, const TargetModel& target, const MatchingLayout& layout,
+                              std::span<const Eigen::Vector2d> uv_left, std::span<const Eigen::Vector2d> uv_right,
+                              const RecoveryParameters& params) {
+  RecoveryResult result;
+  const std::size_t nl = uv_left.size(), nr = uv_right.size();
+  const auto max_blobs = static_cast<std::size_t>(params.max_blobs);
+  if (nl > max_blobs || nr > max_blobs) {
+    result.reason = "too many blobs (left " + std::to_string(nl) + ", right " + std::to_string(nr) + ", at most " +
+                    std::to_string(params.max_blobs) + ")";
+    return result;
+  }
+  const auto min_blobs = static_cast<std::size_t>(params.min_disks);
+  if (nl < min_blobs || nr < min_blobs) {
+    result.reason = "too few blobs (left " + std::to_string(nl) + ", right " + std::to_string(nr) + ", at least " +
+                    std::to_string(params.min_disks) + ")";
+    return result;
+  }
+  const auto labels_left = match_disks(uv_left, layout.left, params.matching);
+  const auto labels_right = match_disks(uv_right, layout.right, params.matching);
+  std::vector<SolvedAssignment> hyps;
+  hyps.reserve(64);
+  auto add = [&](const DiskAssignment& a) {
+    if (count_used(a) >= params.min_disks) {
+      hyps.push_back(solve_assignment(model, target, uv_left, uv_right, a, params.triangulation));
+    }
+  };
+  auto finish = [&](const Decision& d) {
+    if (!d.accepted) {
+      result.reason = d.reason;
+      return;
+    }
+    result.recovered = true;
+    result.solution = hyps[static_cast<std::size_t>(d.winner)];
+    const auto& a = result.solution.assignment;
+    for (std::size_t i = 0; i < kN; ++i) {
+      if (a.left[i] < 0 || a.right[i] < 0) result.dropped = kDiskLetters[i];
+    }
+    const int n_used = result.solution.count;
+    result.reason = result.dropped != '\0'
+                        ? std::string("disk ") + result.dropped + " dropped, solved from " + std::to_string(n_used)
+                        : "spurious blob rejected, solved from " + std::to_string(n_used);
+  };
+
+  // Stage A: the eight-blob labellings minus one letter each.
+  if (labels_left && labels_right) {
+    for (std::size_t drop = 0; drop < kN; ++drop) {
+      DiskAssignment a;
+      for (std::size_t i = 0; i < kN; ++i) {
+        if (i == drop) continue;
+        a.left[i] = (*labels_left)[i];
+        a.right[i] = (*labels_right)[i];
+      }
+      add(a);
+    }
+    const Decision d = decide(hyps, params);
+    if (d.accepted) {
+      finish(d);
+      return result;
+    }
+  }
+
+  // Stage B: monocular prediction from a clean image, and removal of the extra blobs.
+  for (int side = 0; side < 2; ++side) {
+    const bool from_left = side == 0;
+    const auto& labels = from_left ? labels_left : labels_right;
+    if (!labels) continue;
+    const auto uv_this = from_left ? uv_left : uv_right;
+    const auto uv_other = from_left ? uv_right : uv_left;
+    std::array<Eigen::Vector2d, kN> predicted;
+    if (!predict_other_image(model, target, from_left, uv_this, *labels, params.prediction_gate_px, predicted))
+      continue;
+    const auto other = label_by_prediction(uv_other, predicted, params.prediction_gate_px);
+    DiskAssignment a;
+    for (std::size_t i = 0; i < kN; ++i) {
+      (from_left ? a.left : a.right)[i] = other[i] >= 0 ? (*labels)[i] : -1;
+      (from_left ? a.right : a.left)[i] = other[i];
+    }
+    add(a);
+
+    // The other image holds extra blobs: every way of keeping eight of them, matched as usual.
+    const std::size_t n_other = uv_other.size();
+    if (n_other <= kN) continue;
+    std::vector<Eigen::Vector2d> kept(kN);
+    std::vector<int> index(kN);
+    std::vector<bool> keep(n_other, false);
+    std::fill(keep.begin(), keep.begin() + static_cast<std::ptrdiff_t>(kN), true);
+    std::sort(keep.begin(), keep.end());  // prev/next_permutation over the kept-mask
+    do {
+      std::size_t k = 0;
+      for (std::size_t b = 0; b < n_other; ++b) {
+        if (keep[b]) kept[k] = uv_other[b], index[k++] = static_cast<int>(b);
+      }
+      const auto sub = match_disks(kept, from_left ? layout.right : layout.left, params.matching);
+      if (!sub) continue;
+      DiskAssignment s;
+      for (std::size_t i = 0; i < kN; ++i) {
+        (from_left ? s.left : s.right)[i] = (*labels)[i];
+        (from_left ? s.right : s.left)[i] = index[static_cast<std::size_t>((*sub)[i])];
+      }
+      add(s);
+    } while (std::next_permutation(keep.begin(), keep.end()));
+  }
+  finish(decide(hyps, params));
+  return result;
+}
+
+}  // namespace rsms::estimation

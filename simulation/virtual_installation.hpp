@@ -1,0 +1,42 @@
+#pragma once
+// The virtual installation: an AW139-like hub with the stereo pair on the beanie looking down at the
+// target on the tension link (paper §3, §4; issue 4 item 1). Ground-side only: airborne code never
+// includes this file. The geometry and why it was chosen are in simulation/docs/README.md.
+#include <Eigen/Core>
+
+#include <string>
+
+#include "components/estimation/stereo_model.hpp"
+#include "components/estimation/target_model.hpp"
+
+namespace rsms::simulation {
+
+// The installation as designed: the true camera model and where the target sits. `stereo` is what a
+// perfect calibration of this rig would find.
+struct VirtualInstallation {
+  estimation::StereoModel stereo;
+  estimation::TargetPlacement placement;
+  double focal_length_mm = 0.0;  // lens focal length
+  double pixel_pitch_um = 0.0;   // sensor pixel pitch (square pixels)
+  double baseline_mm = 0.0;      // distance between the optical centres
+  double standoff_mm = 0.0;      // distance from the rig centre to the aim point
+};
+
+// Reads the documented YAML (cv::FileStorage) at `path`. Throws std::runtime_error naming the file and the
+// key when a key is missing or a value is out of its bound.
+VirtualInstallation load_virtual_installation(const std::string& path);
+
+// The rig of simulation/config/virtual_rig.yaml in the source tree (its path is compiled in).
+VirtualInstallation default_virtual_installation();
+std::string default_virtual_rig_path();
+
+// The target of `pattern` at this installation's placement.
+estimation::TargetModel target_for(const VirtualInstallation& rig, estimation::Pattern pattern);
+
+// Camera axes for a camera at `position_hub` whose optical axis passes through `aim_hub`, with image x
+// along `image_right_hint_hub` (projected perpendicular to the axis) and then rolled by `roll_deg` about
+// the optical axis. Returns hub_T_camera (camera x right, y down, z forward; mm).
+Eigen::Isometry3d camera_pose_looking_at(const Eigen::Vector3d& position_hub, const Eigen::Vector3d& aim_hub,
+                                         const Eigen::Vector3d& image_right_hint_hub, double roll_deg);
+
+}  // namespace rsms::simulation

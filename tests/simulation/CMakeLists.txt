@@ -1,0 +1,4 @@
+# rsms_simulation_tests: the virtual rig (installation, Table 3, centroid projector).
+rsms_add_test(rsms_simulation_tests
+  SOURCES virtual_rig_test.cpp centroid_projector_test.cpp
+  DEPS rsms_simulation rsms_estimation)

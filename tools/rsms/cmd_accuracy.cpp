@@ -1,0 +1,133 @@
+// rsms accuracy: the paper's Table 3 through the virtual rig (issue 3 item 9).
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <string>
+
+#include "simulation/accuracy_campaign.hpp"
+#include "tools/rsms/command_line.hpp"
+#include "tools/rsms/json_writer.hpp"
+
+namespace po = boost::program_options;
+
+namespace rsms::cli {
+namespace {
+
+std::string summary_json(const simulation::CampaignSummary& s) {
+  auto a = [](const std::array<double, 3>& v) { return json::angles(v[0], v[1], v[2]); };
+  return "{\"cases\": " + std::to_string(s.cases) + ", \"valid\": " + std::to_string(s.valid) +
+         ", \"recovered\": " + std::to_string(s.recovered) + ", \"invalid\": " + std::to_string(s.invalid) +
+         ", \"wrong\": " + std::to_string(s.wrong) + ", \"max_abs_error_deg\": " + a(s.max_abs_error_deg) +
+         ", \"mean_error_deg\": " + a(s.mean_error_deg) +
+         ", \"ideal_max_abs_error_deg\": " + a(s.ideal_max_abs_error_deg) + "}";
+}
+
+}  // namespace
+
+int run_accuracy(const std::vector<std::string>& args) {
+  po::options_description options("Options");
+  options.add_options()("mode", po::value<std::string>()->required(), "centroids (images: a later issue)")(
+      "pattern", po::value<std::string>()->default_value("C"), "target pattern A, B or C")(
+      "noise-px", po::value<double>()->default_value(simulation::kDefaultCentroidNoisePx),
+      "1-sigma Gaussian centroid noise per image axis, px")("fault", po::value<std::string>()->default_value("none"),
+                                                            "none, spurious or missing (one per frame)")(
+      "seed", po::value<std::uint64_t>()->default_value(1), "seed of the noise and the faults")(
+      "json", po::value<std::string>(), "also write the per-case errors and the summary to this JSON file");
+  const auto parsed = parse_options(
+      "accuracy",
+      "--mode centroids --pattern A|B|C [--noise-px S] [--fault none|spurious|missing] [--seed N] [--json FILE]",
+      "Runs the 40 poses of the paper's Table 3 through the virtual rig's camera model with Gaussian centroid\n"
+      "noise, estimates each sample with the full pipeline (matching, triangulation, SVD fit, 7-of-8 recovery)\n"
+      "and with the ideal pipeline (true labels, linear triangulation, SVD fit) on the same centroids, and prints\n"
+      "the error per case and a summary. 'wrong' counts outputs not marked INVALID that are off by > 0.5 deg.",
+      options, args);
+  if (parsed.exit_now) return *parsed.exit_now;
+  const auto& vm = parsed.values;
+  simulation::CampaignOptions opt;
+  const std::string mode = vm["mode"].as<std::string>();
+  if (mode == "images") {
+    return report_usage_error("accuracy",
+                              "--mode images is not available yet (rendered images come with the image "
+                              "pipeline); use --mode centroids");
+  }
+  if (mode != "centroids") return report_usage_error("accuracy", "--mode must be 'centroids', not '" + mode + "'");
+  try {
+    opt.pattern = estimation::parse_pattern(vm["pattern"].as<std::string>());
+  } catch (const std::invalid_argument& e) {
+    return report_usage_error("accuracy", std::string("--pattern: ") + e.what());
+  }
+  opt.noise_px = vm["noise-px"].as<double>();
+  if (!(opt.noise_px >= 0.0 && opt.noise_px <= 10.0)) {
+    return report_usage_error("accuracy", "--noise-px must be in [0, 10] px");
+  }
+  const std::string fault = vm["fault"].as<std::string>();
+  if (fault == "none")
+    opt.fault = simulation::BlobFault::kNone;
+  else if (fault == "spurious")
+    opt.fault = simulation::BlobFault::kSpurious;
+  else if (fault == "missing")
+    opt.fault = simulation::BlobFault::kMissing;
+  else
+    return report_usage_error("accuracy", "--fault must be none, spurious or missing, not '" + fault + "'");
+  opt.seed = vm["seed"].as<std::uint64_t>();
+
+  simulation::CampaignResult run;
+  try {
+    run = simulation::run_centroid_campaign(simulation::default_virtual_installation(), opt);
+  } catch (const std::exception& e) {
+    std::cerr << "rsms accuracy: " << e.what() << "\n";
+    return kExitFailure;
+  }
+
+  std::printf("pattern %c, noise %.3f px, fault %s, seed %llu\n", estimation::pattern_letter(opt.pattern), opt.noise_px,
+              fault.c_str(), static_cast<unsigned long long>(opt.seed));
+  std::printf("%4s %6s %6s %6s  %-9s %5s %4s %8s  %8s %8s %8s  %8s %8s %8s\n", "case", "lag", "flap", "pitch", "status",
+              "disks", "drop", "res_mm", "e_lag", "e_flap", "e_pitch", "i_lag", "i_flap", "i_pitch");
+  for (const auto& c : run.cases) {
+    const auto& e = c.estimate;
+    std::printf(
+        "%4d %6.1f %6.1f %6.1f  %-9s %5d %4s %8.4f  %8.4f %8.4f %8.4f  %8.4f %8.4f %8.4f%s\n", c.pose.case_number,
+        c.pose.lag_deg, c.pose.flap_deg, c.pose.pitch_deg, estimation::to_string(e.status).c_str(), e.disks_used,
+        e.dropped ? std::string(1, e.dropped).c_str() : "-", e.residual_mm, c.error_deg[0], c.error_deg[1],
+        c.error_deg[2], c.ideal_error_deg[0], c.ideal_error_deg[1], c.ideal_error_deg[2], c.wrong ? "  WRONG" : "");
+  }
+  const auto& s = run.summary;
+  std::printf("summary: cases %d valid %d recovered %d invalid %d wrong %d\n", s.cases, s.valid, s.recovered, s.invalid,
+              s.wrong);
+  std::printf("max |error| deg: lag %.4f flap %.4f pitch %.4f (ideal %.4f %.4f %.4f)\n", s.max_abs_error_deg[0],
+              s.max_abs_error_deg[1], s.max_abs_error_deg[2], s.ideal_max_abs_error_deg[0],
+              s.ideal_max_abs_error_deg[1], s.ideal_max_abs_error_deg[2]);
+  std::printf("mean error deg: lag %.4f flap %.4f pitch %.4f\n", s.mean_error_deg[0], s.mean_error_deg[1],
+              s.mean_error_deg[2]);
+
+  if (vm.count("json") != 0) {
+    const std::string path = vm["json"].as<std::string>();
+    std::ofstream out(path);
+    if (!out) {
+      std::cerr << "rsms accuracy: cannot write '" << path << "'\n";
+      return kExitFailure;
+    }
+    out << "{\"mode\": \"centroids\", \"pattern\": "
+        << json::string(std::string(1, estimation::pattern_letter(opt.pattern)))
+        << ", \"noise_px\": " << json::number(opt.noise_px) << ", \"fault\": " << json::string(fault)
+        << ", \"seed\": " << opt.seed << ",\n \"cases\": [\n";
+    for (std::size_t i = 0; i < run.cases.size(); ++i) {
+      const auto& c = run.cases[i];
+      const auto& e = c.estimate;
+      out << "  {\"case\": " << c.pose.case_number
+          << ", \"pose_deg\": " << json::angles(c.pose.lag_deg, c.pose.flap_deg, c.pose.pitch_deg)
+          << ", \"status\": " << json::string(estimation::to_string(e.status)) << ", \"disks_used\": " << e.disks_used
+          << ", \"dropped\": " << json::string(e.dropped ? std::string(1, e.dropped) : "")
+          << ", \"residual_mm\": " << json::number(e.residual_mm)
+          << ", \"error_deg\": " << json::angles(c.error_deg[0], c.error_deg[1], c.error_deg[2])
+          << ", \"ideal_error_deg\": " << json::angles(c.ideal_error_deg[0], c.ideal_error_deg[1], c.ideal_error_deg[2])
+          << ", \"sigma_deg\": " << json::angles(e.sigma.lag_deg, e.sigma.flap_deg, e.sigma.pitch_deg)
+          << ", \"wrong\": " << (c.wrong ? "true" : "false") << ", \"fault\": " << json::string(c.fault)
+          << ", \"reason\": " << json::string(e.reason) << "}" << (i + 1 < run.cases.size() ? ",\n" : "\n");
+    }
+    out << " ],\n \"summary\": " << summary_json(s) << "}\n";
+  }
+  return kExitOk;
+}
+
+}  // namespace rsms::cli

@@ -1,0 +1,134 @@
+// rsms estimate: offline estimation of frames given as centroid lists (issue 3 item 10).
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "components/estimation/calibration_file.hpp"
+#include "components/estimation/sample_estimator.hpp"
+#include "components/estimation/target_file.hpp"
+#include "tools/rsms/command_line.hpp"
+#include "tools/rsms/json_writer.hpp"
+
+namespace po = boost::program_options;
+
+namespace rsms::cli {
+namespace {
+
+struct Frame {
+  long long number = 0;
+  std::vector<estimation::Blob> left, right;
+};
+
+// Splits a CSV line on commas (the file has no quoted fields).
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> out;
+  std::stringstream ss(line);
+  std::string field;
+  while (std::getline(ss, field, ',')) out.push_back(field);
+  if (!line.empty() && line.back() == ',') out.emplace_back();
+  return out;
+}
+
+bool parse_double(const std::string& s, double& v) {
+  try {
+    std::size_t used = 0;
+    v = std::stod(s, &used);
+    return used == s.size() && std::isfinite(v);
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+std::string estimate_json(long long frame, const estimation::SampleEstimate& e) {
+  return "{\"frame\": " + std::to_string(frame) + ", \"status\": " + json::string(estimation::to_string(e.status)) +
+         ", \"lag_deg\": " + json::number(e.angles.lag_deg) + ", \"flap_deg\": " + json::number(e.angles.flap_deg) +
+         ", \"pitch_deg\": " + json::number(e.angles.pitch_deg) + ", \"t_mm\": [" + json::number(e.t_mm.x()) + ", " +
+         json::number(e.t_mm.y()) + ", " + json::number(e.t_mm.z()) +
+         "], \"sigma_deg\": " + json::angles(e.sigma.lag_deg, e.sigma.flap_deg, e.sigma.pitch_deg) +
+         ", \"disks_used\": " + std::to_string(e.disks_used) +
+         ", \"dropped\": " + json::string(e.dropped ? std::string(1, e.dropped) : "") +
+         ", \"residual_mm\": " + json::number(e.residual_mm) + ", \"reason\": " + json::string(e.reason) + "}";
+}
+
+}  // namespace
+
+int run_estimate(const std::vector<std::string>& args) {
+  po::options_description options("Options");
+  options.add_options()("calib", po::value<std::string>()->required(), "stereo calibration file (YAML)")(
+      "target", po::value<std::string>()->required(), "target file (YAML)")(
+      "centroids", po::value<std::string>()->required(), "CSV: frame,camera,x,y,area (camera L or R)")(
+      "json", "one JSON object per frame and line (the default; kept for symmetry with other commands)");
+  const auto parsed = parse_options(
+      "estimate", "--calib FILE --target FILE --centroids FILE.csv [--json]",
+      "Estimates lag, flap and pitch of each frame of a centroid list: blobs in distorted pixels (origin at the\n"
+      "top-left pixel centre, x right, y down), area in pixels, frames in increasing order. Prints one JSON\n"
+      "object per frame and line. Malformed rows are reported on stderr with their line number and skipped.",
+      options, args);
+  if (parsed.exit_now) return *parsed.exit_now;
+  const auto& vm = parsed.values;
+  const std::string calib = vm["calib"].as<std::string>(), target_path = vm["target"].as<std::string>(),
+                    csv = vm["centroids"].as<std::string>();
+  try {
+    require_readable_file("--calib", calib);
+    require_readable_file("--target", target_path);
+    require_readable_file("--centroids", csv);
+  } catch (const UsageError& e) {
+    return report_usage_error("estimate", e.message);
+  }
+  std::optional<estimation::SampleEstimator> estimator;
+  try {
+    estimator.emplace(estimation::load_calibration(calib), estimation::load_target(target_path));
+  } catch (const std::exception& e) {
+    std::cerr << "rsms estimate: " << e.what() << "\n";
+    return kExitFailure;
+  }
+
+  std::ifstream in(csv);
+  std::string line;
+  int line_number = 0, bad_rows = 0;
+  std::vector<Frame> frames;
+  if (!std::getline(in, line) || (++line_number, line.rfind("frame,camera,x,y,area", 0) != 0)) {
+    std::cerr << "rsms estimate: " << csv << ":1: header must be 'frame,camera,x,y,area'\n";
+    return kExitFailure;
+  }
+  while (std::getline(in, line)) {
+    ++line_number;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty()) continue;
+    const auto f = split(line);
+    double frame_d = 0, x = 0, y = 0, area = 0;
+    std::string problem;
+    if (f.size() != 5)
+      problem = "expected 5 fields, got " + std::to_string(f.size());
+    else if (!parse_double(f[0], frame_d) || frame_d < 0 || frame_d != std::floor(frame_d))
+      problem = "frame '" + f[0] + "' is not a non-negative integer";
+    else if (f[1] != "L" && f[1] != "R")
+      problem = "camera '" + f[1] + "' is not L or R";
+    else if (!parse_double(f[2], x) || !parse_double(f[3], y))
+      problem = "x or y is not a number";
+    else if (!parse_double(f[4], area) || area < 0)
+      problem = "area '" + f[4] + "' is not a non-negative number";
+    const auto frame = static_cast<long long>(frame_d);
+    if (problem.empty() && !frames.empty() && frame < frames.back().number) {
+      problem = "frame " + std::to_string(frame) + " after frame " + std::to_string(frames.back().number) +
+                " (frames must be in increasing order)";
+    }
+    if (!problem.empty()) {
+      std::cerr << "rsms estimate: " << csv << ":" << line_number << ": " << problem << "; row skipped\n";
+      ++bad_rows;
+      continue;
+    }
+    if (frames.empty() || frames.back().number != frame) frames.push_back({frame, {}, {}});
+    (f[1] == "L" ? frames.back().left : frames.back().right).push_back({{x, y}, area});
+  }
+  for (const Frame& fr : frames) std::cout << estimate_json(fr.number, estimator->estimate(fr.left, fr.right)) << "\n";
+  if (bad_rows > 0) std::cerr << "rsms estimate: " << bad_rows << " malformed row(s) skipped\n";
+  return kExitOk;
+}
+
+}  // namespace rsms::cli
