@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(rsms VERSION 0.1.0 DESCRIPTION "Rotor State Measurement System" LANGUAGES CXX)
+project(rsms VERSION 0.1.0 DESCRIPTION "Rotor State Measurement System" LANGUAGES C CXX)
 
 # Why: one place sets the language level, warnings and optional sanitizers for all project code.
 set(CMAKE_CXX_STANDARD 20)

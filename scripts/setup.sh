@@ -9,6 +9,8 @@ packages=(
   build-essential cmake ninja-build ccache pkg-config git ca-certificates
   # middleware: Fast DDS 2.9 + Fast CDR 1.0 + fastddsgen 2.3 (kept paired: GEN_API_VER), tools (shm clean)
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools default-jre-headless
+  # interoperability tests: another vendor's DDS (Cyclone DDS 0.10, C API, idlc)
+  cyclonedds-dev cyclonedds-tools
   # maths, vision, runtime
   libeigen3-dev libopencv-dev libboost-dev libboost-program-options-dev libsqlite3-dev
   # tests and benchmarks
