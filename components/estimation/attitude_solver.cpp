@@ -22,7 +22,7 @@ struct Centred {
   bool finite = true;
 };
 
-Centred centre(std::span<const Eigen::Vector3d> p_f0, std::span<const Eigen::Vector3d> p_f) {
+Centred centre(std::span<const Eigen::Vector3d> p_f0, std::span<const Eigen::Vector3d> p_f, bool with_C) {
   if (p_f0.size() != p_f.size()) throw std::invalid_argument("fit_attitude: p_f0 and p_f differ in length");
   Centred c;
   const double n = static_cast<double>(p_f0.size());
@@ -36,7 +36,7 @@ Centred centre(std::span<const Eigen::Vector3d> p_f0, std::span<const Eigen::Vec
     const Eigen::Vector3d X = p_f0[i] - c.mean_f0;
     const Eigen::Vector3d Y = p_f[i] - c.mean_f;
     c.H += X * Y.transpose();
-    c.C += X * X.transpose();
+    if (with_C) c.C += X * X.transpose();  // only the pseudoinverse needs it
   }
   c.finite = c.H.allFinite() && c.C.allFinite();
   return c;
@@ -58,7 +58,7 @@ AttitudeFit fit_attitude_svd(std::span<const Eigen::Vector3d> p_f0, std::span<co
   AttitudeFit fit;
   if (p_f0.size() != p_f.size()) throw std::invalid_argument("fit_attitude_svd: p_f0 and p_f differ in length");
   if (p_f0.size() < 3) return fit;
-  const Centred c = centre(p_f0, p_f);  // steps 1-3
+  const Centred c = centre(p_f0, p_f, false);  // steps 1-3
   if (!c.finite) return fit;
   const Eigen::JacobiSVD<Eigen::Matrix3d> svd(c.H, Eigen::ComputeFullU | Eigen::ComputeFullV);  // step 4
   const Eigen::Vector3d& s = svd.singularValues();
@@ -77,7 +77,7 @@ AttitudeFit fit_attitude_pseudoinverse(std::span<const Eigen::Vector3d> p_f0, st
     throw std::invalid_argument("fit_attitude_pseudoinverse: p_f0 and p_f differ in length");
   }
   if (p_f0.size() < 3) return fit;
-  const Centred c = centre(p_f0, p_f);
+  const Centred c = centre(p_f0, p_f, true);
   if (!c.finite) return fit;
   // X^+ = X^T (X X^T)^+, so A = Y X^+ = H^T C^+ with C = X X^T; C^+ from its eigen-decomposition.
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
