@@ -1,2 +1,3 @@
 # Ground tools: the rsms command line. The only place that wires everything together.
+add_subdirectory(pai)
 add_subdirectory(rsms)

@@ -2,7 +2,9 @@
 # subcommand table and one cmd_<name>.cpp per subcommand.
 rsms_add_library(rsms_cli_framework SOURCES command_line.cpp DEPS Boost::program_options)
 
-add_executable(rsms main.cpp subcommands.cpp cmd_help.cpp cmd_accuracy.cpp cmd_estimate.cpp)
+add_executable(rsms main.cpp subcommands.cpp cmd_help.cpp cmd_accuracy.cpp cmd_estimate.cpp
+  cmd_pai.cpp)
 target_compile_definitions(rsms PRIVATE RSMS_VERSION="${PROJECT_VERSION}")
-target_link_libraries(rsms PRIVATE rsms_cli_framework rsms_simulation rsms_estimation rsms_project_options)
+target_link_libraries(rsms PRIVATE rsms_cli_framework rsms_simulation rsms_estimation rsms_project_options
+  rsms_pai rsms_platform_dds rsms_platform_runtime)
 set_target_properties(rsms PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
