@@ -6,10 +6,13 @@ rsms_add_library(rsms_estimation
     blade_angles.cpp
     calibration_file.cpp
     config_error.cpp
+    disk_matcher.cpp
     file_storage_reader.cpp
     harmonics.cpp
     lens_model.cpp
+    outlier_recovery.cpp
     pose_uncertainty.cpp
+    sample_estimator.cpp
     target_file.cpp
     target_model.cpp
     triangulator.cpp
