@@ -21,3 +21,6 @@ rsms_add_library(rsms_estimation
     opencv_core
     opencv_calib3d
 )
+
+# The estimation stage on wire values (IDL types in, IDL types out): the data path's adapter around the core.
+rsms_add_library(rsms_estimation_stage SOURCES estimation_stage.cpp DEPS rsms_estimation rsms_idl)
