@@ -2,3 +2,5 @@
 # rsms_geometry_bench: triangulation, attitude fits, sigma and harmonics vs OpenCV/Eigen (LLR-EST-019).
 add_executable(rsms_geometry_bench geometry_bench.cpp)
 target_link_libraries(rsms_geometry_bench PRIVATE rsms_estimation opencv_calib3d benchmark::benchmark rsms_project_options)
+add_executable(rsms_acquisition_bench acquisition_bench.cpp)
+target_link_libraries(rsms_acquisition_bench PRIVATE rsms_acquisition benchmark::benchmark rsms_project_options)

@@ -1,0 +1,1 @@
+rsms_add_test(rsms_links_tests SOURCES serial_link_test.cpp udp_link_test.cpp DEPS rsms_platform_links util)
