@@ -2,3 +2,4 @@
 rsms_add_test(rsms_simulation_tests
   SOURCES virtual_rig_test.cpp centroid_projector_test.cpp
   DEPS rsms_simulation rsms_estimation)
+rsms_add_test(rsms_rotor_model_tests SOURCES rotor_model_test.cpp DEPS rsms_rotor_model)
