@@ -24,3 +24,7 @@ rsms_add_library(rsms_estimation
 
 # The estimation stage on wire values (IDL types in, IDL types out): the data path's adapter around the core.
 rsms_add_library(rsms_estimation_stage SOURCES estimation_stage.cpp DEPS rsms_estimation rsms_idl)
+
+# The estimation component: the Asio/DDS shell around the stage.
+rsms_add_library(rsms_estimation_component SOURCES estimation_component.cpp
+                 DEPS rsms_estimation_stage rsms_platform_dds rsms_platform_runtime)
