@@ -4,3 +4,7 @@ add_executable(rsms_geometry_bench geometry_bench.cpp)
 target_link_libraries(rsms_geometry_bench PRIVATE rsms_estimation opencv_calib3d benchmark::benchmark rsms_project_options)
 add_executable(rsms_acquisition_bench acquisition_bench.cpp)
 target_link_libraries(rsms_acquisition_bench PRIVATE rsms_acquisition benchmark::benchmark rsms_project_options)
+
+# rsms_sample_estimation_bench: full per-sample estimation and 7-of-8 recovery vs an OpenCV-only peer (issue 3).
+add_executable(rsms_sample_estimation_bench sample_estimation_bench.cpp)
+target_link_libraries(rsms_sample_estimation_bench PRIVATE rsms_simulation rsms_estimation opencv_calib3d benchmark::benchmark rsms_project_options)

@@ -1,6 +1,12 @@
 // The virtual rig: Table 3 as in the paper, and every pose of Table 3 and of the Table 1 range in view.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
+
+#include "components/estimation/attitude_solver.hpp"
+#include "components/estimation/pose_uncertainty.hpp"
+#include "components/estimation/triangulator.hpp"
 #include "simulation/centroid_projector.hpp"
 #include "simulation/table3_poses.hpp"
 #include "simulation/virtual_installation.hpp"
@@ -53,4 +59,37 @@ TEST(VirtualRig, LoaderNamesFileAndKeyOnError) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent/rig.yaml"), std::string::npos);
   }
+}
+
+TEST(VirtualRig, IdealPipelinePitchSigmaIsWithinTheDesignBudget) {
+  RSMS_VERIFIES("LLR-SIM-004", "HLR-ACC-002");
+  // The geometry is chosen for this (simulation/docs/README.md): with 0.05 px centroid noise the ideal
+  // pipeline's 1-sigma pitch (the worst angle) is <= 0.030 deg at zero angles and <= 0.033 deg over Table 3.
+  const auto rig = simulation::default_virtual_installation();
+  const auto target = simulation::target_for(rig, estimation::Pattern::C);
+  const simulation::CentroidProjector proj(rig.stereo, target);
+  auto sigma_at = [&](double lag, double flap, double pitch) {
+    const auto uv = proj.project_centres(simulation::blade_rotation(lag, flap, pitch), Eigen::Vector3d::Zero());
+    std::array<estimation::TriangulatedPoint, 8> pts;
+    std::array<Eigen::Vector3d, 8> p_hub;
+    for (std::size_t i = 0; i < 8; ++i) {
+      pts[i] = estimation::triangulate_point(rig.stereo, uv[0][i], uv[1][i]);
+      p_hub[i] = pts[i].p_hub;
+    }
+    const auto fit = estimation::fit_attitude_svd(target.p_f0_hub, p_hub);
+    return estimation::propagate_pose_uncertainty(fit, target.p_f0_hub, pts, 0.05).sigma;
+  };
+  const auto s0 = sigma_at(0, 0, 0);
+  EXPECT_LE(s0.pitch_deg, 0.0305);
+  EXPECT_LE(s0.flap_deg, 0.02);
+  EXPECT_LE(s0.lag_deg, 0.02);
+  double worst_pitch = 0.0;
+  for (const auto& p : simulation::table3_poses()) {
+    worst_pitch = std::max(worst_pitch, sigma_at(p.lag_deg, p.flap_deg, p.pitch_deg).pitch_deg);
+  }
+  EXPECT_LE(worst_pitch, 0.033);
+  EXPECT_GT(worst_pitch, 0.02);  // physics: a 15 mm column spacing seen from ~150 mm cannot do much better
+  // The documented distances: 200 mm baseline, 115 mm from the rig centre to the target.
+  EXPECT_NEAR(rig.baseline_mm, 200.0, 1e-9);
+  EXPECT_NEAR(rig.standoff_mm, 115.0, 0.1);
 }

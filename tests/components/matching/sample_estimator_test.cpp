@@ -1,7 +1,9 @@
 // Disk matching, 7-of-8 recovery and the sample estimator on the virtual rig's Table 3 campaign.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <sstream>
 
@@ -34,6 +36,32 @@ std::vector<std::string> failures(const simulation::VirtualInstallation& rig, Ma
   return out;
 }
 
+// Cases (with 'L'/'R') where `method` mislabels an image at `pose` (case_number 0 for a pose outside Table 3).
+std::vector<std::string> failures_at(const simulation::VirtualInstallation& rig, MatchingMethod method,
+                                     const simulation::BladePose& p,
+                                     estimation::Pattern pattern = estimation::Pattern::C) {
+  const auto target = simulation::target_for(rig, pattern);
+  const simulation::CentroidProjector proj(rig.stereo, target);
+  const auto layout = estimation::make_matching_layout(rig.stereo, target);
+  const auto uv = proj.project_centres(simulation::blade_rotation(p.lag_deg, p.flap_deg, p.pitch_deg), {0, 0, 0});
+  std::vector<std::string> out;
+  for (int c = 0; c < 2; ++c) {
+    const auto labels =
+        estimation::match_disks(uv[static_cast<std::size_t>(c)], c == 0 ? layout.left : layout.right, method);
+    bool ok = labels.has_value();
+    for (int i = 0; ok && i < 8; ++i) ok = (*labels)[static_cast<std::size_t>(i)] == i;
+    if (!ok) out.push_back(std::to_string(p.case_number) + (c == 0 ? "L" : "R"));
+  }
+  return out;
+}
+
+// Measured in the nominal virtual rig, pattern C, zero noise (see docs/matching-and-recovery.md).
+// 32 of the 40 right images (H leftmost, leaning ~30 deg) and the left images of 8 pitch +21 deg cases.
+constexpr std::array<const char*, 40> kHorizontalSpacingFailures{
+    "1R",  "2R",  "3R",  "4R",  "5R",  "6L",  "6R",  "7R",  "8R",  "9R",  "10R", "11R", "12L", "12R",
+    "13R", "14L", "15R", "16L", "16R", "17R", "19R", "20L", "21R", "23R", "24L", "24R", "25R", "27R",
+    "28L", "28R", "29R", "31R", "32L", "33R", "35R", "36L", "36R", "37R", "39R", "40R"};
+
 std::string rig_variant(const std::string& from, const std::string& to) {
   std::ifstream in(simulation::default_virtual_rig_path());
   std::stringstream ss;
@@ -52,35 +80,96 @@ std::string rig_variant(const std::string& from, const std::string& to) {
 TEST(DiskMatcher, WhereEachMethodFailsOnTable3InTheVirtualRig) {
   RSMS_VERIFIES("LLR-EST-050", "LLR-EST-051");
   const auto rig = simulation::default_virtual_installation();
-  // Measured, not the paper's Figure 3: in this geometry the left camera sees the target at grazing incidence
-  // at pitch 21 deg, where the columns come within ~20 px of each other (see docs/matching-and-recovery.md).
-  EXPECT_EQ(failures(rig, MatchingMethod::kHorizontalSpacing), (std::vector<std::string>{"20L", "32L"}));
+  // The paper's claim (§3.2): the splitting line labels every Table 3 case, in both images, for every pattern.
+  for (auto pattern : {estimation::Pattern::A, estimation::Pattern::B, estimation::Pattern::C}) {
+    EXPECT_EQ(failures(rig, MatchingMethod::kSplittingLine, pattern), std::vector<std::string>{})
+        << estimation::pattern_letter(pattern);
+  }
+  // Horizontal spacing [31] fails wherever F falls left of H (the paper's criterion): in this rig the right
+  // image leans by ~30 deg (H is its leftmost disk, as in the paper), so F is left of H there at almost every
+  // pose; in the left image it happens at pitch +21 with flap <= 0. Not only #18 as in the paper's example.
+  EXPECT_EQ(failures(rig, MatchingMethod::kHorizontalSpacing),
+            (std::vector<std::string>{kHorizontalSpacingFailures.begin(), kHorizontalSpacingFailures.end()}));
+  // ... and exactly there: the paper's criterion (F left of H, or G left of E in the other lean) holds in these
+  // images and in no other.
+  {
+    const auto target = simulation::target_for(rig, estimation::Pattern::C);
+    const simulation::CentroidProjector proj(rig.stereo, target);
+    std::vector<std::string> f_left_of_h;
+    for (const auto& p : simulation::table3_poses()) {
+      const auto uv = proj.project_centres(simulation::blade_rotation(p.lag_deg, p.flap_deg, p.pitch_deg), {0, 0, 0});
+      for (int c = 0; c < 2; ++c) {
+        const auto& q = uv[static_cast<std::size_t>(c)];
+        if (q[4].x() < q[3].x() || q[7].x() < q[0].x()) f_left_of_h.push_back(std::to_string(p.case_number) + "LR"[c]);
+      }
+    }
+    EXPECT_EQ(f_left_of_h, failures(rig, MatchingMethod::kHorizontalSpacing));
+  }
+  // The least-squares line fit labels all of Table 3 in this geometry (the paper's Figure 3 bottom, #6, is
+  // not reproduced); it first fails beyond the Table 1 range, at pitch 35 deg in the left image.
   EXPECT_EQ(failures(rig, MatchingMethod::kLineFit), std::vector<std::string>{});
-  EXPECT_EQ(failures(rig, MatchingMethod::kSplittingLine), (std::vector<std::string>{"20L", "38L"}));
+  EXPECT_EQ(failures_at(rig, MatchingMethod::kLineFit, {0, 0, 0, 30}), std::vector<std::string>{});
+  EXPECT_EQ(failures_at(rig, MatchingMethod::kLineFit, {0, 0, 0, 35}), std::vector<std::string>{"0L"});
+}
+
+TEST(DiskMatcher, SplittingLineLabelsTable3AtFiveHundredthsOfAPixel) {
+  RSMS_VERIFIES("LLR-EST-050", "LLR-EST-051");
+  const auto rig = simulation::default_virtual_installation();
+  int images = 0, mislabelled = 0;
+  for (auto pattern : {estimation::Pattern::A, estimation::Pattern::B, estimation::Pattern::C}) {
+    const auto target = simulation::target_for(rig, pattern);
+    const simulation::CentroidProjector proj(rig.stereo, target);
+    const auto layout = estimation::make_matching_layout(rig.stereo, target);
+    for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+      for (const auto& p : simulation::table3_poses()) {
+        simulation::ProjectionOptions o;
+        o.noise_sigma_px = 0.05;
+        o.seed = seed * 1000 + static_cast<std::uint64_t>(p.case_number);
+        const auto s = proj.project(simulation::blade_rotation(p.lag_deg, p.flap_deg, p.pitch_deg), {0, 0, 0}, o);
+        for (const auto* cam : {&s.left, &s.right}) {
+          std::vector<Eigen::Vector2d> uv;
+          for (const auto& b : cam->blobs) uv.push_back(b.uv);
+          const auto labels = estimation::match_disks(uv, cam == &s.left ? layout.left : layout.right);
+          bool ok = labels.has_value();
+          for (int i = 0; ok && i < 8; ++i) ok = cam->disk_of_blob[static_cast<std::size_t>((*labels)[i])] == i;
+          ++images;
+          if (!ok) {
+            ++mislabelled;
+            ADD_FAILURE() << "pattern " << estimation::pattern_letter(pattern) << " case " << p.case_number << " seed "
+                          << seed << (cam == &s.left ? " left" : " right");
+          }
+        }
+      }
+    }
+  }
+  EXPECT_EQ(images, 3 * 5 * 40 * 2);
+  EXPECT_EQ(mislabelled, 0);
 }
 
 TEST(DiskMatcher, LayoutComesFromTheInstallationNotFromCode) {
   RSMS_VERIFIES("LLR-EST-052");
   const auto nominal = simulation::default_virtual_installation();
   const auto flipped =
-      simulation::load_virtual_installation(rig_variant("image_roll_deg_left: -32.0\nimage_roll_deg_right: 32.0",
-                                                        "image_roll_deg_left: 148.0\nimage_roll_deg_right: -148.0"));
+      simulation::load_virtual_installation(rig_variant("image_roll_deg_left: -28.5\nimage_roll_deg_right: 12.0",
+                                                        "image_roll_deg_left: 151.5\nimage_roll_deg_right: -168.0"));
   const auto mirrored =
       simulation::load_virtual_installation(rig_variant("image_right_sign: 1.0", "image_right_sign: -1.0"));
   const auto target = simulation::target_for(nominal, estimation::Pattern::C);
   const auto l0 = estimation::make_matching_layout(nominal.stereo, target);
   const auto l1 = estimation::make_matching_layout(flipped.stereo, target);
+  const auto l2 = estimation::make_matching_layout(mirrored.stereo, target);
   EXPECT_TRUE(l0.left.e_column_on_left && l0.left.first_row_on_top);
   EXPECT_TRUE(!l1.left.e_column_on_left && !l1.left.first_row_on_top);
-  // A camera rotated 180 deg mislabels the same poses the nominal one does; a mirrored pair works too.
+  EXPECT_FALSE(l2.left.e_column_on_left);  // image x against the baseline: the F column is on the image left
   EXPECT_EQ(failures(flipped, MatchingMethod::kLineFit), std::vector<std::string>{});
   EXPECT_EQ(failures(mirrored, MatchingMethod::kLineFit), std::vector<std::string>{});
+  // Whatever the matcher makes of the other installations, the answer is exact or INVALID, never wrong.
   simulation::CampaignOptions o;
   o.noise_px = 0.0;
   for (const auto* rig : {&flipped, &mirrored}) {
     const auto run = simulation::run_centroid_campaign(*rig, o);
     EXPECT_EQ(run.summary.invalid, 0);
-    EXPECT_LT(run.summary.max_abs_error_deg[2], 1e-6);
+    for (const auto& e : run.summary.max_abs_error_deg) EXPECT_LT(e, 1e-6);
   }
 }
 
@@ -91,37 +180,52 @@ TEST(SampleEstimator, ZeroNoiseRecoversEveryTable3PoseExactly) {
   for (auto pattern : {estimation::Pattern::A, estimation::Pattern::B, estimation::Pattern::C}) {
     o.pattern = pattern;
     const auto run = simulation::run_centroid_campaign(simulation::default_virtual_installation(), o);
-    EXPECT_EQ(run.summary.invalid, 0);
+    // Clean data need no recovery: every case VALID from the 8/8 labelling.
+    EXPECT_EQ(run.summary.valid, 40) << estimation::pattern_letter(pattern);
     for (const auto& e : run.summary.max_abs_error_deg) EXPECT_LT(e, 1e-6);
+    for (const auto& c : run.cases) EXPECT_EQ(c.estimate.disks_used, 8) << c.pose.case_number;
   }
 }
 
 TEST(SampleEstimator, PatternCAtFiveHundredthsOfAPixel) {
   RSMS_VERIFIES("LLR-EST-061", "HLR-ACC-002", "HLR-QLT-001");
-  const auto run = simulation::run_centroid_campaign(simulation::default_virtual_installation(), {});
-  EXPECT_EQ(run.summary.invalid, 0);
-  EXPECT_EQ(run.summary.valid + run.summary.recovered, 40);
-  for (const auto& e : run.summary.max_abs_error_deg) EXPECT_LE(e, 0.1);
-  for (const auto& c : run.cases) {
-    for (std::size_t k = 0; k < 3; ++k)
-      EXPECT_LE(std::abs(c.error_deg[k]), std::abs(c.ideal_error_deg[k]) + 0.005) << c.pose.case_number;
-    EXPECT_GT(c.estimate.sigma.pitch_deg, 0.0);
-    EXPECT_EQ(c.estimate.disks_used, 8);
+  const auto rig = simulation::default_virtual_installation();
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    simulation::CampaignOptions o;
+    o.seed = seed;
+    const auto run = simulation::run_centroid_campaign(rig, o);
+    EXPECT_EQ(run.summary.valid, 40) << "seed " << seed;
+    for (const auto& e : run.summary.max_abs_error_deg) EXPECT_LE(e, 0.1) << "seed " << seed;
+    for (const auto& c : run.cases) {
+      for (std::size_t k = 0; k < 3; ++k) {
+        EXPECT_LE(std::abs(c.error_deg[k]), std::abs(c.ideal_error_deg[k]) + 0.005)
+            << "seed " << seed << " case " << c.pose.case_number;
+      }
+      EXPECT_GT(c.estimate.sigma.pitch_deg, 0.0);
+      EXPECT_EQ(c.estimate.disks_used, 8);
+    }
   }
 }
 
 TEST(OutlierRecovery, SpuriousAndMissingDisksAreRecoveredNeverWrong) {
   RSMS_VERIFIES("LLR-EST-070", "LLR-EST-071", "HLR-REC-001", "HLR-REC-002");
   for (auto fault : {simulation::BlobFault::kSpurious, simulation::BlobFault::kMissing}) {
-    simulation::CampaignOptions o;
-    o.fault = fault;
-    const auto run = simulation::run_centroid_campaign(simulation::default_virtual_installation(), o);
-    EXPECT_GE(run.summary.recovered, 39);
-    EXPECT_EQ(run.summary.wrong, 0);
-    for (const auto& e : run.summary.max_abs_error_deg) EXPECT_LE(e, 0.15);
-    for (const auto& c : run.cases) {
-      if (c.estimate.status == estimation::SampleStatus::kInvalid) {
-        EXPECT_FALSE(c.estimate.reason.empty());
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+      simulation::CampaignOptions o;
+      o.fault = fault;
+      o.seed = seed;
+      const auto run = simulation::run_centroid_campaign(simulation::default_virtual_installation(), o);
+      EXPECT_GE(run.summary.recovered, 39) << "seed " << seed;
+      EXPECT_EQ(run.summary.wrong, 0);
+      for (const auto& e : run.summary.max_abs_error_deg) EXPECT_LE(e, 0.15);
+      for (const auto& c : run.cases) {
+        if (c.estimate.status == estimation::SampleStatus::kInvalid) {
+          EXPECT_FALSE(c.estimate.reason.empty());
+        }
+        if (fault == simulation::BlobFault::kMissing && c.estimate.status == estimation::SampleStatus::kRecovered) {
+          EXPECT_NE(c.estimate.dropped, '\0') << c.pose.case_number;  // the missing disk is named
+          EXPECT_EQ(c.estimate.disks_used, 7);
+        }
       }
     }
   }
