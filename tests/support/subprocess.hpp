@@ -15,4 +15,26 @@ struct ProcessResult {
 ProcessResult run_process(const std::string& program, const std::vector<std::string>& args,
                           const std::vector<std::string>& extra_env = {});
 
+// A program running in the background (for tests that kill or signal it). Its output goes to a temporary
+// file, read by wait(). The destructor kills it (SIGKILL) if it is still running.
+class ChildProcess {
+ public:
+  ChildProcess(const std::string& program, const std::vector<std::string>& args);
+  ~ChildProcess();
+  ChildProcess(const ChildProcess&) = delete;
+  ChildProcess& operator=(const ChildProcess&) = delete;
+
+  int pid() const { return pid_; }
+  void signal(int signal_number) const;
+  // Waits for the program to end (at most `timeout_s`, then SIGKILL) and returns its exit code and output.
+  ProcessResult wait(double timeout_s = 30.0);
+  // What it printed so far.
+  std::string output_so_far() const;
+
+ private:
+  int pid_ = -1;
+  std::string output_path_;
+  bool finished_ = false;
+};
+
 }  // namespace rsms::test

@@ -3,8 +3,8 @@
 rsms_add_library(rsms_cli_framework SOURCES command_line.cpp DEPS Boost::program_options)
 
 add_executable(rsms main.cpp subcommands.cpp cmd_help.cpp cmd_accuracy.cpp cmd_estimate.cpp
-  cmd_pai.cpp)
+  cmd_pai.cpp cmd_estimation.cpp)
 target_compile_definitions(rsms PRIVATE RSMS_VERSION="${PROJECT_VERSION}")
 target_link_libraries(rsms PRIVATE rsms_cli_framework rsms_simulation rsms_estimation rsms_project_options
-  rsms_pai rsms_platform_dds rsms_platform_runtime)
+  rsms_pai rsms_platform_dds rsms_platform_runtime rsms_estimation_component)
 set_target_properties(rsms PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

@@ -6,11 +6,14 @@ namespace rsms::cli {
 int run_accuracy(const std::vector<std::string>& args);  // cmd_accuracy.cpp
 int run_estimate(const std::vector<std::string>& args);  // cmd_estimate.cpp
 int run_pai(const std::vector<std::string>& args);       // cmd_pai.cpp
+int run_estimation(const std::vector<std::string>& args);  // cmd_estimation.cpp
 
 std::span<const Subcommand> subcommands() {
   static const Subcommand table[] = {
       {"help", "show the list of commands, or the help of one: rsms help CMD", run_help},
       {"accuracy", "Table 3 through the virtual rig: per-case errors, summary, JSON", run_accuracy},
+      {"estimation", "the estimation component alone: StereoCentroids in, BladeState out (primary/backup)",
+       run_estimation},
       {"pai", "the Pilot Acoustic Indicator stand-in: flap harmonics per revolution, live from DDS", run_pai},
       {"estimate", "estimate lag, flap and pitch of frames given as centroid lists (CSV)", run_estimate},
   };

@@ -1,0 +1,172 @@
+// Primary/backup estimation with real processes on a real bus: both `rsms estimation` processes take the
+// same StereoCentroids; a subscriber sees one BladeState stream (exclusive ownership). Killing the primary
+// with SIGKILL hands the stream to the backup with no gap longer than the liveliness lease plus one trigger
+// period (plus the scheduling slack of a loaded 2-core machine, stated below).
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <mutex>
+#include <thread>
+
+#include "platform/dds/participant.hpp"
+#include "platform/dds/typed_reader.hpp"
+#include "platform/dds/typed_writer.hpp"
+#include "rsms_idl/BladeStatePubSubTypes.h"
+#include "rsms_idl/StereoCentroidsPubSubTypes.h"
+#include "simulation/centroid_projector.hpp"
+#include "simulation/rotor_model.hpp"
+#include "simulation/virtual_installation.hpp"
+#include "tests/support/requirement_tag.hpp"
+#include "tests/support/subprocess.hpp"
+
+using namespace std::chrono_literals;
+namespace sim = rsms::simulation;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+// One revolution of projected trimmed-flight samples, reused: the content does not matter here, the stream does.
+std::vector<rsms::StereoCentroids> one_revolution() {
+  const auto rig = sim::default_virtual_installation();
+  const sim::CentroidProjector projector(rig.stereo, sim::target_for(rig, rsms::estimation::Pattern::C));
+  const sim::BladeMotion motion;
+  std::vector<rsms::StereoCentroids> rev;
+  for (int k = 0; k < 7; ++k) {
+    const auto pose = sim::blade_pose_at(motion, 2 * 3.14159265358979323846 * k / 7);
+    const auto sample = projector.project(sim::blade_rotation(pose.lag_deg, pose.flap_deg, pose.pitch_deg), pose.t_mm,
+                                          sim::ProjectionOptions{0.02, sim::BlobFault::kNone, 1u + k});
+    rsms::StereoCentroids c;
+    c.k(static_cast<std::uint16_t>(k));
+    c.triggers_per_rev(7);
+    c.azimuth_deg(360.0 * k / 7);
+    c.complete(true);
+    for (int cam = 0; cam < 2; ++cam) {
+      auto& out = cam == 0 ? c.left() : c.right();
+      out.received(true);
+      for (const auto& b : (cam == 0 ? sample.left : sample.right).blobs) {
+        rsms::Blob w;
+        w.x_px(static_cast<float>(b.uv.x()));
+        w.y_px(static_cast<float>(b.uv.y()));
+        w.area_px(static_cast<float>(b.area_px));
+        out.blobs().push_back(w);
+      }
+    }
+    rev.push_back(c);
+  }
+  return rev;
+}
+
+}  // namespace
+
+TEST(Failover, KillingThePrimaryHandsTheStreamToTheBackupWithinTheLease) {
+  RSMS_VERIFIES("LLR-DDS-004", "HLR-FLT-001");
+  const int domain = 60 + static_cast<int>((getpid() + 37) % 150);
+  const std::string partition = "rsms-failover-" + std::to_string(getpid());
+  const std::vector<std::string> common{"--domain", std::to_string(domain), "--partition", partition};
+  auto args = [&](const char* role) {
+    auto a = std::vector<std::string>{"estimation", "--role", role};
+    a.insert(a.end(), common.begin(), common.end());
+    return a;
+  };
+  rsms::test::ChildProcess primary(RSMS_CLI_PATH, args("primary"));
+  rsms::test::ChildProcess backup(RSMS_CLI_PATH, args("backup"));
+
+  rsms::dds::ParticipantOptions options;
+  options.domain_id = domain;
+  options.partition = partition;
+  options.name = "failover-test";
+  rsms::dds::DdsParticipant participant(options);
+  std::mutex mutex;
+  std::vector<std::pair<Clock::time_point, std::uint64_t>> arrivals;
+  rsms::dds::TypedReader<rsms::BladeStatePubSubType> states(participant, rsms::dds::kBladeStateTopic,
+                                                            {[&](rsms::BladeState&& s) {
+                                                               const std::lock_guard lock(mutex);
+                                                               arrivals.emplace_back(Clock::now(), s.seq_no());
+                                                             },
+                                                             {}});
+  rsms::dds::TypedWriter<rsms::StereoCentroidsPubSubType> centroids(participant, rsms::dds::kStereoCentroidsTopic);
+  for (int i = 0; i < 1000 && (centroids.matched_readers() < 2 || states.matched_writers() < 2); ++i) {
+    std::this_thread::sleep_for(10ms);
+  }
+  ASSERT_EQ(centroids.matched_readers(), 2) << primary.output_so_far() << backup.output_so_far();
+  ASSERT_EQ(states.matched_writers(), 2);
+
+  // Warm-up: one revolution, then a pause, so both processes run before the measured stream starts (at first
+  // the stronger primary may take the instance over from a backup that answered sooner: that is ownership at
+  // work, not the failover under test).
+  const auto revolution = one_revolution();
+  for (std::uint64_t seq = 0; seq < 14; ++seq) {
+    auto c = revolution[seq % 7];
+    c.seq_no(seq);
+    centroids.write(c);
+    std::this_thread::sleep_for(28ms);
+  }
+  std::this_thread::sleep_for(500ms);
+  {
+    const std::lock_guard lock(mutex);
+    ASSERT_FALSE(arrivals.empty()) << "no BladeState during the warm-up";
+    arrivals.clear();
+  }
+
+  // 35 Hz: 3 s with both alive, SIGKILL the primary, 3 s more.
+  constexpr auto kPeriod = std::chrono::microseconds(28571);
+  Clock::time_point killed_at{};
+  const auto start = Clock::now();
+  for (std::uint64_t seq = 14; seq < 224; ++seq) {
+    auto c = revolution[seq % 7];
+    c.seq_no(seq);
+    c.revolution(static_cast<std::uint32_t>(seq / 7));
+    centroids.write(c);
+    if (seq == 119) {
+      killed_at = Clock::now();
+      primary.signal(SIGKILL);
+    }
+    std::this_thread::sleep_until(start + kPeriod * static_cast<int>(seq - 13));
+  }
+  std::this_thread::sleep_for(300ms);
+  backup.signal(SIGTERM);
+  const auto backup_result = backup.wait(10);
+  EXPECT_EQ(backup_result.exit_code, 0) << backup_result.output;
+  primary.wait(5);
+
+  const std::lock_guard lock(mutex);
+  ASSERT_GT(arrivals.size(), 150u);
+  // The longest silence the subscriber saw from just before the kill to the end.
+  double longest_gap_ms = 0;
+  std::uint64_t last_seq_before = 0, first_seq_after = 0;
+  for (std::size_t i = 1; i < arrivals.size(); ++i) {
+    if (arrivals[i].first < killed_at - 100ms) continue;
+    const double gap = std::chrono::duration<double, std::milli>(arrivals[i].first - arrivals[i - 1].first).count();
+    if (gap > longest_gap_ms) {
+      longest_gap_ms = gap;
+      last_seq_before = arrivals[i - 1].second;
+      first_seq_after = arrivals[i].second;
+    }
+  }
+  // The stream went on after the kill, from the backup.
+  EXPECT_GE(arrivals.back().second, 214u);
+  // Reader lease 150 ms + one trigger period 28.6 ms, plus 100 ms of slack for a loaded shared machine.
+  constexpr double kLeaseMs = 150.0, kPeriodMs = 28.6, kSlackMs = 100.0;
+  std::printf("failover: longest gap %.1f ms (seq %llu -> %llu); bound %.1f ms + %.0f ms slack\n", longest_gap_ms,
+              static_cast<unsigned long long>(last_seq_before), static_cast<unsigned long long>(first_seq_after),
+              kLeaseMs + kPeriodMs, kSlackMs);
+  RecordProperty("failover_gap_ms", std::to_string(longest_gap_ms));
+  EXPECT_LE(longest_gap_ms, kLeaseMs + kPeriodMs + kSlackMs);
+  // While both lived, every sample reached the subscriber. A primary that stalls past its lease on a loaded
+  // machine hands the instance to the backup and takes it back when it writes again: ownership at work, and
+  // the subscriber then sees a few seq_no again (consumers de-duplicate by seq_no); they are counted here.
+  std::vector<bool> seen(224, false);
+  int regressions = 0;
+  for (std::size_t i = 0; i < arrivals.size(); ++i) {
+    if (arrivals[i].second < seen.size()) seen[arrivals[i].second] = true;
+    if (i > 0 && arrivals[i].second <= arrivals[i - 1].second) ++regressions;
+  }
+  int lost_while_both_alive = 0;
+  for (std::uint64_t seq = 14; seq < 119; ++seq) lost_while_both_alive += seen[seq] ? 0 : 1;
+  std::printf("failover: %d ownership hand-backs (seq_no seen again) while both were alive\n", regressions);
+  EXPECT_EQ(lost_while_both_alive, 0);
+}
