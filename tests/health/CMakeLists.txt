@@ -1,0 +1,1 @@
+rsms_add_test(rsms_health_tests SOURCES window_health_test.cpp DEPS rsms_health)
