@@ -4,6 +4,9 @@ add_executable(rsms_geometry_bench geometry_bench.cpp)
 target_link_libraries(rsms_geometry_bench PRIVATE rsms_estimation opencv_calib3d benchmark::benchmark rsms_project_options)
 add_executable(rsms_acquisition_bench acquisition_bench.cpp)
 target_link_libraries(rsms_acquisition_bench PRIVATE rsms_acquisition benchmark::benchmark rsms_project_options)
+# rsms_replay_bench: recording rows read and reprocessing samples per second vs bare SQLite / bare estimator (LLR-REC-011).
+add_executable(rsms_replay_bench replay_bench.cpp)
+target_link_libraries(rsms_replay_bench PRIVATE rsms_recording rsms_simulation benchmark::benchmark rsms_project_options)
 
 # rsms_sample_estimation_bench: full per-sample estimation and 7-of-8 recovery vs an OpenCV-only peer (issue 3).
 add_executable(rsms_sample_estimation_bench sample_estimation_bench.cpp)

@@ -1,3 +1,4 @@
 # Ground tools: the rsms command line. The only place that wires everything together.
 add_subdirectory(pai)
+add_subdirectory(recording)
 add_subdirectory(rsms)

@@ -5,6 +5,9 @@ namespace rsms::cli {
 
 int run_accuracy(const std::vector<std::string>& args);  // cmd_accuracy.cpp
 int run_estimate(const std::vector<std::string>& args);  // cmd_estimate.cpp
+int run_record(const std::vector<std::string>& args);    // cmd_record.cpp
+int run_replay(const std::vector<std::string>& args);    // cmd_replay.cpp
+int run_export(const std::vector<std::string>& args);    // cmd_export.cpp
 int run_pai(const std::vector<std::string>& args);       // cmd_pai.cpp
 int run_estimation(const std::vector<std::string>& args);  // cmd_estimation.cpp
 
@@ -16,6 +19,9 @@ std::span<const Subcommand> subcommands() {
        run_estimation},
       {"pai", "the Pilot Acoustic Indicator stand-in: flap harmonics per revolution, live from DDS", run_pai},
       {"estimate", "estimate lag, flap and pitch of frames given as centroid lists (CSV)", run_estimate},
+      {"record", "record every RSMS topic from DDS into a SQLite file (WAL, batched commits)", run_record},
+      {"replay", "republish a recording on DDS with its timing, or --reprocess it through estimation", run_replay},
+      {"export", "export a recording as one CSV file per topic: rsms export FILE --csv DIR", run_export},
   };
   return table;
 }

@@ -1,0 +1,280 @@
+#include "tools/recording/reprocess.hpp"
+
+#include <stdlib.h>
+#include <unistd.h>
+
+#include <sqlite3.h>
+
+#include <cmath>
+#include <condition_variable>
+#include <cstdio>
+#include <cstring>
+#include <deque>
+#include <filesystem>
+#include <fstream>
+#include <mutex>
+#include <thread>
+#include <unordered_map>
+#include <utility>
+
+#include "components/estimation/calibration_file.hpp"
+#include "components/estimation/target_file.hpp"
+#include "tools/recording/recording_writer.hpp"
+#include "tools/recording/text_format.hpp"
+
+namespace rsms::recording {
+
+void to_estimator_blobs(const std::vector<rsms::Blob>& blobs, std::vector<estimation::Blob>& out) {
+  out.resize(blobs.size());
+  for (std::size_t i = 0; i < blobs.size(); ++i) {
+    out[i].uv = Eigen::Vector2d(blobs[i].x_px(), blobs[i].y_px());
+    out[i].area_px = blobs[i].area_px();
+  }
+}
+
+std::vector<estimation::Blob> to_estimator_blobs(const std::vector<rsms::Blob>& blobs) {
+  std::vector<estimation::Blob> out;
+  to_estimator_blobs(blobs, out);
+  return out;
+}
+
+namespace {
+
+// The loaders read files (OpenCV FileStorage picks the format by the extension): the stored text goes to a
+// private temporary .yaml file that is removed again at once.
+template <typename Load>
+auto load_from_text(const std::string& text, const std::string& what, Load load) {
+  std::string name = (std::filesystem::temp_directory_path() / "rsms-reprocess-XXXXXX.yaml").string();
+  const int fd = mkstemps(name.data(), 5);
+  if (fd < 0) throw RecordingError(what + ": cannot create a temporary file");
+  close(fd);
+  struct Remove {
+    std::string path;
+    ~Remove() { std::remove(path.c_str()); }
+  } remove{name};
+  {
+    std::ofstream out(name, std::ios::binary);
+    out << text;
+    if (!out) throw RecordingError(what + ": cannot write a temporary file");
+  }
+  try {
+    return load(name);
+  } catch (const std::exception& e) {
+    throw RecordingError(what + ": " + e.what());
+  }
+}
+
+// NaN == NaN here: SQLite keeps no NaN payload, and a NaN angle is "no angle" whatever its bits.
+bool same_bits(double a, double b) { return (std::isnan(a) && std::isnan(b)) || std::memcmp(&a, &b, sizeof a) == 0; }
+
+std::uint64_t instance_key(std::uint16_t blade_id, std::uint64_t seq_no) {
+  return (static_cast<std::uint64_t>(blade_id) << 48) ^ seq_no;
+}
+
+std::uint64_t fnv(std::uint64_t h, const void* data, std::size_t size) {
+  const auto* bytes = static_cast<const unsigned char*>(data);
+  for (std::size_t i = 0; i < size; ++i) {
+    h ^= bytes[i];
+    h *= 1099511628211ULL;
+  }
+  return h;
+}
+
+}  // namespace
+
+std::uint64_t digest_estimate(std::uint64_t h, std::uint16_t blade_id, std::uint64_t seq_no,
+                              const estimation::SampleEstimate& e) {
+  const auto status = static_cast<int>(e.status);
+  h = fnv(h, &blade_id, sizeof blade_id);
+  h = fnv(h, &seq_no, sizeof seq_no);
+  h = fnv(h, &status, sizeof status);
+  for (const double v : {e.angles.lag_deg, e.angles.flap_deg, e.angles.pitch_deg, e.t_mm.x(), e.t_mm.y(), e.t_mm.z(),
+                         e.sigma.lag_deg, e.sigma.flap_deg, e.sigma.pitch_deg, e.residual_mm}) {
+    h = fnv(h, &v, sizeof v);
+  }
+  h = fnv(h, &e.disks_used, sizeof e.disks_used);
+  return fnv(h, &e.dropped, sizeof e.dropped);
+}
+
+estimation::SampleEstimator estimator_from_session(RecordingReader& reader) {
+  const auto sessions = reader.all<rsms::SessionConfiguration>();
+  if (sessions.empty()) {
+    throw RecordingError(reader.path() + ": no SessionConfiguration recorded: the calibration and target are unknown");
+  }
+  for (const auto& s : sessions) {
+    if (s.calibration_yaml() != sessions.front().calibration_yaml() ||
+        s.target_yaml() != sessions.front().target_yaml()) {
+      throw RecordingError(reader.path() + ": the recording holds sessions with different calibrations or targets");
+    }
+  }
+  const auto model = load_from_text(sessions.front().calibration_yaml(), reader.path() + ": session.calibration_yaml",
+                                    [](const std::string& p) { return estimation::load_calibration(p); });
+  const auto target = load_from_text(sessions.front().target_yaml(), reader.path() + ": session.target_yaml",
+                                     [](const std::string& p) { return estimation::load_target(p); });
+  try {
+    return estimation::SampleEstimator(model, target);
+  } catch (const std::exception& e) {
+    throw RecordingError(reader.path() + ": session calibration and target: " + e.what());
+  }
+}
+
+namespace {
+
+// Decoded StereoCentroids handed from the decoding thread to the estimating thread in batches, bounded.
+class BatchHandoff {
+ public:
+  using Batch = std::vector<rsms::StereoCentroids>;
+  static constexpr std::size_t kBatchSize = 256;
+  static constexpr std::size_t kMaxBatches = 8;
+
+  // Producer side; false when the consumer has given up.
+  bool push(Batch&& batch) {
+    std::unique_lock lock(mutex_);
+    changed_.wait(lock, [this] { return batches_.size() < kMaxBatches || cancelled_; });
+    if (cancelled_) return false;
+    batches_.push_back(std::move(batch));
+    changed_.notify_all();
+    return true;
+  }
+  void finish(std::string error) {
+    const std::lock_guard lock(mutex_);
+    done_ = true;
+    error_ = std::move(error);
+    changed_.notify_all();
+  }
+  // Consumer side; false at the end (then error() says whether it ended well).
+  bool pop(Batch& batch) {
+    std::unique_lock lock(mutex_);
+    changed_.wait(lock, [this] { return !batches_.empty() || done_; });
+    if (batches_.empty()) return false;
+    batch = std::move(batches_.front());
+    batches_.pop_front();
+    changed_.notify_all();
+    return true;
+  }
+  void cancel() {
+    const std::lock_guard lock(mutex_);
+    cancelled_ = true;
+    changed_.notify_all();
+  }
+  std::string error() {
+    const std::lock_guard lock(mutex_);
+    return error_;
+  }
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::deque<Batch> batches_;
+  bool done_ = false;
+  bool cancelled_ = false;
+  std::string error_;
+};
+
+}  // namespace
+
+ReprocessResult reprocess_recording(RecordingReader& reader, bool keep_results) {
+  const estimation::SampleEstimator estimator = estimator_from_session(reader);
+
+  // Reading and decoding run on a second thread with its own read-only connection, estimation runs here,
+  // one sample after the other in order of arrival: the pipeline moves work between threads, it does not
+  // change a single operation of the estimate, so the results are those of a sequential loop.
+  BatchHandoff handoff;
+  std::thread decoder([&handoff, path = reader.path()] {
+    std::string error;
+    try {
+      RecordingReader own(path);
+      BatchHandoff::Batch batch;
+      batch.reserve(BatchHandoff::kBatchSize);
+      bool go_on = true;
+      own.for_each(Topic::kStereoCentroids, [&](Arrival&& a) {
+        batch.push_back(std::get<rsms::StereoCentroids>(std::move(a.sample)));
+        if (batch.size() == BatchHandoff::kBatchSize) {
+          go_on = handoff.push(std::move(batch));
+          batch = {};
+          batch.reserve(BatchHandoff::kBatchSize);
+        }
+        return go_on;
+      });
+      if (go_on && !batch.empty()) handoff.push(std::move(batch));
+    } catch (const std::exception& e) {
+      error = e.what();
+    }
+    handoff.finish(std::move(error));
+  });
+  struct Join {
+    BatchHandoff& handoff;
+    std::thread& thread;
+    ~Join() {
+      handoff.cancel();
+      thread.join();
+    }
+  } join{handoff, decoder};
+
+  // What was recorded, by (blade, seq_no): status and angles, from the typed columns (a REAL column holds
+  // the double's exact bits; NULL is NaN), which is several times cheaper than decoding every BladeState.
+  struct Recorded {
+    std::string status;
+    std::array<double, 3> angles;
+  };
+  std::unordered_map<std::uint64_t, Recorded> recorded;
+  {
+    Statement q(reader.database(), "SELECT blade_id, seq_no, status, lag_deg, flap_deg, pitch_deg FROM blade_state");
+    auto real = [&q](int c) { return q.column_type(c) == SQLITE_NULL ? std::nan("") : q.column_double(c); };
+    while (q.step()) {
+      recorded[instance_key(static_cast<std::uint16_t>(q.column_int(0)), static_cast<std::uint64_t>(q.column_int(1)))] =
+          Recorded{q.column_text(2), {real(3), real(4), real(5)}};
+    }
+  }
+
+  ReprocessResult result;
+  std::vector<estimation::Blob> left, right;  // reused: no allocation per sample
+  result.digest = 14695981039346656037ULL;
+  auto process = [&](const rsms::StereoCentroids& c) {
+    ++result.samples;
+    ReprocessedSample out;
+    out.blade_id = c.blade_id();
+    out.seq_no = c.seq_no();
+    if (!c.complete() || !c.left().received() || !c.right().received()) {
+      ++result.incomplete;
+      if (keep_results) result.results.push_back(std::move(out));
+      return;
+    }
+    to_estimator_blobs(c.left().blobs(), left);
+    to_estimator_blobs(c.right().blobs(), right);
+    out.estimated = true;
+    out.estimate = estimator.estimate(left, right);
+    ++result.estimated;
+    ++result.by_status[static_cast<std::size_t>(out.estimate.status)];
+    result.digest = digest_estimate(result.digest, out.blade_id, out.seq_no, out.estimate);
+
+    const auto found = recorded.find(instance_key(out.blade_id, out.seq_no));
+    if (found != recorded.end()) {
+      const Recorded& r = found->second;
+      ++result.compared;
+      const auto& a = out.estimate.angles;
+      const bool same = r.status == estimation::to_string(out.estimate.status) && same_bits(r.angles[0], a.lag_deg) &&
+                        same_bits(r.angles[1], a.flap_deg) && same_bits(r.angles[2], a.pitch_deg);
+      if (same) {
+        ++result.identical;
+      } else {
+        ++result.differing;
+        if (result.first_differences.size() < 5) {
+          result.first_differences.push_back(
+              "blade " + std::to_string(out.blade_id) + " seq " + std::to_string(out.seq_no) + ": recorded " +
+              r.status + " flap " + format_double(r.angles[1]) + ", reprocessed " +
+              estimation::to_string(out.estimate.status) + " flap " + format_double(a.flap_deg));
+        }
+      }
+    }
+    if (keep_results) result.results.push_back(std::move(out));
+  };
+  BatchHandoff::Batch batch;
+  while (handoff.pop(batch)) {
+    for (const auto& c : batch) process(c);
+  }
+  if (const std::string error = handoff.error(); !error.empty()) throw RecordingError(error);
+  return result;
+}
+
+}  // namespace rsms::recording

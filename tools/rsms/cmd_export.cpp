@@ -1,0 +1,36 @@
+// rsms export: one CSV file per topic of a recording, for analysts (issue 6 item 5).
+#include <iostream>
+#include <string>
+
+#include "tools/recording/csv_export.hpp"
+#include "tools/rsms/command_line.hpp"
+
+namespace po = boost::program_options;
+namespace rec = rsms::recording;
+
+namespace rsms::cli {
+
+int run_export(const std::vector<std::string>& args) {
+  po::options_description options("Options");
+  options.add_options()("file", po::value<std::string>()->required(), "the recording (SQLite)")(
+      "csv", po::value<std::string>()->required(), "directory for the CSV files (created if needed)");
+  po::positional_options_description positional;
+  positional.add("file", 1);
+  const auto parsed = parse_options(
+      "export", "FILE.sqlite --csv DIR",
+      "Writes DIR/StereoCentroids.csv, BladeState.csv, RotorHarmonics.csv, HealthStatus.csv and\n"
+      "SessionConfiguration.csv: a header line with the column names of tools/docs/recording.md, then one row\n"
+      "per sample in order of arrival (RFC 4180; reals with 17 significant digits; empty where NaN).",
+      options, args, positional);
+  if (parsed.exit_now) return *parsed.exit_now;
+  const std::string file = parsed.values["file"].as<std::string>();
+  require_readable_file("FILE", file);
+  const auto result = rec::export_csv(file, parsed.values["csv"].as<std::string>());
+  for (const rec::Topic topic : rec::kAllTopics) {
+    const auto t = static_cast<std::size_t>(topic);
+    std::cout << result.files[t] << ": " << result.rows[t] << " rows\n";
+  }
+  return kExitOk;
+}
+
+}  // namespace rsms::cli
