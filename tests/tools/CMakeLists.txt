@@ -3,3 +3,8 @@ add_dependencies(rsms_cli_tests rsms)
 target_compile_definitions(rsms_cli_tests PRIVATE RSMS_CLI_PATH="$<TARGET_FILE:rsms>"
                            RSMS_VERSION="${PROJECT_VERSION}")
 add_subdirectory(pai)
+
+# rsms_accuracy_cli_tests: rsms accuracy and rsms estimate run as processes on real files (LLR-CLI-010..014).
+rsms_add_test(rsms_accuracy_cli_tests SOURCES accuracy_cli_test.cpp DEPS rsms_simulation rsms_estimation)
+add_dependencies(rsms_accuracy_cli_tests rsms)
+target_compile_definitions(rsms_accuracy_cli_tests PRIVATE RSMS_CLI_PATH="$<TARGET_FILE:rsms>")

@@ -1,4 +1,5 @@
 // rsms accuracy: the paper's Table 3 through the virtual rig (issue 3 item 9).
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -29,8 +30,10 @@ int run_accuracy(const std::vector<std::string>& args) {
   options.add_options()("mode", po::value<std::string>()->required(), "centroids (images: a later issue)")(
       "pattern", po::value<std::string>()->default_value("C"), "target pattern A, B or C")(
       "noise-px", po::value<double>()->default_value(simulation::kDefaultCentroidNoisePx),
-      "1-sigma Gaussian centroid noise per image axis, px")("fault", po::value<std::string>()->default_value("none"),
-                                                            "none, spurious or missing (one per frame)")(
+      "1-sigma Gaussian centroid noise per image axis, px (default: the repeatability of a thresholded\n"
+      "disk centroid; it gives this rig 0.013/0.013/0.030 deg lag/flap/pitch, the order of the paper's type-A\n"
+      "scatter 0.02/0.03/0.08 deg; see simulation/docs/README.md)")(
+      "fault", po::value<std::string>()->default_value("none"), "none, spurious or missing (one per frame)")(
       "seed", po::value<std::uint64_t>()->default_value(1), "seed of the noise and the faults")(
       "json", po::value<std::string>(), "also write the per-case errors and the summary to this JSON file");
   const auto parsed = parse_options(
@@ -79,26 +82,47 @@ int run_accuracy(const std::vector<std::string>& args) {
     return kExitFailure;
   }
 
-  std::printf("pattern %c, noise %.3f px, fault %s, seed %llu\n", estimation::pattern_letter(opt.pattern), opt.noise_px,
-              fault.c_str(), static_cast<unsigned long long>(opt.seed));
-  std::printf("%4s %6s %6s %6s  %-9s %5s %4s %8s  %8s %8s %8s  %8s %8s %8s\n", "case", "lag", "flap", "pitch", "status",
-              "disks", "drop", "res_mm", "e_lag", "e_flap", "e_pitch", "i_lag", "i_flap", "i_pitch");
+  const auto dims = estimation::pattern_dimensions(opt.pattern);
+  std::printf(
+      "Table 3 (paper) through the virtual rig: pattern %c (L1 %.0f mm, disks %.0f mm), centroid noise %.3f px "
+      "(1 sigma per axis), fault %s, seed %llu\n",
+      estimation::pattern_letter(opt.pattern), dims.L1_mm, dims.L2_mm, opt.noise_px, fault.c_str(),
+      static_cast<unsigned long long>(opt.seed));
+  std::printf(
+      "error = estimate - imposed pose; ideal = same centroids, true labels, linear triangulation, SVD fit\n\n");
+  std::printf("%4s | %-17s | %-9s %5s %4s %8s | %-26s | %-26s | %6s\n", "", "pose deg", "", "", "", "residual",
+              "error deg", "ideal error deg", "sigma");
+  std::printf("%4s | %5s %5s %5s | %-9s %5s %4s %8s | %8s %8s %8s | %8s %8s %8s | %6s\n", "case", "lag", "flap",
+              "pitch", "status", "disks", "drop", "mm", "lag", "flap", "pitch", "lag", "flap", "pitch", "pitch");
   for (const auto& c : run.cases) {
     const auto& e = c.estimate;
-    std::printf(
-        "%4d %6.1f %6.1f %6.1f  %-9s %5d %4s %8.4f  %8.4f %8.4f %8.4f  %8.4f %8.4f %8.4f%s\n", c.pose.case_number,
-        c.pose.lag_deg, c.pose.flap_deg, c.pose.pitch_deg, estimation::to_string(e.status).c_str(), e.disks_used,
-        e.dropped ? std::string(1, e.dropped).c_str() : "-", e.residual_mm, c.error_deg[0], c.error_deg[1],
-        c.error_deg[2], c.ideal_error_deg[0], c.ideal_error_deg[1], c.ideal_error_deg[2], c.wrong ? "  WRONG" : "");
+    const bool out = e.status != estimation::SampleStatus::kInvalid;
+    std::printf("%4d | %5.1f %5.1f %5.1f | %-9s %5d %4s %8.4f | ", c.pose.case_number, c.pose.lag_deg, c.pose.flap_deg,
+                c.pose.pitch_deg, estimation::to_string(e.status).c_str(), e.disks_used,
+                e.dropped ? std::string(1, e.dropped).c_str() : "-", e.residual_mm);
+    if (out) {
+      std::printf("%+8.4f %+8.4f %+8.4f", c.error_deg[0], c.error_deg[1], c.error_deg[2]);
+    } else {
+      std::printf("%8s %8s %8s", "-", "-", "-");
+    }
+    std::printf(" | %+8.4f %+8.4f %+8.4f | %6.4f%s%s%s\n", c.ideal_error_deg[0], c.ideal_error_deg[1],
+                c.ideal_error_deg[2], e.sigma.pitch_deg, c.wrong ? "  WRONG (> 0.5 deg, not flagged)" : "",
+                c.fault.empty() ? "" : "  fault: ", c.fault.c_str());
+    if (!out) std::printf("       INVALID: %s\n", e.reason.c_str());
   }
   const auto& s = run.summary;
-  std::printf("summary: cases %d valid %d recovered %d invalid %d wrong %d\n", s.cases, s.valid, s.recovered, s.invalid,
-              s.wrong);
-  std::printf("max |error| deg: lag %.4f flap %.4f pitch %.4f (ideal %.4f %.4f %.4f)\n", s.max_abs_error_deg[0],
-              s.max_abs_error_deg[1], s.max_abs_error_deg[2], s.ideal_max_abs_error_deg[0],
+  std::printf("\nsummary: %d cases: %d VALID, %d RECOVERED, %d INVALID; wrong (output off by > 0.5 deg): %d\n", s.cases,
+              s.valid, s.recovered, s.invalid, s.wrong);
+  std::printf("               %10s %10s %10s\n", "lag", "flap", "pitch");
+  std::printf("max |error|    %10.4f %10.4f %10.4f  deg (outputs not INVALID)\n", s.max_abs_error_deg[0],
+              s.max_abs_error_deg[1], s.max_abs_error_deg[2]);
+  std::printf("ideal max      %10.4f %10.4f %10.4f  deg (same centroids, true labels)\n", s.ideal_max_abs_error_deg[0],
               s.ideal_max_abs_error_deg[1], s.ideal_max_abs_error_deg[2]);
-  std::printf("mean error deg: lag %.4f flap %.4f pitch %.4f\n", s.mean_error_deg[0], s.mean_error_deg[1],
+  std::printf("mean error     %+10.4f %+10.4f %+10.4f  deg\n", s.mean_error_deg[0], s.mean_error_deg[1],
               s.mean_error_deg[2]);
+  const double worst = std::max({s.max_abs_error_deg[0], s.max_abs_error_deg[1], s.max_abs_error_deg[2]});
+  std::printf("requirement (paper Table 1): 0.5 deg mandatory %s, 0.1 deg desired %s\n",
+              worst <= 0.5 ? "met" : "NOT met", worst <= 0.1 ? "met" : "NOT met");
 
   if (vm.count("json") != 0) {
     const std::string path = vm["json"].as<std::string>();

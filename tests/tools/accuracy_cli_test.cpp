@@ -1,0 +1,188 @@
+// rsms accuracy and rsms estimate as a user runs them: the real executable, real files, exit codes, JSON.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "components/estimation/calibration_file.hpp"
+#include "components/estimation/target_file.hpp"
+#include "simulation/centroid_projector.hpp"
+#include "simulation/table3_poses.hpp"
+#include "simulation/virtual_installation.hpp"
+#include "tests/support/requirement_tag.hpp"
+#include "tests/support/subprocess.hpp"
+
+using rsms::test::run_process;
+
+namespace {
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// The number after "key": at or after `from` in a JSON text (minimal reader: our own writer's format).
+double json_number(const std::string& text, const std::string& key, std::size_t from = 0) {
+  const auto pos = text.find("\"" + key + "\":", from);
+  if (pos == std::string::npos) {
+    ADD_FAILURE() << "no key " << key;
+    return std::nan("");
+  }
+  return std::stod(text.substr(pos + key.size() + 3));
+}
+
+std::string json_string(const std::string& text, const std::string& key) {
+  const auto pos = text.find("\"" + key + "\": \"");
+  if (pos == std::string::npos) return "<missing>";
+  const auto start = pos + key.size() + 5;
+  return text.substr(start, text.find('"', start) - start);
+}
+
+std::string temp(const std::string& name) { return ::testing::TempDir() + name; }
+
+// A calibration, a target and a centroid CSV of Table 3 frames (frame = case number), pattern C.
+struct EstimateFiles {
+  std::string calib = temp("accuracy_cli_calib.yaml");
+  std::string target = temp("accuracy_cli_target.yaml");
+  std::string csv = temp("accuracy_cli_centroids.csv");
+  EstimateFiles(int bad_row_after_frame = -1) {
+    const auto rig = rsms::simulation::default_virtual_installation();
+    const auto t = rsms::simulation::target_for(rig, rsms::estimation::Pattern::C);
+    rsms::estimation::save_calibration(calib, rig.stereo);
+    rsms::estimation::save_target(target, t);
+    const rsms::simulation::CentroidProjector proj(rig.stereo, t);
+    std::ofstream out(csv);
+    out << "frame,camera,x,y,area\n";
+    for (const auto& p : rsms::simulation::table3_poses()) {
+      const auto R = rsms::simulation::blade_rotation(p.lag_deg, p.flap_deg, p.pitch_deg);
+      const auto uv = proj.project_centres(R, Eigen::Vector3d::Zero());
+      const auto area = proj.project_areas(R, Eigen::Vector3d::Zero());
+      for (int c = 0; c < 2; ++c) {
+        for (std::size_t i = 0; i < 8; ++i) {
+          char row[128];
+          std::snprintf(row, sizeof row, "%d,%c,%.6f,%.6f,%.1f\n", p.case_number, c == 0 ? 'L' : 'R',
+                        uv[static_cast<std::size_t>(c)][i].x(), uv[static_cast<std::size_t>(c)][i].y(),
+                        area[static_cast<std::size_t>(c)][i]);
+          out << row;
+        }
+      }
+      if (p.case_number == bad_row_after_frame) out << p.case_number << ",X,1.0,2.0,100\n";
+    }
+  }
+};
+
+std::vector<std::string> lines_of(const std::string& text, const std::string& starting_with) {
+  std::vector<std::string> out;
+  std::stringstream ss(text);
+  std::string line;
+  while (std::getline(ss, line)) {
+    if (line.rfind(starting_with, 0) == 0) out.push_back(line);
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST(RsmsAccuracy, CentroidsPatternCWritesTheSummaryJson) {
+  RSMS_VERIFIES("LLR-CLI-010");
+  const std::string json = temp("accuracy_cli_summary.json");
+  std::remove(json.c_str());
+  const auto r = run_process(RSMS_CLI_PATH, {"accuracy", "--mode", "centroids", "--pattern", "C", "--json", json});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("summary"), std::string::npos) << r.output;
+  const std::string text = read_text(json);
+  const auto s = text.find("\"summary\":");
+  ASSERT_NE(s, std::string::npos) << text;
+  EXPECT_EQ(json_number(text, "cases", s), 40);
+  EXPECT_EQ(json_number(text, "valid", s), 40);
+  EXPECT_EQ(json_number(text, "recovered", s), 0);
+  EXPECT_EQ(json_number(text, "invalid", s), 0);
+  EXPECT_EQ(json_number(text, "wrong", s), 0);
+  const auto max_at = text.find("\"max_abs_error_deg\":", s);
+  const auto ideal_at = text.find("\"ideal_max_abs_error_deg\":", s);
+  ASSERT_NE(max_at, std::string::npos);
+  ASSERT_NE(ideal_at, std::string::npos);
+  ASSERT_NE(text.find("\"mean_error_deg\":", s), std::string::npos);
+  for (const char* angle : {"lag", "flap", "pitch"}) {
+    const double m = json_number(text, angle, max_at), ideal = json_number(text, angle, ideal_at);
+    EXPECT_GT(m, 0.0) << angle;  // 0.05 px noise by default: not zero
+    EXPECT_LE(m, 0.1) << angle;
+    EXPECT_LE(m, ideal + 0.005) << angle;
+  }
+  // 40 per-case records, each with its status.
+  std::size_t n = 0;
+  for (auto p = text.find("\"case\":"); p != std::string::npos; p = text.find("\"case\":", p + 1)) ++n;
+  EXPECT_EQ(n, 40u);
+}
+
+TEST(RsmsAccuracy, ImagesModeAndBadPatternAreUsageErrors) {
+  RSMS_VERIFIES("LLR-CLI-011");
+  const auto images = run_process(RSMS_CLI_PATH, {"accuracy", "--mode", "images"});
+  EXPECT_EQ(images.exit_code, 2) << images.output;
+  EXPECT_NE(images.output.find("--mode images is not available"), std::string::npos) << images.output;
+  const auto pattern = run_process(RSMS_CLI_PATH, {"accuracy", "--mode", "centroids", "--pattern", "D"});
+  EXPECT_EQ(pattern.exit_code, 2) << pattern.output;
+  EXPECT_NE(pattern.output.find("--pattern"), std::string::npos) << pattern.output;
+  EXPECT_NE(pattern.output.find("'D'"), std::string::npos) << pattern.output;
+  const auto fault = run_process(RSMS_CLI_PATH, {"accuracy", "--mode", "centroids", "--fault", "gremlin"});
+  EXPECT_EQ(fault.exit_code, 2) << fault.output;
+}
+
+TEST(RsmsEstimate, OneJsonLinePerFrameWithThePoseOfEachFrame) {
+  RSMS_VERIFIES("LLR-CLI-012");
+  const EstimateFiles f;
+  const auto r = run_process(RSMS_CLI_PATH,
+                             {"estimate", "--calib", f.calib, "--target", f.target, "--centroids", f.csv, "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto lines = lines_of(r.output, "{\"frame\":");
+  ASSERT_EQ(lines.size(), 40u) << r.output;
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    const std::string& l = lines[i];
+    const auto& pose = rsms::simulation::table3_poses()[i];
+    EXPECT_EQ(json_number(l, "frame"), pose.case_number);
+    EXPECT_EQ(json_string(l, "status"), "VALID") << l;
+    EXPECT_NEAR(json_number(l, "lag_deg"), pose.lag_deg, 1e-6) << l;
+    EXPECT_NEAR(json_number(l, "flap_deg"), pose.flap_deg, 1e-6) << l;
+    EXPECT_NEAR(json_number(l, "pitch_deg"), pose.pitch_deg, 1e-6) << l;
+    EXPECT_EQ(json_number(l, "disks_used"), 8);
+    EXPECT_LT(json_number(l, "residual_mm"), 1e-6);
+    for (const char* key : {"\"t_mm\": [", "\"sigma_deg\": {\"lag\":", "\"dropped\": \"\"", "\"reason\":"}) {
+      EXPECT_NE(l.find(key), std::string::npos) << key << " in " << l;
+    }
+    const auto sigma = l.find("\"sigma_deg\":");
+    EXPECT_GT(json_number(l, "pitch", sigma), 0.0);
+  }
+}
+
+TEST(RsmsEstimate, MalformedRowIsReportedWithItsLineAndTheOtherFramesAreEstimated) {
+  RSMS_VERIFIES("LLR-CLI-013");
+  const EstimateFiles f(/*bad_row_after_frame=*/3);
+  const auto r =
+      run_process(RSMS_CLI_PATH, {"estimate", "--calib", f.calib, "--target", f.target, "--centroids", f.csv});
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  // Header on line 1, 16 rows per frame: the bad row after frame 3 is line 1 + 3 * 16 + 1 = 50.
+  EXPECT_NE(r.output.find(f.csv + ":50: camera 'X' is not L or R"), std::string::npos) << r.output;
+  const auto lines = lines_of(r.output, "{\"frame\":");
+  ASSERT_EQ(lines.size(), 40u);
+  EXPECT_EQ(json_string(lines[3], "status"), "VALID") << lines[3];
+  EXPECT_NEAR(json_number(lines[2], "pitch_deg"), rsms::simulation::table3_pose(3).pitch_deg, 1e-6);
+}
+
+TEST(RsmsEstimate, MissingFileExitsTwoAndNamesIt) {
+  RSMS_VERIFIES("LLR-CLI-014");
+  const EstimateFiles f;
+  const std::string missing = temp("no_such_centroids.csv");
+  const auto r =
+      run_process(RSMS_CLI_PATH, {"estimate", "--calib", f.calib, "--target", f.target, "--centroids", missing});
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("--centroids: no such file '" + missing + "'"), std::string::npos) << r.output;
+  const auto c = run_process(RSMS_CLI_PATH,
+                             {"estimate", "--calib", temp("nope.yaml"), "--target", f.target, "--centroids", f.csv});
+  EXPECT_EQ(c.exit_code, 2);
+  EXPECT_NE(c.output.find("nope.yaml"), std::string::npos) << c.output;
+}
