@@ -11,3 +11,7 @@ target_link_libraries(rsms_replay_bench PRIVATE rsms_recording rsms_simulation b
 # rsms_sample_estimation_bench: full per-sample estimation and 7-of-8 recovery vs an OpenCV-only peer (issue 3).
 add_executable(rsms_sample_estimation_bench sample_estimation_bench.cpp)
 target_link_libraries(rsms_sample_estimation_bench PRIVATE rsms_simulation rsms_estimation opencv_calib3d benchmark::benchmark rsms_project_options)
+# rsms_acquisition_throughput: ptys -> paired StereoCentroids at 10,000 stereo frames/s on one core (LLR-ACQ-023).
+add_executable(rsms_acquisition_throughput acquisition_throughput.cpp)
+target_link_libraries(rsms_acquisition_throughput PRIVATE rsms_acquisition_component rsms_simulated_cameras
+  rsms_project_options)

@@ -7,3 +7,9 @@ target_compile_definitions(rsms_simulation PRIVATE
 
 # The virtual rotor: trimmed-flight blade motion and the azimuth over a speed profile (1/rev pulses).
 rsms_add_library(rsms_rotor_model SOURCES rotor_model.cpp DEPS Eigen3::Eigen)
+
+# Simulated smart cameras on real pseudo-terminals, the 1/rev sensor, the projected blob source and the audit
+# of the acquisition against what the cameras sent (issue 5).
+rsms_add_library(rsms_simulated_cameras
+  SOURCES simulated_camera.cpp rotor_pulse_source.cpp projected_blob_source.cpp acquisition_audit.cpp
+  DEPS rsms_simulation rsms_rotor_model rsms_acquisition rsms_idl Boost::boost Threads::Threads util)

@@ -9,6 +9,7 @@ int run_record(const std::vector<std::string>& args);    // cmd_record.cpp
 int run_replay(const std::vector<std::string>& args);    // cmd_replay.cpp
 int run_export(const std::vector<std::string>& args);    // cmd_export.cpp
 int run_pai(const std::vector<std::string>& args);       // cmd_pai.cpp
+int run_acquisition(const std::vector<std::string>& args);  // cmd_acquisition.cpp
 int run_estimation(const std::vector<std::string>& args);  // cmd_estimation.cpp
 
 std::span<const Subcommand> subcommands() {
@@ -18,6 +19,7 @@ std::span<const Subcommand> subcommands() {
       {"estimation", "the estimation component alone: StereoCentroids in, BladeState out (primary/backup)",
        run_estimation},
       {"pai", "the Pilot Acoustic Indicator stand-in: flap harmonics per revolution, live from DDS", run_pai},
+      {"acquisition", "simulated cameras on ptys plus the acquisition alone: accounting checks", run_acquisition},
       {"estimate", "estimate lag, flap and pitch of frames given as centroid lists (CSV)", run_estimate},
       {"record", "record every RSMS topic from DDS into a SQLite file (WAL, batched commits)", run_record},
       {"replay", "republish a recording on DDS with its timing, or --reprocess it through estimation", run_replay},

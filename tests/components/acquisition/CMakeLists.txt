@@ -1,1 +1,7 @@
 rsms_add_test(rsms_acquisition_tests SOURCES crc16_test.cpp frame_codec_test.cpp trigger_generator_test.cpp stereo_assembler_test.cpp DEPS rsms_acquisition)
+# The chain over real pseudo-terminals: simulated cameras, links, acquisition component (issue 5).
+rsms_add_test(rsms_acquisition_chain_tests SOURCES acquisition_chain_test.cpp acquisition_component_test.cpp
+  DEPS rsms_acquisition_component rsms_simulated_cameras)
+rsms_add_test(rsms_acquisition_process_tests SOURCES acquisition_process_test.cpp DEPS)
+add_dependencies(rsms_acquisition_process_tests rsms)
+target_compile_definitions(rsms_acquisition_process_tests PRIVATE RSMS_CLI_PATH="$<TARGET_FILE:rsms>")

@@ -1,0 +1,177 @@
+// rsms_acquisition_throughput: the acquisition path under load (LLR-ACQ-023). Two simulated cameras write
+// real 8-blob frames into pseudo-terminals at --rate stereo frames per second; the acquisition component reads
+// the slave sides, decodes, pairs and converts to StereoCentroids on ONE thread (its own io_context), whose
+// CPU time is measured. The cameras and the 1/rev sensor run on a second thread (they stand for hardware).
+// Reports the achieved rate, loss, the acquisition thread's CPU share and the latency from the last byte
+// read to the sink. Exit 1 on any loss or if the achieved rate is below 99 % of the requested one.
+//
+// Run: rsms_acquisition_throughput [--rate 10000] [--duration 10]
+#include <time.h>
+
+#include <algorithm>
+#include <boost/asio/io_context.hpp>
+#include <boost/asio/steady_timer.hpp>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "components/acquisition/acquisition_component.hpp"
+#include "simulation/rotor_pulse_source.hpp"
+#include "simulation/simulated_camera.hpp"
+
+namespace {
+
+using namespace std::chrono_literals;
+using namespace rsms;
+
+double thread_cpu_s() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + static_cast<double>(ts.tv_nsec) * 1e-9;
+}
+
+void eight_blobs(const acquisition::Trigger& t, std::uint8_t camera, acquisition::CameraFrame& f) {
+  f.blob_count = 8;
+  for (int i = 0; i < 8; ++i) {
+    f.blobs[i] = {100.0F + 40.0F * static_cast<float>(i % 4) + 0.01F * static_cast<float>(t.seq_no % 100),
+                  200.0F + 40.0F * static_cast<float>(i / 4) + camera, 300.0F + static_cast<float>(i)};
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  double rate = 10000.0;
+  double duration_s = 10.0;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    if (std::strcmp(argv[i], "--rate") == 0) rate = std::atof(argv[i + 1]);
+    if (std::strcmp(argv[i], "--duration") == 0) duration_s = std::atof(argv[i + 1]);
+  }
+  if (!(rate > 0.0 && duration_s > 0.0)) {
+    std::fprintf(stderr, "usage: rsms_acquisition_throughput [--rate FRAMES_PER_S] [--duration S]\n");
+    return 2;
+  }
+  char templ[] = "/tmp/rsms-throughput-XXXXXX";
+  const std::filesystem::path dir = mkdtemp(templ);
+  boost::asio::io_context hardware;     // cameras and the 1/rev sensor (second thread)
+  boost::asio::io_context acquisition;  // the measured path (this thread)
+
+  std::array<std::unique_ptr<simulation::SimulatedCamera>, 2> cameras;
+  for (int cam = 0; cam < 2; ++cam) {
+    simulation::SimulatedCameraConfig c;
+    c.camera_id = static_cast<std::uint8_t>(cam);
+    c.device_path = (dir / (cam == 0 ? "left" : "right")).string();
+    c.processing_delay = 0ns;
+    c.log_capacity = 1 << 16;
+    c.max_queued_bytes = 4 << 20;
+    cameras[cam] = std::make_unique<simulation::SimulatedCamera>(hardware, c, eight_blobs);
+    cameras[cam]->start();
+  }
+
+  acquisition::AcquisitionConfig ac;
+  ac.serial_devices = {cameras[0]->config().device_path, cameras[1]->config().device_path};
+  ac.assembler.timeout = 50ms;
+  ac.assembler.max_pending = 8192;
+  ac.trigger.pulse_wait_fraction = 0.07;  // the pulse crosses threads (max: half a trigger spacing)
+  std::uint64_t samples = 0, complete = 0;
+  std::vector<std::int64_t> latency_ns;  // last byte read -> sink
+  latency_ns.reserve(static_cast<std::size_t>(rate * duration_s * 1.1) + 1024);
+  acquisition::AcquisitionComponent acq(
+      acquisition, ac,
+      [&](const rsms::StereoCentroids& s) {
+        ++samples;
+        complete += s.complete();
+        if (s.complete()) {
+          latency_ns.push_back(acquisition::AcquisitionComponent::now().count() - s.frame_bytes_time_ns());
+        }
+      },
+      [&](const acquisition::Trigger& t) {
+        for (auto& c : cameras) c->on_trigger(t);
+      });
+
+  const double rpm = rate * 60.0 / 7.0;
+  const auto t0 = acquisition::AcquisitionComponent::now();
+  simulation::RotorPulseSource pulses(hardware, simulation::RotorSpeedProfile(rpm), t0,
+                                      [&](std::chrono::nanoseconds t) { acq.on_pulse(t); });
+  acq.start();
+  pulses.start();
+  auto hw_guard = boost::asio::make_work_guard(hardware);
+  std::thread hw([&] { hardware.run(); });
+
+  // Warm-up (links open, the generator measures its first periods), then the measured window.
+  acquisition.run_for(500ms);
+  const auto c0 = acq.counters();
+  const std::uint64_t samples0 = samples, complete0 = complete;
+  latency_ns.clear();
+  const double cpu0 = thread_cpu_s();
+  const auto wall0 = std::chrono::steady_clock::now();
+  acquisition.run_for(std::chrono::milliseconds(static_cast<std::int64_t>(duration_s * 1000)));
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  const double cpu_s = thread_cpu_s() - cpu0;
+  const auto c1 = acq.counters();
+  const std::uint64_t window_samples = samples - samples0, window_complete = complete - complete0;
+
+  // End: no more triggers; drain; stop.
+  pulses.stop();
+  acq.stop_triggers();
+  const auto drain_end = std::chrono::steady_clock::now() + 2s;
+  while (samples < acq.counters().triggers && std::chrono::steady_clock::now() < drain_end) {
+    acquisition.run_for(5ms);
+  }
+  bool done = false;
+  acq.stop([&] { done = true; });
+  while (!done) acquisition.run_for(5ms);
+  acquisition.run_for(20ms);
+  const auto end = acq.counters();
+  for (auto& c : cameras) c->stop();
+  hw_guard.reset();
+  hardware.stop();
+  hw.join();
+  std::filesystem::remove_all(dir);
+
+  std::sort(latency_ns.begin(), latency_ns.end());
+  auto pct = [&](double p) {
+    return latency_ns.empty()
+               ? 0.0
+               : static_cast<double>(latency_ns[static_cast<std::size_t>(p * (latency_ns.size() - 1))]) * 1e-3;
+  };
+  const double achieved = static_cast<double>(window_complete) / wall_s;
+  const std::uint64_t window_triggers = c1.triggers - c0.triggers;
+  std::uint64_t rejected = 0;
+  for (const auto& cam : end.camera) rejected += cam.decoder.frames_rejected() + cam.decoder.garbage_bytes;
+  const std::uint64_t lost = end.missing;
+  std::printf("requested %.0f stereo frames/s for %.1f s (rotor %.0f rpm, N = 7), 8-blob frames (61 bytes)\n", rate,
+              wall_s, rpm);
+  std::printf("measured window: triggers %llu, samples %llu, paired %llu -> %.0f paired stereo frames/s\n",
+              static_cast<unsigned long long>(window_triggers), static_cast<unsigned long long>(window_samples),
+              static_cast<unsigned long long>(window_complete), static_cast<double>(window_complete) / wall_s);
+  std::printf(
+      "whole run: triggers %llu, paired %llu, MISSING %llu, decoder rejections + garbage bytes %llu, "
+      "camera overruns %llu/%llu, late %llu/%llu\n",
+      static_cast<unsigned long long>(end.triggers), static_cast<unsigned long long>(end.paired),
+      static_cast<unsigned long long>(end.missing), static_cast<unsigned long long>(rejected),
+      static_cast<unsigned long long>(cameras[0]->log().counters().overrun),
+      static_cast<unsigned long long>(cameras[1]->log().counters().overrun),
+      static_cast<unsigned long long>(end.camera[0].assembler.late),
+      static_cast<unsigned long long>(end.camera[1].assembler.late));
+  const auto& g = end.trigger_generator;
+  std::printf(
+      "trigger generator: pulses %llu (late %llu, missing %llu, spurious %llu), triggers %llu (extrapolated "
+      "%llu, skipped %llu)\n",
+      static_cast<unsigned long long>(g.pulses), static_cast<unsigned long long>(g.pulses_late),
+      static_cast<unsigned long long>(g.pulses_missing), static_cast<unsigned long long>(g.pulses_spurious),
+      static_cast<unsigned long long>(g.triggers), static_cast<unsigned long long>(g.triggers_extrapolated),
+      static_cast<unsigned long long>(g.triggers_skipped));
+  std::printf("acquisition thread: %.2f s CPU in %.2f s wall = %.0f %% of one core (%.1f us per stereo frame)\n", cpu_s,
+              wall_s, 100.0 * cpu_s / wall_s, 1e6 * cpu_s / std::max<double>(1.0, window_samples));
+  std::printf("latency last byte read -> sink (us): p50 %.1f, p99 %.1f, max %.1f\n", pct(0.5), pct(0.99), pct(1.0));
+  const bool ok = lost == 0 && rejected == 0 && achieved >= 0.99 * rate && end.samples == end.triggers;
+  std::printf("%s: %.0f stereo frames/s, loss %llu\n", ok ? "PASSED" : "FAILED", achieved,
+              static_cast<unsigned long long>(lost));
+  return ok ? 0 : 1;
+}

@@ -1,0 +1,373 @@
+// rsms acquisition --simulate: the simulated cameras on pseudo-terminals plus the acquisition alone (issue 5).
+// Every StereoCentroids is audited against what the cameras sent; the run ends with the accounting checks.
+#include <stdlib.h>
+
+#include <boost/asio/steady_timer.hpp>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <string>
+
+#include "components/acquisition/acquisition_component.hpp"
+#include "platform/runtime/runtime.hpp"
+#include "simulation/acquisition_audit.hpp"
+#include "simulation/projected_blob_source.hpp"
+#include "simulation/rotor_pulse_source.hpp"
+#include "simulation/simulated_camera.hpp"
+#include "simulation/virtual_installation.hpp"
+#include "tools/rsms/command_line.hpp"
+#include "tools/rsms/json_writer.hpp"
+
+namespace po = boost::program_options;
+
+namespace rsms::cli {
+namespace {
+
+using namespace std::chrono_literals;
+
+// VmRSS and VmHWM (peak) of this process from /proc/self/status, kB.
+struct Memory {
+  long rss_kb = -1;
+  long peak_kb = -1;
+};
+Memory read_memory() {
+  Memory m;
+  std::ifstream in("/proc/self/status");
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind("VmRSS:", 0) == 0) m.rss_kb = std::stol(line.substr(6));
+    if (line.rfind("VmHWM:", 0) == 0) m.peak_kb = std::stol(line.substr(6));
+  }
+  return m;
+}
+
+struct Options {
+  double duration_s = 60.0;
+  double rpm = 293.0;
+  double byte_error_rate = 0.0;
+  double drop_rate = 0.0;
+  std::uint64_t seed = 1;
+  double processing_delay_ms = 20.0;
+  double noise_px = 0.05;
+};
+
+// A memory growth allowance for the flat-memory check (heap noise of the allocator and Asio's handler
+// recycling); a per-trigger leak of even 100 bytes exceeds it within a 10-minute run.
+constexpr long kMemoryGrowthAllowanceKb = 2048;
+
+const char* yes(bool b) { return b ? "yes" : "NO"; }
+
+class SimulatedAcquisitionRun {
+ public:
+  explicit SimulatedAcquisitionRun(const Options& o) : options_(o) {
+    char templ[] = "/tmp/rsms-acquisition-XXXXXX";
+    if (mkdtemp(templ) == nullptr) throw std::runtime_error("cannot create a directory for the ptys in /tmp");
+    dir_ = templ;
+    const auto t0 = acquisition::AcquisitionComponent::now();
+    simulation::RotorSpeedProfile profile(o.rpm);
+    source_ = std::make_shared<simulation::ProjectedBlobSource>(simulation::default_virtual_installation(),
+                                                                estimation::Pattern::C, simulation::BladeMotion{},
+                                                                profile, t0, o.noise_px, o.seed);
+    for (int cam = 0; cam < 2; ++cam) {
+      simulation::SimulatedCameraConfig c;
+      c.camera_id = static_cast<std::uint8_t>(cam);
+      c.device_path = (dir_ / (cam == 0 ? "camera-left" : "camera-right")).string();
+      c.processing_delay = std::chrono::microseconds(static_cast<std::int64_t>(o.processing_delay_ms * 1000.0));
+      c.processing_jitter = 1ms;
+      c.faults = {o.byte_error_rate, o.drop_rate, o.seed * 2 + static_cast<std::uint64_t>(cam)};
+      cameras_[cam] = std::make_unique<simulation::SimulatedCamera>(
+          runtime_.context(), c,
+          [src = source_](const acquisition::Trigger& t, std::uint8_t id, acquisition::CameraFrame& f) {
+            (*src)(t, id, f);
+          });
+    }
+    acquisition::AcquisitionConfig ac;
+    ac.serial_devices = {cameras_[0]->config().device_path, cameras_[1]->config().device_path};
+    acquisition_ = std::make_unique<acquisition::AcquisitionComponent>(
+        runtime_.context(), ac, [this](const rsms::StereoCentroids& s) { audit_->check(s); },
+        [this](const acquisition::Trigger& t) {
+          for (auto& c : cameras_) c->on_trigger(t);
+        },
+        [](int, platform::LinkState, const std::string& detail) { std::printf("link: %s\n", detail.c_str()); });
+    audit_ = std::make_unique<simulation::AcquisitionAudit>(cameras_[0]->log(), cameras_[1]->log());
+    pulses_ = std::make_unique<simulation::RotorPulseSource>(
+        runtime_.context(), profile, t0, [this](std::chrono::nanoseconds t) { acquisition_->on_pulse(t); });
+  }
+
+  ~SimulatedAcquisitionRun() {
+    std::error_code ignored;
+    std::filesystem::remove_all(dir_, ignored);
+  }
+
+  int run(const std::string& summary_json) {
+    for (auto& c : cameras_) c->start();
+    acquisition_->start();
+    pulses_->start();
+    memory_start_ = read_memory();
+    started_ = std::chrono::steady_clock::now();
+    std::printf(
+        "rsms acquisition: simulated cameras on %s and %s, %.1f rpm, %.0f s, byte error rate %g, drop rate %g\n",
+        cameras_[0]->config().device_path.c_str(), cameras_[1]->config().device_path.c_str(), options_.rpm,
+        options_.duration_s, options_.byte_error_rate, options_.drop_rate);
+    std::fflush(stdout);
+    boost::asio::steady_timer progress(runtime_.context());
+    boost::asio::steady_timer end(runtime_.context());
+    schedule_progress(progress, 1);
+    end.expires_after(std::chrono::milliseconds(static_cast<std::int64_t>(options_.duration_s * 1000.0)));
+    end.async_wait([this](const boost::system::error_code& ec) {
+      if (!ec) finish();
+    });
+    runtime_.on_termination_signal([this](int) { finish(); });
+    runtime_.run();
+    progress.cancel();
+    memory_end_ = read_memory();
+    return report(summary_json);
+  }
+
+ private:
+  void schedule_progress(boost::asio::steady_timer& timer, int n) {
+    timer.expires_at(started_ + std::chrono::seconds(10 * n));
+    timer.async_wait([this, &timer, n](const boost::system::error_code& ec) {
+      if (ec || finishing_) return;
+      if (n == 1) memory_warm_ = read_memory();
+      acquisition_->read_counters([this, n](const acquisition::AcquisitionCounters& c) {
+        const auto& a = audit_->counters();
+        const Memory m = read_memory();
+        std::printf(
+            "t = %4d s: triggers %llu paired %llu missing %llu | left accepted %llu lost %llu | right accepted %llu "
+            "lost %llu | corrupted accepted %llu | rss %ld kB\n",
+            10 * n, static_cast<unsigned long long>(c.triggers), static_cast<unsigned long long>(c.paired),
+            static_cast<unsigned long long>(c.missing), static_cast<unsigned long long>(a.camera[0].accepted),
+            static_cast<unsigned long long>(a.camera[0].lost), static_cast<unsigned long long>(a.camera[1].accepted),
+            static_cast<unsigned long long>(a.camera[1].lost),
+            static_cast<unsigned long long>(a.camera[0].corrupted_accepted + a.camera[1].corrupted_accepted), m.rss_kb);
+        std::fflush(stdout);
+      });
+      schedule_progress(timer, n + 1);
+    });
+  }
+
+  // End of the run: no more pulses or triggers; the frames already triggered are still paired (bounded
+  // drain), then the acquisition stops (closing whatever is still open) and the cameras with it.
+  void finish() {
+    if (finishing_) return;
+    finishing_ = true;
+    elapsed_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
+    pulses_->stop();
+    acquisition_->stop_triggers();
+    drain_deadline_ = std::chrono::steady_clock::now() + 2s;
+    drain_timer_ = std::make_unique<boost::asio::steady_timer>(runtime_.context());
+    drain();
+  }
+  void drain() {
+    drain_timer_->expires_after(10ms);
+    drain_timer_->async_wait([this](const boost::system::error_code& ec) {
+      if (ec) return;
+      acquisition_->read_counters([this](const acquisition::AcquisitionCounters& c) {
+        if (c.samples < c.triggers && std::chrono::steady_clock::now() < drain_deadline_) {
+          drain();
+          return;
+        }
+        acquisition_->stop([this] {
+          counters_ = acquisition_->counters();
+          for (auto& cam : cameras_) cam->stop();
+          // Let the links and cameras run their posted closes, then end the run.
+          drain_timer_->expires_after(50ms);
+          drain_timer_->async_wait([this](const boost::system::error_code&) { runtime_.stop(); });
+        });
+      });
+    });
+  }
+
+  int report(const std::string& summary_json) {
+    const auto& c = counters_;
+    const auto& a = audit_->counters();
+    bool records_ok = c.samples == c.triggers && c.paired + c.missing == c.triggers && a.samples == c.triggers &&
+                      a.next_seq == c.triggers && a.duplicate_seq == 0 && audit_->gaps() == 0;
+    std::array<bool, 2> camera_ok{};
+    bool corruption_ok = true;
+    for (int cam = 0; cam < 2; ++cam) {
+      const auto& ac = c.camera[cam].assembler;
+      const auto& au = a.camera[cam];
+      camera_ok[cam] = ac.accepted + ac.never_arrived == c.triggers && au.accepted == ac.accepted &&
+                       au.lost == ac.never_arrived && au.lost_rejected + au.lost_never_arrived == au.lost;
+      corruption_ok = corruption_ok && au.corrupted_accepted == 0 && au.unverifiable == 0;
+    }
+    const bool memory_evaluated = options_.duration_s >= 60.0 && memory_warm_.peak_kb > 0;
+    const long growth_kb = memory_warm_.peak_kb > 0 ? memory_end_.peak_kb - memory_warm_.peak_kb : 0;
+    const bool memory_ok = !memory_evaluated || growth_kb <= kMemoryGrowthAllowanceKb;
+    const bool passed = records_ok && camera_ok[0] && camera_ok[1] && corruption_ok && memory_ok;
+
+    std::printf("summary after %.1f s:\n", elapsed_s_);
+    std::printf(
+        "  triggers %llu, paired samples %llu, MISSING records %llu (1/rev pulses %llu, late %llu, extrapolated "
+        "triggers %llu)\n",
+        static_cast<unsigned long long>(c.triggers), static_cast<unsigned long long>(c.paired),
+        static_cast<unsigned long long>(c.missing), static_cast<unsigned long long>(c.trigger_generator.pulses),
+        static_cast<unsigned long long>(c.trigger_generator.pulses_late),
+        static_cast<unsigned long long>(c.trigger_generator.triggers_extrapolated));
+    for (int cam = 0; cam < 2; ++cam) {
+      const auto& ac = c.camera[cam].assembler;
+      const auto& d = c.camera[cam].decoder;
+      const auto& au = a.camera[cam];
+      const auto sent = cameras_[cam]->log().counters();
+      std::printf(
+          "  %-5s: accepted %llu, lost %llu = rejected %llu + never arrived %llu | link rejections: crc %llu, length "
+          "%llu, count %llu, truncated %llu, garbage bytes %llu, wrong camera %llu | late %llu, duplicate %llu, "
+          "mismatched %llu | camera sent %llu (corrupted %llu), dropped %llu | corrupted accepted %llu\n",
+          cam == 0 ? "left" : "right", static_cast<unsigned long long>(ac.accepted),
+          static_cast<unsigned long long>(ac.never_arrived), static_cast<unsigned long long>(au.lost_rejected),
+          static_cast<unsigned long long>(au.lost_never_arrived), static_cast<unsigned long long>(d.bad_crc),
+          static_cast<unsigned long long>(d.bad_length), static_cast<unsigned long long>(d.bad_count),
+          static_cast<unsigned long long>(d.truncated), static_cast<unsigned long long>(d.garbage_bytes),
+          static_cast<unsigned long long>(c.camera[cam].wrong_camera_id), static_cast<unsigned long long>(ac.late),
+          static_cast<unsigned long long>(ac.duplicate), static_cast<unsigned long long>(ac.mismatched),
+          static_cast<unsigned long long>(sent.sent), static_cast<unsigned long long>(sent.corrupted),
+          static_cast<unsigned long long>(sent.dropped), static_cast<unsigned long long>(au.corrupted_accepted));
+    }
+    std::printf(
+        "  memory: rss %ld kB at start, %ld kB after 10 s, %ld kB at end; peak %ld kB at start, %ld kB after 10 s, %ld "
+        "kB at end\n",
+        memory_start_.rss_kb, memory_warm_.rss_kb, memory_end_.rss_kb, memory_start_.peak_kb, memory_warm_.peak_kb,
+        memory_end_.peak_kb);
+    std::printf(
+        "  checks: paired + missing = triggers: %s; left accepted + lost = triggers: %s; right: %s; "
+        "no corrupted frame accepted: %s; memory flat: %s\n",
+        yes(records_ok), yes(camera_ok[0]), yes(camera_ok[1]), yes(corruption_ok),
+        memory_evaluated ? yes(memory_ok) : "not evaluated (< 60 s)");
+    std::printf("%s\n", passed ? "PASSED" : "FAILED");
+
+    if (!summary_json.empty()) {
+      std::ofstream out(summary_json);
+      if (!out) {
+        std::cerr << "rsms acquisition: cannot write '" << summary_json << "'\n";
+        return kExitFailure;
+      }
+      out << json_summary(records_ok, camera_ok, corruption_ok, memory_evaluated, memory_ok, growth_kb, passed);
+    }
+    return passed ? kExitOk : kExitFailure;
+  }
+
+  std::string json_summary(bool records_ok, const std::array<bool, 2>& camera_ok, bool corruption_ok,
+                           bool memory_evaluated, bool memory_ok, long growth_kb, bool passed) const {
+    const auto& c = counters_;
+    const auto& a = audit_->counters();
+    auto b = [](bool v) { return v ? "true" : "false"; };
+    std::ostringstream o;
+    o << "{\"mode\": \"simulate\", \"duration_s\": " << json::number(elapsed_s_)
+      << ", \"rpm\": " << json::number(options_.rpm)
+      << ", \"byte_error_rate\": " << json::number(options_.byte_error_rate)
+      << ", \"drop_rate\": " << json::number(options_.drop_rate) << ", \"seed\": " << options_.seed
+      << ",\n \"triggers\": " << c.triggers << ", \"paired\": " << c.paired << ", \"missing\": " << c.missing
+      << ", \"samples\": " << c.samples << ",\n \"trigger_generator\": {\"pulses\": " << c.trigger_generator.pulses
+      << ", \"pulses_late\": " << c.trigger_generator.pulses_late
+      << ", \"pulses_missing\": " << c.trigger_generator.pulses_missing
+      << ", \"triggers_extrapolated\": " << c.trigger_generator.triggers_extrapolated << "},\n \"cameras\": {";
+    for (int cam = 0; cam < 2; ++cam) {
+      const auto& ac = c.camera[cam].assembler;
+      const auto& d = c.camera[cam].decoder;
+      const auto& au = a.camera[cam];
+      const auto sent = cameras_[cam]->log().counters();
+      o << (cam == 0 ? "\n  \"left\": " : ",\n  \"right\": ") << "{\"accepted\": " << ac.accepted
+        << ", \"lost\": " << ac.never_arrived << ", \"rejected\": " << au.lost_rejected
+        << ", \"never_arrived\": " << au.lost_never_arrived << ", \"corrupted_accepted\": " << au.corrupted_accepted
+        << ", \"unverifiable\": " << au.unverifiable << ",\n   \"link_rejections\": {\"bad_crc\": " << d.bad_crc
+        << ", \"bad_length\": " << d.bad_length << ", \"bad_count\": " << d.bad_count
+        << ", \"truncated\": " << d.truncated << ", \"garbage_bytes\": " << d.garbage_bytes
+        << ", \"wrong_camera_id\": " << c.camera[cam].wrong_camera_id
+        << "},\n   \"assembler_discards\": {\"late\": " << ac.late << ", \"duplicate\": " << ac.duplicate
+        << ", \"mismatched\": " << ac.mismatched << ", \"unexpected\": " << ac.unexpected
+        << "},\n   \"camera_sent\": {\"frames\": " << sent.triggers << ", \"sent\": " << sent.sent
+        << ", \"corrupted\": " << sent.corrupted << ", \"bits_flipped\": " << sent.bits_flipped
+        << ", \"dropped\": " << sent.dropped << ", \"stalled\": " << sent.stalled << ", \"overrun\": " << sent.overrun
+        << ", \"bytes_written\": " << sent.bytes_written << "},\n   \"link\": {\"bytes_in\": " << d.bytes_in
+        << ", \"opens\": " << c.camera[cam].link_opens << ", \"losses\": " << c.camera[cam].link_losses << "}}";
+    }
+    o << "},\n \"memory_kb\": {\"rss_start\": " << memory_start_.rss_kb
+      << ", \"rss_after_10s\": " << memory_warm_.rss_kb << ", \"rss_end\": " << memory_end_.rss_kb
+      << ", \"peak_start\": " << memory_start_.peak_kb << ", \"peak_after_10s\": " << memory_warm_.peak_kb
+      << ", \"peak_end\": " << memory_end_.peak_kb << ", \"peak_growth_after_10s\": " << growth_kb
+      << "},\n \"checks\": {\"records_equal_triggers\": " << b(records_ok)
+      << ", \"left_accounted\": " << b(camera_ok[0]) << ", \"right_accounted\": " << b(camera_ok[1])
+      << ", \"no_corrupted_frame_accepted\": " << b(corruption_ok)
+      << ", \"memory_flat\": " << (memory_evaluated ? b(memory_ok) : "null") << "},\n \"passed\": " << b(passed)
+      << "}\n";
+    return o.str();
+  }
+
+  Options options_;
+  std::filesystem::path dir_;
+  platform::Runtime runtime_{1};
+  std::shared_ptr<simulation::ProjectedBlobSource> source_;
+  std::array<std::unique_ptr<simulation::SimulatedCamera>, 2> cameras_;
+  std::unique_ptr<acquisition::AcquisitionComponent> acquisition_;
+  std::unique_ptr<simulation::AcquisitionAudit> audit_;
+  std::unique_ptr<simulation::RotorPulseSource> pulses_;
+  std::unique_ptr<boost::asio::steady_timer> drain_timer_;
+  std::chrono::steady_clock::time_point drain_deadline_;
+  std::chrono::steady_clock::time_point started_;
+  acquisition::AcquisitionCounters counters_{};
+  Memory memory_start_, memory_warm_, memory_end_;
+  double elapsed_s_ = 0.0;
+  bool finishing_ = false;
+};
+
+}  // namespace
+
+int run_acquisition(const std::vector<std::string>& args) {
+  po::options_description options("Options");
+  Options o;
+  options.add_options()("simulate", po::bool_switch(), "simulated cameras on pseudo-terminals (required for now)")(
+      "duration", po::value<double>(&o.duration_s)->default_value(60.0), "run time, seconds")(
+      "rpm", po::value<double>(&o.rpm)->default_value(293.0), "rotor speed, rpm (constant)")(
+      "byte-error-rate", po::value<double>(&o.byte_error_rate)->default_value(0.0),
+      "probability per byte of one flipped bit, [0, 1]")(
+      "drop-rate", po::value<double>(&o.drop_rate)->default_value(0.0), "probability per frame of not sending it")(
+      "seed", po::value<std::uint64_t>(&o.seed)->default_value(1), "seed of the centroid noise and the faults")(
+      "processing-delay-ms", po::value<double>(&o.processing_delay_ms)->default_value(20.0),
+      "camera processing time from trigger to frame, ms")("summary-json", po::value<std::string>(),
+                                                          "also write the summary to this JSON file");
+  const auto parsed = parse_options(
+      "acquisition",
+      "--simulate [--duration S] [--rpm R] [--byte-error-rate X] [--drop-rate Y] [--seed N] [--summary-json FILE]",
+      "Runs two simulated smart cameras writing real camera-link frames into pseudo-terminals, and the acquisition\n"
+      "reading them like RS-422 devices (1/rev pulses from the virtual rotor, N = 7 triggers per revolution).\n"
+      "Prints a progress line every 10 s and a summary: triggers, paired samples, MISSING records, and per camera\n"
+      "frames accepted, lost = rejected + never arrived (trigger level), and link rejections by reason. Checks:\n"
+      "paired + missing = triggers; per camera accepted + lost = triggers; no corrupted frame accepted (every\n"
+      "accepted frame is compared with what the camera sent); memory flat (runs of 60 s or more). Exit 1 if a\n"
+      "check fails.",
+      options, args);
+  if (parsed.exit_now) return *parsed.exit_now;
+  const auto& vm = parsed.values;
+  if (!vm["simulate"].as<bool>()) {
+    return report_usage_error("acquisition", "--simulate is required (hardware links come with the 'run' command)");
+  }
+  if (!(o.duration_s > 0.0 && o.duration_s <= 86400.0)) {
+    return report_usage_error("acquisition", "--duration must be in (0, 86400] s");
+  }
+  if (!(o.rpm >= 10.0 && o.rpm <= 100000.0)) return report_usage_error("acquisition", "--rpm must be in [10, 100000]");
+  if (!(o.byte_error_rate >= 0.0 && o.byte_error_rate <= 1.0)) {
+    return report_usage_error("acquisition", "--byte-error-rate must be in [0, 1]");
+  }
+  if (!(o.drop_rate >= 0.0 && o.drop_rate <= 1.0)) {
+    return report_usage_error("acquisition", "--drop-rate must be in [0, 1]");
+  }
+  if (!(o.processing_delay_ms >= 0.0 && o.processing_delay_ms <= 1000.0)) {
+    return report_usage_error("acquisition", "--processing-delay-ms must be in [0, 1000]");
+  }
+  const std::string summary = vm.count("summary-json") != 0 ? vm["summary-json"].as<std::string>() : std::string();
+  try {
+    SimulatedAcquisitionRun run(o);
+    return run.run(summary);
+  } catch (const std::exception& e) {
+    std::cerr << "rsms acquisition: " << e.what() << "\n";
+    return kExitFailure;
+  }
+}
+
+}  // namespace rsms::cli
