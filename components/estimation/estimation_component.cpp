@@ -46,9 +46,10 @@ void EstimationComponent::publish(const rsms::RotorHarmonics& harmonics) {
   if (observers_.on_harmonics) observers_.on_harmonics(harmonics);
 }
 
-void EstimationComponent::finish() {
-  boost::asio::post(strand_, [this] {
+void EstimationComponent::finish(std::function<void()> done) {
+  boost::asio::post(strand_, [this, done = std::move(done)] {
     if (auto h = stage_.flush()) publish(*h);
+    if (done) done();
   });
 }
 

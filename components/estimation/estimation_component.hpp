@@ -39,8 +39,8 @@ class EstimationComponent {
   void post(rsms::StereoCentroids sample);
   // Also take StereoCentroids from the bus (estimation in its own process).
   void subscribe_to_centroids(dds::DdsParticipant& participant);
-  // End of run: closes the open revolution and publishes its harmonics. Posted to the strand.
-  void finish();
+  // End of run: closes the open revolution and publishes its harmonics, then calls `done` (on the strand).
+  void finish(std::function<void()> done = {});
 
   // Read on the strand, or after the io_context has stopped.
   const SampleCounters& counters() const { return stage_.counters(); }

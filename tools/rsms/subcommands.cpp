@@ -11,10 +11,12 @@ int run_export(const std::vector<std::string>& args);    // cmd_export.cpp
 int run_pai(const std::vector<std::string>& args);       // cmd_pai.cpp
 int run_acquisition(const std::vector<std::string>& args);  // cmd_acquisition.cpp
 int run_estimation(const std::vector<std::string>& args);  // cmd_estimation.cpp
+int run_run(const std::vector<std::string>& args);         // cmd_run.cpp
 
 std::span<const Subcommand> subcommands() {
   static const Subcommand table[] = {
       {"help", "show the list of commands, or the help of one: rsms help CMD", run_help},
+      {"run", "the main job: the whole chain on the virtual rig, publishing on DDS", run_run},
       {"accuracy", "Table 3 through the virtual rig: per-case errors, summary, JSON", run_accuracy},
       {"estimation", "the estimation component alone: StereoCentroids in, BladeState out (primary/backup)",
        run_estimation},

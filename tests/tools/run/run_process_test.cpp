@@ -1,0 +1,84 @@
+// `rsms run`, the main job, as a real process with `rsms pai` attached on the same DDS domain: the whole
+// chain runs, every trigger is accounted for, and the PAI sees the revolutions it publishes.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include "tests/support/requirement_tag.hpp"
+#include "tests/support/subprocess.hpp"
+
+namespace {
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+long long json_number(const std::string& json, const std::string& key) {
+  const std::regex pattern("\"" + key + "\": (-?[0-9]+)");
+  std::smatch m;
+  if (!std::regex_search(json, m, pattern)) return -1;
+  return std::stoll(m[1]);
+}
+
+}  // namespace
+
+TEST(RunProcess, TheWholeChainRunsAndThePaiSeesItsRevolutions) {
+  RSMS_VERIFIES("LLR-RUN-001", "HLR-ACT-001", "HLR-PUB-001");
+  const std::string id = std::to_string(getpid());
+  const std::string domain = std::to_string(60 + getpid() % 150);
+  const std::string partition = "rsms-run-test-" + id;
+  const std::string run_json = "/tmp/rsms-run-" + id + ".json";
+  const std::string pai_json = "/tmp/rsms-run-pai-" + id + ".json";
+  rsms::test::ChildProcess pai(RSMS_CLI_PATH, {"pai", "--domain", domain, "--partition", partition, "--duration", "9",
+                                               "--summary-json", pai_json});
+  const auto run = rsms::test::run_process(RSMS_CLI_PATH, {"run", "--duration", "6", "--domain", domain, "--partition",
+                                                           partition, "--summary-json", run_json});
+  const auto pai_result = pai.wait(20);
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_NE(run.output.find("rev "), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("counters add up: yes"), std::string::npos) << run.output;
+
+  const std::string summary = read_file(run_json);
+  const long long triggers = json_number(summary, "triggers");
+  EXPECT_GT(triggers, 150) << summary;  // 6 s at 293 rpm and 7 per revolution: about 205
+  const long long counted = json_number(summary, "valid") + json_number(summary, "recovered") +
+                            json_number(summary, "degraded") + json_number(summary, "invalid") +
+                            json_number(summary, "missing");
+  EXPECT_EQ(counted, triggers) << summary;
+  EXPECT_EQ(json_number(summary, "samples_published"), triggers) << summary;
+  EXPECT_EQ(json_number(summary, "corrupted_frames_accepted"), 0) << summary;
+  EXPECT_NE(summary.find("\"counters_add_up\": true"), std::string::npos) << summary;
+  EXPECT_GE(json_number(summary, "valid"), triggers * 9 / 10) << summary;
+
+  ASSERT_EQ(pai_result.exit_code, 0) << pai_result.output;
+  const std::string pai_summary = read_file(pai_json);
+  // The PAI joined before the run started: it sees (nearly) every sample and every revolution.
+  EXPECT_GE(json_number(pai_summary, "samples_seen"), triggers * 9 / 10) << pai_summary;
+  EXPECT_GE(json_number(pai_summary, "revolutions_seen"), json_number(summary, "revolutions") - 2) << pai_summary;
+  EXPECT_NE(pai_result.output.find("flap mean"), std::string::npos) << pai_result.output;
+  std::remove(run_json.c_str());
+  std::remove(pai_json.c_str());
+}
+
+TEST(RunProcess, ABadConfigurationIsRefusedNamingFileKeyValueAndBound) {
+  RSMS_VERIFIES("LLR-RUN-002", "HLR-CFG-001");
+  const std::string path = "/tmp/rsms-run-bad-" + std::to_string(getpid()) + ".yaml";
+  std::ofstream(path) << "%YAML:1.0\n---\nrpm: 900\n";
+  const auto r = rsms::test::run_process(RSMS_CLI_PATH, {"run", "--duration", "1", "--config", path});
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find(path + ": rpm is out of range (900, expected [100, 500])"), std::string::npos) << r.output;
+  std::ofstream(path) << "%YAML:1.0\n---\nrmp: 300\n";
+  const auto typo = rsms::test::run_process(RSMS_CLI_PATH, {"run", "--duration", "1", "--config", path});
+  EXPECT_EQ(typo.exit_code, 1) << typo.output;
+  EXPECT_NE(typo.output.find("rmp is not a key of the run configuration"), std::string::npos) << typo.output;
+  std::remove(path.c_str());
+  const auto missing = rsms::test::run_process(RSMS_CLI_PATH, {"run", "--config", "/nonexistent/run.yaml"});
+  EXPECT_EQ(missing.exit_code, 2) << missing.output;
+  EXPECT_NE(missing.output.find("/nonexistent/run.yaml"), std::string::npos) << missing.output;
+}

@@ -1,0 +1,251 @@
+// rsms run: the main job, the embedded default on the virtual rig. The rotor at nominal rpm in trimmed flight,
+// the 1/rev pulse, the trigger generator, two simulated smart cameras on pseudo-terminals, the acquisition,
+// the estimation with harmonics, and health, all in one process on one io_context, publishing everything on
+// DDS (loopback). One line per revolution; a summary at the end.
+#include <boost/asio/post.hpp>
+#include <boost/asio/steady_timer.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "components/estimation/estimation_component.hpp"
+#include "health/window_health.hpp"
+#include "platform/dds/participant.hpp"
+#include "platform/dds/typed_writer.hpp"
+#include "platform/runtime/runtime.hpp"
+#include "rsms_idl/HealthStatusPubSubTypes.h"
+#include "rsms_idl/SessionConfigurationPubSubTypes.h"
+#include "rsms_idl/StereoCentroidsPubSubTypes.h"
+#include "simulation/virtual_installation.hpp"
+#include "tools/pai/pai_model.hpp"
+#include "tools/rsms/command_line.hpp"
+#include "tools/run/run_config.hpp"
+#include "tools/run/simulated_acquisition.hpp"
+
+namespace po = boost::program_options;
+
+namespace rsms::cli {
+
+namespace {
+
+using namespace std::chrono_literals;
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::int64_t now_ns() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+
+rsms::health_state::HealthState to_wire(health::HealthLevel level) {
+  switch (level) {
+    case health::HealthLevel::kOk:
+      return rsms::health_state::OK;
+    case health::HealthLevel::kDegraded:
+      return rsms::health_state::DEGRADED;
+    case health::HealthLevel::kFailed:
+      return rsms::health_state::FAILED;
+    case health::HealthLevel::kStale:
+      return rsms::health_state::STALE;
+  }
+  return rsms::health_state::STALE;
+}
+
+}  // namespace
+
+int run_run(const std::vector<std::string>& args) {
+  po::options_description options("Options");
+  options.add_options()("duration", po::value<double>()->default_value(0.0), "stop after S seconds (0: until Ctrl-C)")(
+      "config", po::value<std::string>(), "run configuration YAML (keys in tools/docs/run.md)")(
+      "domain", po::value<int>()->default_value(0), "DDS domain id (0..232)")(
+      "partition", po::value<std::string>()->default_value(""), "DDS partition (empty: the default partition)")(
+      "blade", po::value<int>(), "blade id 0..4 (overrides the configuration)")(
+      "summary-json", po::value<std::string>(), "write the run summary to FILE")(
+      "quiet", "no line per revolution (the summary only)");
+  const auto parsed = parse_options(
+      "run", "[--duration S] [--config FILE] [--domain N] [--blade N] [--summary-json FILE]",
+      "The main job: the whole chain on the built-in virtual rig (rotor, trigger generator, simulated cameras on\n"
+      "pseudo-terminals, acquisition, estimation, harmonics, health), publishing every topic on DDS (loopback).\n"
+      "Prints one line per revolution and a summary. Watch it with `rsms pai`, record it with `rsms record`.",
+      options, args);
+  if (parsed.exit_now) return *parsed.exit_now;
+  const auto& vm = parsed.values;
+  const double duration_s = vm["duration"].as<double>();
+  if (duration_s < 0) throw UsageError{"--duration must be >= 0"};
+  tools::RunConfig config = tools::default_run_config();
+  std::string config_text;
+  if (vm.count("config") != 0) {
+    const std::string path = vm["config"].as<std::string>();
+    require_readable_file("--config", path);
+    config = tools::load_run_config(path);  // a bad file stops here, naming file, key, value and bound
+    config_text = read_text(path);
+  }
+  if (vm.count("blade") != 0) {
+    const int blade = vm["blade"].as<int>();
+    if (blade < 0 || blade > 4) throw UsageError{"--blade must be 0..4 (got " + std::to_string(blade) + ")"};
+    config.rig.blade_id = static_cast<std::uint16_t>(blade);
+  }
+  if (config_text.empty()) config_text = tools::to_yaml(config);
+  const bool quiet = vm.count("quiet") != 0;
+
+  platform::Runtime runtime(1);
+  dds::ParticipantOptions dds_options;
+  dds_options.domain_id = vm["domain"].as<int>();
+  dds_options.partition = vm["partition"].as<std::string>();
+  dds_options.name = "rsms-run";
+  dds::DdsParticipant participant(dds_options);
+
+  // What this run is made of, for recorders and late joiners.
+  const auto installation = simulation::default_virtual_installation();
+  const auto target = simulation::target_for(installation, config.rig.pattern);
+  dds::TypedWriter<SessionConfigurationPubSubType> session_writer(participant, dds::kSessionConfigurationTopic);
+  {
+    SessionConfiguration session;
+    session.session_name("rsms-run");
+    session.start_time_ns(now_ns());
+    session.start_wall_time_ns(
+        std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch())
+            .count());
+    session.software_version(RSMS_VERSION);
+    session.source_revision(RSMS_SOURCE_REVISION);
+    session.triggers_per_rev(7);
+    session.nominal_rpm(config.rig.rpm);
+    session.calibration_yaml(read_text(simulation::default_virtual_rig_path()));
+    std::ostringstream target_text;
+    target_text << "pattern: "
+                << (config.rig.pattern == estimation::Pattern::A   ? "A"
+                    : config.rig.pattern == estimation::Pattern::B ? "B"
+                                                                   : "C")
+                << "\nL1_mm: " << target.L1_mm << "\nL2_mm: " << target.L2_mm << "\n";
+    session.target_yaml(target_text.str());
+    session.config_yaml(config_text);
+    session_writer.write(session);
+  }
+
+  // Estimation: its own strand; per revolution a line through the PAI's display model.
+  pai::PaiModel display;
+  auto print = [&](const pai::PaiModel::Lines& lines) {
+    if (quiet) return;
+    for (const auto& l : lines) std::cout << l << "\n";
+    if (!lines.empty()) std::cout.flush();
+  };
+  estimation::EstimationComponent estimation(
+      runtime.make_strand(), participant,
+      estimation::EstimationStage(estimation::SampleEstimator(installation.stereo, target), 7),
+      estimation::EstimationRole::kPrimary,
+      {[&](const BladeState& s) { display.on_blade_state(s); },
+       [&](const RotorHarmonics& h) { print(display.on_harmonics(h)); }});
+
+  // Acquisition on the virtual rig: every StereoCentroids goes on the bus and straight to estimation.
+  dds::TypedWriter<StereoCentroidsPubSubType> centroids_writer(participant, dds::kStereoCentroidsTopic);
+  std::uint64_t centroids_published = 0;
+  tools::SimulatedAcquisition rig(runtime.context(), config.rig, [&](const StereoCentroids& s) {
+    if (centroids_writer.write(s)) ++centroids_published;
+    estimation.post(s);
+  });
+
+  // Health, once a second: acquisition (MISSING records) and estimation (INVALID samples) over the window.
+  dds::TypedWriter<HealthStatusPubSubType> health_writer(participant, dds::kHealthStatusTopic);
+  estimation::SampleCounters previous{};
+  std::uint64_t health_seq = 0;
+  boost::asio::steady_timer health_timer(runtime.context());
+  std::function<void()> schedule_health = [&] {
+    health_timer.expires_after(1s);
+    health_timer.async_wait([&](const boost::system::error_code& ec) {
+      if (ec) return;
+      const auto c = estimation.counters();  // a snapshot: single-threaded runtime
+      const health::WindowCounts window{
+          c.triggers - previous.triggers,
+          (c.valid + c.recovered + c.degraded) - (previous.valid + previous.recovered + previous.degraded),
+          c.missing - previous.missing, c.invalid - previous.invalid};
+      for (const char* component : {"acquisition", "estimation"}) {
+        const bool is_acq = std::string(component) == "acquisition";
+        const health::WindowCounts w{window.triggers, window.usable, is_acq ? window.missing : 0,
+                                     is_acq ? 0 : window.invalid};
+        const auto assessment = health::assess_window(w);
+        HealthStatus h;
+        h.component_name(component);
+        h.unit_name("");
+        h.seq_no(health_seq++);
+        h.time_ns(now_ns());
+        h.state(to_wire(assessment.level));
+        h.reason(assessment.reason);
+        h.triggers(c.triggers);
+        h.valid(c.valid);
+        h.recovered(c.recovered);
+        h.degraded(c.degraded);
+        h.invalid(c.invalid);
+        h.missing(c.missing);
+        health_writer.write(h);
+        print(display.on_health(h));
+      }
+      previous = c;
+      schedule_health();
+    });
+  };
+
+  std::cout << "rsms run: virtual rig, pattern "
+            << (config.rig.pattern == estimation::Pattern::A   ? "A"
+                : config.rig.pattern == estimation::Pattern::B ? "B"
+                                                               : "C")
+            << ", " << config.rig.rpm << " rpm, blade " << config.rig.blade_id << ", cameras on "
+            << rig.device_paths()[0] << " and " << rig.device_paths()[1] << ", DDS domain " << dds_options.domain_id
+            << (duration_s > 0 ? ", " + std::to_string(static_cast<int>(duration_s)) + " s" : std::string("")) << "\n"
+            << std::flush;
+
+  bool finishing = false;
+  auto finish = [&] {
+    if (finishing) return;
+    finishing = true;
+    health_timer.cancel();
+    rig.finish([&] { estimation.finish([&] { runtime.stop(); }); });
+  };
+  rig.start();
+  schedule_health();
+  boost::asio::steady_timer end(runtime.context());
+  if (duration_s > 0) {
+    end.expires_after(std::chrono::milliseconds(static_cast<std::int64_t>(duration_s * 1000)));
+    end.async_wait([&](const boost::system::error_code& ec) {
+      if (!ec) finish();
+    });
+  }
+  runtime.on_termination_signal([&](int) { finish(); });
+  runtime.run();
+
+  const auto& acq = rig.final_counters();
+  const auto& est = estimation.counters();
+  const auto& audit = rig.audit().counters();
+  const std::uint64_t corrupted = audit.camera[0].corrupted_accepted + audit.camera[1].corrupted_accepted;
+  const bool adds_up = est.triggers == est.valid + est.recovered + est.degraded + est.invalid + est.missing &&
+                       est.triggers == acq.triggers && acq.paired + acq.missing == acq.triggers;
+  std::cout << "rsms run: " << acq.triggers << " triggers, " << est.triggers << " samples (valid " << est.valid
+            << ", recovered " << est.recovered << ", degraded " << est.degraded << ", invalid " << est.invalid
+            << ", missing " << est.missing << "), " << est.harmonics_published << " revolutions, "
+            << centroids_published << " centroid samples published, corrupted frames accepted " << corrupted
+            << ", counters add up: " << (adds_up ? "yes" : "NO") << "\n";
+  if (vm.count("summary-json") != 0) {
+    const std::string path = vm["summary-json"].as<std::string>();
+    std::ofstream out(path);
+    out << "{\"triggers\": " << acq.triggers << ", \"samples\": {\"valid\": " << est.valid
+        << ", \"recovered\": " << est.recovered << ", \"degraded\": " << est.degraded
+        << ", \"invalid\": " << est.invalid << ", \"missing\": " << est.missing
+        << "}, \"samples_published\": " << est.triggers << ", \"revolutions\": " << est.harmonics_published
+        << ", \"centroids_published\": " << centroids_published << ", \"corrupted_frames_accepted\": " << corrupted
+        << ", \"counters_add_up\": " << (adds_up ? "true" : "false") << "}\n";
+    if (!out) {
+      std::cerr << "rsms run: cannot write " << path << "\n";
+      return kExitFailure;
+    }
+  }
+  return adds_up && corrupted == 0 && acq.triggers > 0 ? kExitOk : kExitFailure;
+}
+
+}  // namespace rsms::cli
