@@ -14,13 +14,9 @@
 
 #include "components/acquisition/acquisition_component.hpp"
 #include "platform/runtime/runtime.hpp"
-#include "simulation/acquisition_audit.hpp"
-#include "simulation/projected_blob_source.hpp"
-#include "simulation/rotor_pulse_source.hpp"
-#include "simulation/simulated_camera.hpp"
-#include "simulation/virtual_installation.hpp"
 #include "tools/rsms/command_line.hpp"
 #include "tools/rsms/json_writer.hpp"
+#include "tools/run/simulated_acquisition.hpp"
 
 namespace po = boost::program_options;
 
@@ -63,56 +59,19 @@ const char* yes(bool b) { return b ? "yes" : "NO"; }
 
 class SimulatedAcquisitionRun {
  public:
-  explicit SimulatedAcquisitionRun(const Options& o) : options_(o) {
-    char templ[] = "/tmp/rsms-acquisition-XXXXXX";
-    if (mkdtemp(templ) == nullptr) throw std::runtime_error("cannot create a directory for the ptys in /tmp");
-    dir_ = templ;
-    const auto t0 = acquisition::AcquisitionComponent::now();
-    simulation::RotorSpeedProfile profile(o.rpm);
-    source_ = std::make_shared<simulation::ProjectedBlobSource>(simulation::default_virtual_installation(),
-                                                                estimation::Pattern::C, simulation::BladeMotion{},
-                                                                profile, t0, o.noise_px, o.seed);
-    for (int cam = 0; cam < 2; ++cam) {
-      simulation::SimulatedCameraConfig c;
-      c.camera_id = static_cast<std::uint8_t>(cam);
-      c.device_path = (dir_ / (cam == 0 ? "camera-left" : "camera-right")).string();
-      c.processing_delay = std::chrono::microseconds(static_cast<std::int64_t>(o.processing_delay_ms * 1000.0));
-      c.processing_jitter = 1ms;
-      c.faults = {o.byte_error_rate, o.drop_rate, o.seed * 2 + static_cast<std::uint64_t>(cam)};
-      cameras_[cam] = std::make_unique<simulation::SimulatedCamera>(
-          runtime_.context(), c,
-          [src = source_](const acquisition::Trigger& t, std::uint8_t id, acquisition::CameraFrame& f) {
-            (*src)(t, id, f);
-          });
-    }
-    acquisition::AcquisitionConfig ac;
-    ac.serial_devices = {cameras_[0]->config().device_path, cameras_[1]->config().device_path};
-    acquisition_ = std::make_unique<acquisition::AcquisitionComponent>(
-        runtime_.context(), ac, [this](const rsms::StereoCentroids& s) { audit_->check(s); },
-        [this](const acquisition::Trigger& t) {
-          for (auto& c : cameras_) c->on_trigger(t);
-        },
-        [](int, platform::LinkState, const std::string& detail) { std::printf("link: %s\n", detail.c_str()); });
-    audit_ = std::make_unique<simulation::AcquisitionAudit>(cameras_[0]->log(), cameras_[1]->log());
-    pulses_ = std::make_unique<simulation::RotorPulseSource>(
-        runtime_.context(), profile, t0, [this](std::chrono::nanoseconds t) { acquisition_->on_pulse(t); });
-  }
-
-  ~SimulatedAcquisitionRun() {
-    std::error_code ignored;
-    std::filesystem::remove_all(dir_, ignored);
-  }
+  explicit SimulatedAcquisitionRun(const Options& o)
+      : options_(o),
+        rig_(runtime_.context(), rig_options(o), {},
+             [](int, platform::LinkState, const std::string& detail) { std::printf("link: %s\n", detail.c_str()); }) {}
 
   int run(const std::string& summary_json) {
-    for (auto& c : cameras_) c->start();
-    acquisition_->start();
-    pulses_->start();
+    rig_.start();
     memory_start_ = read_memory();
     started_ = std::chrono::steady_clock::now();
     std::printf(
         "rsms acquisition: simulated cameras on %s and %s, %.1f rpm, %.0f s, byte error rate %g, drop rate %g\n",
-        cameras_[0]->config().device_path.c_str(), cameras_[1]->config().device_path.c_str(), options_.rpm,
-        options_.duration_s, options_.byte_error_rate, options_.drop_rate);
+        rig_.device_paths()[0].c_str(), rig_.device_paths()[1].c_str(), options_.rpm, options_.duration_s,
+        options_.byte_error_rate, options_.drop_rate);
     std::fflush(stdout);
     boost::asio::steady_timer progress(runtime_.context());
     boost::asio::steady_timer end(runtime_.context());
@@ -134,8 +93,8 @@ class SimulatedAcquisitionRun {
     timer.async_wait([this, &timer, n](const boost::system::error_code& ec) {
       if (ec || finishing_) return;
       if (n == 1) memory_warm_ = read_memory();
-      acquisition_->read_counters([this, n](const acquisition::AcquisitionCounters& c) {
-        const auto& a = audit_->counters();
+      rig_.acquisition().read_counters([this, n](const acquisition::AcquisitionCounters& c) {
+        const auto& a = rig_.audit().counters();
         const Memory m = read_memory();
         std::printf(
             "t = %4d s: triggers %llu paired %llu missing %llu | left accepted %llu lost %llu | right accepted %llu "
@@ -151,43 +110,30 @@ class SimulatedAcquisitionRun {
     });
   }
 
-  // End of the run: no more pulses or triggers; the frames already triggered are still paired (bounded
-  // drain), then the acquisition stops (closing whatever is still open) and the cameras with it.
+  // End of the run: the rig drains what was triggered and stops (every trigger ends as one record).
   void finish() {
     if (finishing_) return;
     finishing_ = true;
     elapsed_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
-    pulses_->stop();
-    acquisition_->stop_triggers();
-    drain_deadline_ = std::chrono::steady_clock::now() + 2s;
-    drain_timer_ = std::make_unique<boost::asio::steady_timer>(runtime_.context());
-    drain();
+    rig_.finish([this] { runtime_.stop(); });
   }
-  void drain() {
-    drain_timer_->expires_after(10ms);
-    drain_timer_->async_wait([this](const boost::system::error_code& ec) {
-      if (ec) return;
-      acquisition_->read_counters([this](const acquisition::AcquisitionCounters& c) {
-        if (c.samples < c.triggers && std::chrono::steady_clock::now() < drain_deadline_) {
-          drain();
-          return;
-        }
-        acquisition_->stop([this] {
-          counters_ = acquisition_->counters();
-          for (auto& cam : cameras_) cam->stop();
-          // Let the links and cameras run their posted closes, then end the run.
-          drain_timer_->expires_after(50ms);
-          drain_timer_->async_wait([this](const boost::system::error_code&) { runtime_.stop(); });
-        });
-      });
-    });
+
+  static tools::SimulatedAcquisitionOptions rig_options(const Options& o) {
+    tools::SimulatedAcquisitionOptions r;
+    r.rpm = o.rpm;
+    r.noise_px = o.noise_px;
+    r.byte_error_rate = o.byte_error_rate;
+    r.drop_rate = o.drop_rate;
+    r.seed = o.seed;
+    r.processing_delay_ms = o.processing_delay_ms;
+    return r;
   }
 
   int report(const std::string& summary_json) {
-    const auto& c = counters_;
-    const auto& a = audit_->counters();
+    const auto& c = rig_.final_counters();
+    const auto& a = rig_.audit().counters();
     bool records_ok = c.samples == c.triggers && c.paired + c.missing == c.triggers && a.samples == c.triggers &&
-                      a.next_seq == c.triggers && a.duplicate_seq == 0 && audit_->gaps() == 0;
+                      a.next_seq == c.triggers && a.duplicate_seq == 0 && rig_.audit().gaps() == 0;
     std::array<bool, 2> camera_ok{};
     bool corruption_ok = true;
     for (int cam = 0; cam < 2; ++cam) {
@@ -214,7 +160,7 @@ class SimulatedAcquisitionRun {
       const auto& ac = c.camera[cam].assembler;
       const auto& d = c.camera[cam].decoder;
       const auto& au = a.camera[cam];
-      const auto sent = cameras_[cam]->log().counters();
+      const auto sent = rig_.camera(cam).log().counters();
       std::printf(
           "  %-5s: accepted %llu, lost %llu = rejected %llu + never arrived %llu | link rejections: crc %llu, length "
           "%llu, count %llu, truncated %llu, garbage bytes %llu, wrong camera %llu | late %llu, duplicate %llu, "
@@ -254,8 +200,8 @@ class SimulatedAcquisitionRun {
 
   std::string json_summary(bool records_ok, const std::array<bool, 2>& camera_ok, bool corruption_ok,
                            bool memory_evaluated, bool memory_ok, long growth_kb, bool passed) const {
-    const auto& c = counters_;
-    const auto& a = audit_->counters();
+    const auto& c = rig_.final_counters();
+    const auto& a = rig_.audit().counters();
     auto b = [](bool v) { return v ? "true" : "false"; };
     std::ostringstream o;
     o << "{\"mode\": \"simulate\", \"duration_s\": " << json::number(elapsed_s_)
@@ -271,7 +217,7 @@ class SimulatedAcquisitionRun {
       const auto& ac = c.camera[cam].assembler;
       const auto& d = c.camera[cam].decoder;
       const auto& au = a.camera[cam];
-      const auto sent = cameras_[cam]->log().counters();
+      const auto sent = rig_.camera(cam).log().counters();
       o << (cam == 0 ? "\n  \"left\": " : ",\n  \"right\": ") << "{\"accepted\": " << ac.accepted
         << ", \"lost\": " << ac.never_arrived << ", \"rejected\": " << au.lost_rejected
         << ", \"never_arrived\": " << au.lost_never_arrived << ", \"corrupted_accepted\": " << au.corrupted_accepted
@@ -300,17 +246,9 @@ class SimulatedAcquisitionRun {
   }
 
   Options options_;
-  std::filesystem::path dir_;
   platform::Runtime runtime_{1};
-  std::shared_ptr<simulation::ProjectedBlobSource> source_;
-  std::array<std::unique_ptr<simulation::SimulatedCamera>, 2> cameras_;
-  std::unique_ptr<acquisition::AcquisitionComponent> acquisition_;
-  std::unique_ptr<simulation::AcquisitionAudit> audit_;
-  std::unique_ptr<simulation::RotorPulseSource> pulses_;
-  std::unique_ptr<boost::asio::steady_timer> drain_timer_;
-  std::chrono::steady_clock::time_point drain_deadline_;
+  tools::SimulatedAcquisition rig_;
   std::chrono::steady_clock::time_point started_;
-  acquisition::AcquisitionCounters counters_{};
   Memory memory_start_, memory_warm_, memory_end_;
   double elapsed_s_ = 0.0;
   bool finishing_ = false;

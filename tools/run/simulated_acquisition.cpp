@@ -8,7 +8,8 @@ namespace rsms::tools {
 
 using namespace std::chrono_literals;
 
-SimulatedAcquisition::SimulatedAcquisition(boost::asio::io_context& io, const SimulatedAcquisitionOptions& o, Sink sink)
+SimulatedAcquisition::SimulatedAcquisition(boost::asio::io_context& io, const SimulatedAcquisitionOptions& o, Sink sink,
+                                           acquisition::AcquisitionComponent::LinkEvent link_event)
     : io_(io), installation_(simulation::default_virtual_installation()), drain_timer_(io) {
   char folder[] = "/tmp/rsms-cameras-XXXXXX";
   if (mkdtemp(folder) == nullptr) throw std::runtime_error("cannot create a folder for the camera ptys in /tmp");
@@ -42,7 +43,8 @@ SimulatedAcquisition::SimulatedAcquisition(boost::asio::io_context& io, const Si
       },
       [this](const acquisition::Trigger& t) {
         for (auto& c : cameras_) c->on_trigger(t);
-      });
+      },
+      std::move(link_event));
   pulses_ = std::make_unique<simulation::RotorPulseSource>(
       io, profile, t0, [this](std::chrono::nanoseconds t) { acquisition_->on_pulse(t); });
 }

@@ -35,8 +35,10 @@ class SimulatedAcquisition {
  public:
   using Sink = std::function<void(const rsms::StereoCentroids&)>;
 
-  // Creates the pty folder in /tmp and every part; nothing runs until start().
-  SimulatedAcquisition(boost::asio::io_context& io, const SimulatedAcquisitionOptions& options, Sink sink);
+  // Creates the pty folder in /tmp and every part; nothing runs until start(). `link_event` (optional) hears
+  // the camera links open, close and reconnect.
+  SimulatedAcquisition(boost::asio::io_context& io, const SimulatedAcquisitionOptions& options, Sink sink,
+                       acquisition::AcquisitionComponent::LinkEvent link_event = {});
   ~SimulatedAcquisition();  // removes the pty folder
   SimulatedAcquisition(const SimulatedAcquisition&) = delete;
   SimulatedAcquisition& operator=(const SimulatedAcquisition&) = delete;
