@@ -253,8 +253,12 @@ ReprocessResult reprocess_recording(RecordingReader& reader, bool keep_results) 
       const Recorded& r = found->second;
       ++result.compared;
       const auto& a = out.estimate.angles;
-      const bool same = r.status == estimation::to_string(out.estimate.status) && same_bits(r.angles[0], a.lag_deg) &&
-                        same_bits(r.angles[1], a.flap_deg) && same_bits(r.angles[2], a.pitch_deg);
+      // An INVALID sample's angles must not be used, and the estimation stage publishes them as NaN: for
+      // INVALID the status is what must agree.
+      const bool invalid = out.estimate.status == estimation::SampleStatus::kInvalid;
+      const bool same = r.status == estimation::to_string(out.estimate.status) &&
+                        (invalid || (same_bits(r.angles[0], a.lag_deg) && same_bits(r.angles[1], a.flap_deg) &&
+                                     same_bits(r.angles[2], a.pitch_deg)));
       if (same) {
         ++result.identical;
       } else {

@@ -34,7 +34,8 @@ struct ReprocessResult {
   std::uint64_t estimated = 0;               // complete samples run through the estimator
   std::uint64_t incomplete = 0;              // samples with a camera missing (the component's DEGRADED/MISSING path)
   std::array<std::uint64_t, 5> by_status{};  // of the estimated samples, index: estimation::SampleStatus
-  // Against the recorded BladeState of the same blade and seq_no: status and the three angles bit for bit.
+  // Against the recorded BladeState of the same blade and seq_no: status, and the three angles bit for bit
+  // unless INVALID (whose angles must not be used; the estimation stage publishes NaN).
   std::uint64_t compared = 0;
   std::uint64_t identical = 0;
   std::uint64_t differing = 0;

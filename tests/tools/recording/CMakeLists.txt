@@ -2,6 +2,6 @@
 # (a domain and partition per test process) and the real rsms executable.
 rsms_add_test(rsms_recording_tests
   SOURCES recording_file_test.cpp recording_process_test.cpp background_process.cpp
-  DEPS rsms_recording rsms_simulation rsms_estimation rsms_platform_dds)
+  DEPS rsms_recording rsms_simulation rsms_estimation rsms_estimation_stage rsms_platform_dds)
 add_dependencies(rsms_recording_tests rsms)
 target_compile_definitions(rsms_recording_tests PRIVATE RSMS_CLI_PATH="$<TARGET_FILE:rsms>")

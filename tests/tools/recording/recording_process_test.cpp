@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "components/estimation/calibration_file.hpp"
+#include "components/estimation/estimation_stage.hpp"
 #include "components/estimation/sample_estimator.hpp"
 #include "components/estimation/target_file.hpp"
 #include "platform/dds/participant.hpp"
@@ -202,7 +203,7 @@ TEST(RecordProcess, RecordsEverySamplePublishedAndSummarisesRowsPerTopic) {
   const auto sessions = reader.all<rsms::SessionConfiguration>();
   ASSERT_EQ(sessions.size(), 1u);
   EXPECT_TRUE(sessions[0] == rsms::test::session_sample());
-  EXPECT_EQ(rsms::test::fastdds_shm_files(), shm_before);
+  EXPECT_EQ(rsms::test::new_fastdds_shm_files(shm_before), std::set<std::string>{});
 }
 
 TEST(RecordProcess, StopsByItselfAfterDuration) {
@@ -310,7 +311,7 @@ TEST(ReplayProcess, RepublishesWhatWasRecordedInOrder) {
     EXPECT_TRUE(eventually([&] { return sub.inbox.count(rec::Topic::kHealthStatus) == 4u; }));
     EXPECT_NE(read_file(dir.file("replay.json")).find("\"BladeState\": 400"), std::string::npos);
   }
-  EXPECT_EQ(rsms::test::fastdds_shm_files(), shm_before);
+  EXPECT_EQ(rsms::test::new_fastdds_shm_files(shm_before), std::set<std::string>{});
 }
 
 TEST(ReplayProcess, KeepsTheRecordedTimingScaledByTheRateFactor) {
@@ -318,9 +319,9 @@ TEST(ReplayProcess, KeepsTheRecordedTimingScaledByTheRateFactor) {
   TempDir dir;
   {
     rec::RecordingWriter writer(dir.file("t.sqlite"), {});
-    // 20 samples 100 ms apart: 1.9 s as recorded, 0.475 s at rate factor 4.
-    for (std::uint64_t i = 0; i < 20; ++i) {
-      const auto t = static_cast<std::int64_t>(i) * 100'000'000;
+    // 10 samples 50 ms apart: 0.45 s as recorded, 0.9 s at rate factor 0.5.
+    for (std::uint64_t i = 0; i < 10; ++i) {
+      const auto t = static_cast<std::int64_t>(i) * 50'000'000;
       writer.append({t, rsms::test::blade_state_sample(i)}, t);
     }
     writer.close();
@@ -334,20 +335,21 @@ TEST(ReplayProcess, KeepsTheRecordedTimingScaledByTheRateFactor) {
                                                                received_ns.push_back(rec::steady_now_ns());
                                                              },
                                                              {}});
-  std::vector<std::string> args{"replay", dir.file("t.sqlite"), "--rate-factor", "4", "--wait-readers", "2"};
+  std::vector<std::string> args{"replay", dir.file("t.sqlite"), "--rate-factor", "0.5", "--wait-readers", "2"};
   for (auto& a : bus_args()) args.push_back(a);
   const auto r = rsms::test::run_process(RSMS_CLI_PATH, args);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   ASSERT_TRUE(eventually([&] {
     const std::lock_guard lock(mutex);
-    return received_ns.size() >= 20;
+    return received_ns.size() >= 10;
   }));
-  // The order and the spacing are the recording's: the span cannot be shorter than the scaled 1.9 s (a
-  // loaded machine can only make it longer), and not every sample arrived in one burst.
+  EXPECT_EQ(sub.inbox.all<rsms::BladeState>().size(), 10u);
+  // Only a lower bound, which a loaded machine cannot break (it can only stretch the span): at half speed the
+  // 0.45 s recorded span takes 0.9 s; ignoring the factor would take 0.45 s. 0.7 s leaves room for the first
+  // delivery arriving later than the others.
   const std::lock_guard lock(mutex);
   const double span_s = static_cast<double>(received_ns.back() - received_ns.front()) * 1e-9;
-  EXPECT_GE(span_s, 1.9 / 4.0 * 0.95) << span_s;
-  EXPECT_LT(span_s, 1.9) << "the rate factor was not applied: " << span_s;
+  EXPECT_GE(span_s, 0.7) << span_s;
 }
 
 TEST(ExportProcess, WritesOneCsvPerTopic) {
@@ -376,15 +378,17 @@ TEST(ExportProcess, WritesOneCsvPerTopic) {
 namespace {
 
 // A recording as `rsms run` would leave it: the virtual installation's calibration and target in the session,
-// centroids projected at varied poses (one sample with a spurious blob, one incomplete), and the BladeState
-// the estimator gives for each complete sample.
+// centroids projected at varied poses (one with a spurious blob, one incomplete, one with too few blobs), and
+// the BladeState the estimation stage gives for each of them.
 void write_estimation_recording(const TempDir& dir, const std::string& path, int samples) {
   namespace est = rsms::estimation;
   const auto rig = rsms::simulation::default_virtual_installation();
   const auto target = rsms::simulation::target_for(rig, est::Pattern::C);
   est::save_calibration(dir.file("calib.yaml"), rig.stereo);
   est::save_target(dir.file("target.yaml"), target);
-  const est::SampleEstimator estimator(rig.stereo, target);
+  // The BladeState is what the estimation stage of `rsms run` publishes for each sample (NaN angles when
+  // INVALID or MISSING included).
+  est::EstimationStage stage(est::SampleEstimator(rig.stereo, target), 7);
   const rsms::simulation::CentroidProjector projector(rig.stereo, target);
 
   rec::RecordingWriter writer(path, {});
@@ -425,17 +429,9 @@ void write_estimation_recording(const TempDir& dir, const std::string& path, int
         c.right().blobs().push_back(blob);
       }
     }
+    if (i == 7) c.left().blobs().resize(3);  // too few blobs: INVALID
     writer.append({t += 1000, c}, t);
-    if (i == 5) continue;
-    const auto e =
-        estimator.estimate(rec::to_estimator_blobs(c.left().blobs()), rec::to_estimator_blobs(c.right().blobs()));
-    rsms::BladeState s;
-    s.blade_id(0);
-    s.seq_no(c.seq_no());
-    s.status(static_cast<rsms::sample_status::SampleStatus>(static_cast<int>(e.status)));
-    s.lag_deg(e.angles.lag_deg);
-    s.flap_deg(e.angles.flap_deg);
-    s.pitch_deg(e.angles.pitch_deg);
+    const rsms::BladeState s = stage.process(c, t).state;
     writer.append({t += 1000, s}, t);
   }
   writer.close();
@@ -459,6 +455,7 @@ TEST(ReplayProcess, ReprocessIsBitIdenticalRunToRunAndMatchesTheRecordedAngles) 
   EXPECT_NE(a.find("\"samples\": 40, \"estimated\": 39, \"incomplete\": 1"), std::string::npos) << a.substr(0, 400);
   EXPECT_NE(a.find("\"compared\": 39, \"identical\": 39, \"differing\": 0"), std::string::npos) << a.substr(0, 400);
   EXPECT_NE(a.find("\"RECOVERED\": 1"), std::string::npos) << a.substr(0, 400);
+  EXPECT_NE(a.find("\"INVALID\": 1"), std::string::npos) << a.substr(0, 400);
   EXPECT_NE(first.output.find("39 bit-identical"), std::string::npos) << first.output;
 }
 

@@ -161,4 +161,13 @@ inline std::set<std::string> fastdds_shm_files() {
   return out;
 }
 
+// The Fast DDS shared-memory files that exist now and did not exist in `before`.
+inline std::set<std::string> new_fastdds_shm_files(const std::set<std::string>& before) {
+  std::set<std::string> out;
+  for (const auto& name : fastdds_shm_files()) {
+    if (before.count(name) == 0) out.insert(name);
+  }
+  return out;
+}
+
 }  // namespace rsms::test
