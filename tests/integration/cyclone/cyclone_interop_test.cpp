@@ -5,6 +5,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <csignal>
 #include <future>
 #include <sstream>
 #include <thread>
@@ -59,4 +60,37 @@ TEST(CycloneInterop, CycloneReaderReceivesFastDdsBladeStates) {
   EXPECT_NE(line.find(" lag=-1.250000000 "), std::string::npos) << line;
   EXPECT_NE(line.find(" pitch=12.500000000 "), std::string::npos) << line;
   EXPECT_NE(line.find(" status=1 disks=7 dropped=C reason=disk C inconsistent"), std::string::npos) << line;
+}
+
+TEST(CycloneInterop, CycloneReaderReceivesBladeStatesFromARunningRsmsRun) {
+  RSMS_VERIFIES("HLR-IF-001", "LLR-DDS-005", "LLR-RUN-001");
+  const std::string domain = std::to_string(60 + (getpid() + 53) % 150);
+  const std::string partition = "rsms-interop-run-" + std::to_string(getpid());
+  rsms::test::ChildProcess run(RSMS_CLI_PATH,
+                               {"run", "--duration", "12", "--domain", domain, "--partition", partition, "--quiet"});
+  const auto reader = rsms::test::run_process(RSMS_CYCLONE_READER_PATH, {domain, partition, "70", "20"});
+  run.signal(SIGINT);
+  const auto run_result = run.wait(20);
+  ASSERT_EQ(reader.exit_code, 0) << reader.output << "\n--- rsms run:\n" << run_result.output;
+  EXPECT_NE(reader.output.find("summary received=70"), std::string::npos) << reader.output;
+  // Ten revolutions of trimmed flight: VALID samples with flap inside the rotor model's 1/rev band.
+  std::istringstream lines(reader.output);
+  std::string line;
+  int valid = 0;
+  while (std::getline(lines, line)) {
+    double flap = 0;
+    int status = -1;
+    const auto f = line.find(" flap=");
+    const auto s = line.find(" status=");
+    if (f == std::string::npos || s == std::string::npos) continue;
+    flap = std::stod(line.substr(f + 6));
+    status = std::stoi(line.substr(s + 8));
+    if (status == 0) {
+      ++valid;
+      EXPECT_GT(flap, 1.0) << line;
+      EXPECT_LT(flap, 7.0) << line;
+    }
+  }
+  EXPECT_GE(valid, 60);
+  EXPECT_EQ(run_result.exit_code, 0) << run_result.output;  // SIGINT: a clean stop with counters that add up
 }
