@@ -16,6 +16,7 @@ rsms_add_library(rsms_recording
     text_format.cpp
   DEPS
     rsms_estimation
+    rsms_simulation
     rsms_platform_dds
     rsms_idl
     SQLite::SQLite3

@@ -13,12 +13,14 @@
 #include <filesystem>
 #include <fstream>
 #include <mutex>
+#include <regex>
 #include <thread>
 #include <unordered_map>
 #include <utility>
 
 #include "components/estimation/calibration_file.hpp"
 #include "components/estimation/target_file.hpp"
+#include "simulation/virtual_installation.hpp"
 #include "tools/recording/recording_writer.hpp"
 #include "tools/recording/text_format.hpp"
 
@@ -107,10 +109,28 @@ estimation::SampleEstimator estimator_from_session(RecordingReader& reader) {
       throw RecordingError(reader.path() + ": the recording holds sessions with different calibrations or targets");
     }
   }
-  const auto model = load_from_text(sessions.front().calibration_yaml(), reader.path() + ": session.calibration_yaml",
-                                    [](const std::string& p) { return estimation::load_calibration(p); });
-  const auto target = load_from_text(sessions.front().target_yaml(), reader.path() + ": session.target_yaml",
-                                     [](const std::string& p) { return estimation::load_target(p); });
+  const auto& session = sessions.front();
+  estimation::StereoModel model;
+  estimation::TargetModel target;
+  if (session.calibration_yaml().find("focal_length_mm") != std::string::npos) {
+    // `rsms run` on the virtual rig stores the rig description (simulation/config/virtual_rig.yaml) as its
+    // calibration and "pattern / L1_mm / L2_mm" as its target: its estimation used the rig's exact stereo
+    // model and the pattern's target at the rig's placement, which is what is rebuilt here.
+    const auto rig = load_from_text(session.calibration_yaml(), reader.path() + ": session.calibration_yaml",
+                                    [](const std::string& p) { return simulation::load_virtual_installation(p); });
+    std::smatch pattern;
+    static const std::regex kPattern(R"(pattern:\s*"?([ABC])\b)");
+    if (!std::regex_search(session.target_yaml(), pattern, kPattern)) {
+      throw RecordingError(reader.path() + ": session.target_yaml: no 'pattern: A|B|C' for the virtual rig");
+    }
+    model = rig.stereo;
+    target = simulation::target_for(rig, estimation::parse_pattern(pattern[1].str()));
+  } else {
+    model = load_from_text(session.calibration_yaml(), reader.path() + ": session.calibration_yaml",
+                           [](const std::string& p) { return estimation::load_calibration(p); });
+    target = load_from_text(session.target_yaml(), reader.path() + ": session.target_yaml",
+                            [](const std::string& p) { return estimation::load_target(p); });
+  }
   try {
     return estimation::SampleEstimator(model, target);
   } catch (const std::exception& e) {

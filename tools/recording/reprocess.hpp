@@ -18,7 +18,8 @@ std::vector<estimation::Blob> to_estimator_blobs(const std::vector<rsms::Blob>& 
 void to_estimator_blobs(const std::vector<rsms::Blob>& blobs, std::vector<estimation::Blob>& out);  // reuses out
 
 // The estimator the session of `reader` was run with: the calibration and target texts of its session row
-// (the first, when there are several with the same texts). Throws RecordingError naming the file and the
+// (the first, when there are several with the same texts): calibration and target files, or the virtual rig's
+// description and "pattern: X" as `rsms run` stores them. Throws RecordingError naming the file and the
 // column when there is no session, the sessions disagree, or a text does not load.
 estimation::SampleEstimator estimator_from_session(RecordingReader& reader);
 

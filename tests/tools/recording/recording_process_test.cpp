@@ -380,7 +380,9 @@ namespace {
 // A recording as `rsms run` would leave it: the virtual installation's calibration and target in the session,
 // centroids projected at varied poses (one with a spurious blob, one incomplete, one with too few blobs), and
 // the BladeState the estimation stage gives for each of them.
-void write_estimation_recording(const TempDir& dir, const std::string& path, int samples) {
+// `rig_session`: the session as `rsms run` writes it (the virtual rig's description and the pattern) instead of
+// calibration and target files.
+void write_estimation_recording(const TempDir& dir, const std::string& path, int samples, bool rig_session = false) {
   namespace est = rsms::estimation;
   const auto rig = rsms::simulation::default_virtual_installation();
   const auto target = rsms::simulation::target_for(rig, est::Pattern::C);
@@ -393,8 +395,14 @@ void write_estimation_recording(const TempDir& dir, const std::string& path, int
 
   rec::RecordingWriter writer(path, {});
   std::int64_t t = 0;
-  writer.append({t, rsms::test::session_sample(read_file(dir.file("calib.yaml")), read_file(dir.file("target.yaml")))},
-                t);
+  if (rig_session) {
+    writer.append({t, rsms::test::session_sample(read_file(rsms::simulation::default_virtual_rig_path()),
+                                                 "pattern: C\nL1_mm: 15\nL2_mm: 10\n")},
+                  t);
+  } else {
+    writer.append(
+        {t, rsms::test::session_sample(read_file(dir.file("calib.yaml")), read_file(dir.file("target.yaml")))}, t);
+  }
   for (int i = 0; i < samples; ++i) {
     const double psi = 2.0 * M_PI * i / 7.0;
     const auto R = rsms::simulation::blade_rotation(1.0 + 2.0 * std::cos(psi), 4.0 + 3.0 * std::sin(psi),
@@ -482,4 +490,13 @@ TEST(ReplayProcess, ReprocessReportsAnglesThatDifferFromTheRecording) {
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_NE(r.output.find("1 differing"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("blade 0 seq 2"), std::string::npos) << r.output;
+}
+
+TEST(ReplayProcess, ReprocessRebuildsTheEstimatorFromAVirtualRigSession) {
+  RSMS_VERIFIES("LLR-REC-008");
+  TempDir dir;
+  write_estimation_recording(dir, dir.file("rig.sqlite"), 14, true);
+  const auto r = rsms::test::run_process(RSMS_CLI_PATH, {"replay", dir.file("rig.sqlite"), "--reprocess"});
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("13 compared, 13 bit-identical, 0 differing"), std::string::npos) << r.output;
 }
