@@ -2,6 +2,7 @@
 // the 1/rev pulse, the trigger generator, two simulated smart cameras on pseudo-terminals, the acquisition,
 // the estimation with harmonics, and health, all in one process on one io_context, publishing everything on
 // DDS (loopback). One line per revolution; a summary at the end.
+#include <unistd.h>
 #include <boost/asio/post.hpp>
 #include <boost/asio/steady_timer.hpp>
 
@@ -11,7 +12,9 @@
 #include <iostream>
 #include <sstream>
 
+#include "components/estimation/calibration_file.hpp"
 #include "components/estimation/estimation_component.hpp"
+#include "components/estimation/target_file.hpp"
 #include "health/window_health.hpp"
 #include "platform/dds/participant.hpp"
 #include "platform/dds/typed_writer.hpp"
@@ -38,6 +41,19 @@ std::string read_text(const std::string& path) {
   std::stringstream s;
   s << in.rdbuf();
   return s.str();
+}
+
+// Writes a file with `save` into a temporary path and returns its text (the files' own format, exactly).
+template <typename Save>
+std::string file_text_of(Save save) {
+  char path[] = "/tmp/rsms-run-session-XXXXXX.yaml";
+  const int fd = mkstemps(path, 5);
+  if (fd < 0) throw std::runtime_error("cannot create a temporary file in /tmp");
+  close(fd);
+  save(path);
+  std::string text = read_text(path);
+  std::remove(path);
+  return text;
 }
 
 std::int64_t now_ns() {
@@ -118,14 +134,10 @@ int run_run(const std::vector<std::string>& args) {
     session.source_revision(RSMS_SOURCE_REVISION);
     session.triggers_per_rev(7);
     session.nominal_rpm(config.rig.rpm);
-    session.calibration_yaml(read_text(simulation::default_virtual_rig_path()));
-    std::ostringstream target_text;
-    target_text << "pattern: "
-                << (config.rig.pattern == estimation::Pattern::A   ? "A"
-                    : config.rig.pattern == estimation::Pattern::B ? "B"
-                                                                   : "C")
-                << "\nL1_mm: " << target.L1_mm << "\nL2_mm: " << target.L2_mm << "\n";
-    session.target_yaml(target_text.str());
+    // The calibration and target files this run's estimation uses, as the loaders read them back.
+    session.calibration_yaml(
+        file_text_of([&](const std::string& p) { estimation::save_calibration(p, installation.stereo); }));
+    session.target_yaml(file_text_of([&](const std::string& p) { estimation::save_target(p, target); }));
     session.config_yaml(config_text);
     session_writer.write(session);
   }
