@@ -13,6 +13,18 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
+// Angles, translation and sigma of a sample without a trustworthy pose: NaN, never a number that could be
+// read as a measurement.
+void set_no_measurement(rsms::BladeState& s) {
+  s.lag_deg(kNaN);
+  s.flap_deg(kNaN);
+  s.pitch_deg(kNaN);
+  s.t_mm({kNaN, kNaN, kNaN});
+  s.sigma_lag_deg(kNaN);
+  s.sigma_flap_deg(kNaN);
+  s.sigma_pitch_deg(kNaN);
+}
+
 void to_blobs(const rsms::CameraCentroids& camera, std::vector<Blob>& out) {
   out.clear();
   for (const rsms::Blob& b : camera.blobs()) {
@@ -87,16 +99,10 @@ EstimationStage::Output EstimationStage::process(const rsms::StereoCentroids& in
   s.dropped_disk(' ');
 
   if (!in.complete()) {
-    // No frames, no angles: NaN, never a number that could be read as a measurement.
+    // No frames, no angles.
     s.status(ss::MISSING);
     s.reason(in.reason().size() == 0 ? std::string("no stereo frame pair for this trigger") : in.reason().to_string());
-    s.lag_deg(kNaN);
-    s.flap_deg(kNaN);
-    s.pitch_deg(kNaN);
-    s.t_mm({kNaN, kNaN, kNaN});
-    s.sigma_lag_deg(kNaN);
-    s.sigma_flap_deg(kNaN);
-    s.sigma_pitch_deg(kNaN);
+    set_no_measurement(s);
     s.residual_mm(kNaN);
     s.disks_used(0);
   } else {
@@ -108,13 +114,7 @@ EstimationStage::Output EstimationStage::process(const rsms::StereoCentroids& in
     s.disks_used(static_cast<std::uint8_t>(e.disks_used));
     s.dropped_disk(e.dropped == '\0' ? ' ' : e.dropped);
     if (e.status == SampleStatus::kInvalid) {
-      s.lag_deg(kNaN);
-      s.flap_deg(kNaN);
-      s.pitch_deg(kNaN);
-      s.t_mm({kNaN, kNaN, kNaN});
-      s.sigma_lag_deg(kNaN);
-      s.sigma_flap_deg(kNaN);
-      s.sigma_pitch_deg(kNaN);
+      set_no_measurement(s);
     } else {
       s.lag_deg(e.angles.lag_deg);
       s.flap_deg(e.angles.flap_deg);

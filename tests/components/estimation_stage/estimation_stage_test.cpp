@@ -9,6 +9,7 @@
 #include "simulation/centroid_projector.hpp"
 #include "simulation/virtual_installation.hpp"
 #include "tests/support/requirement_tag.hpp"
+#include "tests/support/wire_centroids.hpp"
 
 namespace est = rsms::estimation;
 namespace sim = rsms::simulation;
@@ -27,29 +28,15 @@ struct Rig {
   rsms::StereoCentroids centroids(std::uint32_t rev, int k, double lag, double flap, double pitch) const {
     const auto sample = projector.project(sim::blade_rotation(lag, flap, pitch), Eigen::Vector3d(0.2, -0.1, 0.3),
                                           sim::ProjectionOptions{});
-    rsms::StereoCentroids c;
+    rsms::StereoCentroids c = rsms::test::to_wire_centroids(sample);
     c.blade_id(1);
     c.seq_no(static_cast<std::uint64_t>(rev) * kN + static_cast<std::uint64_t>(k));
     c.revolution(rev);
     c.k(static_cast<std::uint16_t>(k));
-    c.triggers_per_rev(kN);
     c.azimuth_deg(360.0 * k / kN);
     // 293 rpm: a revolution takes 204.78 ms, a trigger period 29.25 ms.
     c.trigger_time_ns(static_cast<std::int64_t>((rev * kN + k) * 29'254'000LL));
     c.frame_bytes_time_ns(c.trigger_time_ns() + 2'000'000);
-    c.complete(true);
-    auto to_wire = [](const sim::CameraBlobs& camera, rsms::CameraCentroids& out) {
-      out.received(true);
-      for (const auto& b : camera.blobs) {
-        rsms::Blob w;
-        w.x_px(static_cast<float>(b.uv.x()));
-        w.y_px(static_cast<float>(b.uv.y()));
-        w.area_px(static_cast<float>(b.area_px));
-        out.blobs().push_back(w);
-      }
-    };
-    to_wire(sample.left, c.left());
-    to_wire(sample.right, c.right());
     return c;
   }
 };

@@ -22,6 +22,7 @@
 #include "simulation/virtual_installation.hpp"
 #include "tests/support/requirement_tag.hpp"
 #include "tests/support/subprocess.hpp"
+#include "tests/support/wire_centroids.hpp"
 
 using namespace std::chrono_literals;
 namespace sim = rsms::simulation;
@@ -39,22 +40,9 @@ std::vector<rsms::StereoCentroids> one_revolution() {
     const auto pose = sim::blade_pose_at(motion, 2 * 3.14159265358979323846 * k / 7);
     const auto sample = projector.project(sim::blade_rotation(pose.lag_deg, pose.flap_deg, pose.pitch_deg), pose.t_mm,
                                           sim::ProjectionOptions{0.02, sim::BlobFault::kNone, 1u + k});
-    rsms::StereoCentroids c;
+    rsms::StereoCentroids c = rsms::test::to_wire_centroids(sample);
     c.k(static_cast<std::uint16_t>(k));
-    c.triggers_per_rev(7);
     c.azimuth_deg(360.0 * k / 7);
-    c.complete(true);
-    for (int cam = 0; cam < 2; ++cam) {
-      auto& out = cam == 0 ? c.left() : c.right();
-      out.received(true);
-      for (const auto& b : (cam == 0 ? sample.left : sample.right).blobs) {
-        rsms::Blob w;
-        w.x_px(static_cast<float>(b.uv.x()));
-        w.y_px(static_cast<float>(b.uv.y()));
-        w.area_px(static_cast<float>(b.area_px));
-        out.blobs().push_back(w);
-      }
-    }
     rev.push_back(c);
   }
   return rev;
