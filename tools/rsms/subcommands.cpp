@@ -3,15 +3,15 @@
 
 namespace rsms::cli {
 
-int run_accuracy(const std::vector<std::string>& args);  // cmd_accuracy.cpp
-int run_estimate(const std::vector<std::string>& args);  // cmd_estimate.cpp
-int run_record(const std::vector<std::string>& args);    // cmd_record.cpp
-int run_replay(const std::vector<std::string>& args);    // cmd_replay.cpp
-int run_export(const std::vector<std::string>& args);    // cmd_export.cpp
-int run_pai(const std::vector<std::string>& args);       // cmd_pai.cpp
+int run_accuracy(const std::vector<std::string>& args);     // cmd_accuracy.cpp
+int run_estimate(const std::vector<std::string>& args);     // cmd_estimate.cpp
+int run_record(const std::vector<std::string>& args);       // cmd_record.cpp
+int run_replay(const std::vector<std::string>& args);       // cmd_replay.cpp
+int run_export(const std::vector<std::string>& args);       // cmd_export.cpp
+int run_pai(const std::vector<std::string>& args);          // cmd_pai.cpp
 int run_acquisition(const std::vector<std::string>& args);  // cmd_acquisition.cpp
-int run_estimation(const std::vector<std::string>& args);  // cmd_estimation.cpp
-int run_run(const std::vector<std::string>& args);         // cmd_run.cpp
+int run_estimation(const std::vector<std::string>& args);   // cmd_estimation.cpp
+int run_run(const std::vector<std::string>& args);          // cmd_run.cpp
 
 std::span<const Subcommand> subcommands() {
   static const Subcommand table[] = {

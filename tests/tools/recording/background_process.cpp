@@ -13,7 +13,7 @@
 namespace rsms::test {
 
 BackgroundProcess::BackgroundProcess(const std::string& program, const std::vector<std::string>& args,
-                           const std::string& output_file)
+                                     const std::string& output_file)
     : output_file_(output_file) {
   std::vector<char*> argv;
   argv.push_back(const_cast<char*>(program.c_str()));
