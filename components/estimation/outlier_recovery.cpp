@@ -37,6 +37,114 @@ std::string format(const char* fmt, double a, double b = 0.0, double c = 0.0) {
   return text;
 }
 
+// Every hypothesis pairs some left blob with some right blob per disk, and the hypotheses of one sample share
+// most of their pairs (stage B's subsets differ by one blob). Triangulating a pair is the costly part of
+// verifying a hypothesis, so each (left blob, right blob) pair is triangulated once per sample, on first use,
+// and reused: triangulate_point is deterministic, so the points (and every fit) are bit for bit the ones a
+// fresh triangulation gives. Two allocations per sample, none per hypothesis.
+class PairTriangulations {
+ public:
+  PairTriangulations(const StereoModel& model, std::span<const Eigen::Vector2d> uv_left,
+                     std::span<const Eigen::Vector2d> uv_right, TriangulationMethod method)
+      : model_(model),
+        uv_left_(uv_left),
+        uv_right_(uv_right),
+        method_(method),
+        slot_(uv_left.size() * uv_right.size(), -1) {
+    points_.reserve(slot_.size());
+  }
+
+  const TriangulatedPoint& get(int l, int r) {
+    int& slot = slot_[static_cast<std::size_t>(l) * uv_right_.size() + static_cast<std::size_t>(r)];
+    if (slot < 0) {
+      slot = static_cast<int>(points_.size());
+      points_.push_back(triangulate_point(model_, uv_left_[static_cast<std::size_t>(l)],
+                                          uv_right_[static_cast<std::size_t>(r)], method_));
+    }
+    return points_[static_cast<std::size_t>(slot)];
+  }
+
+ private:
+  const StereoModel& model_;
+  std::span<const Eigen::Vector2d> uv_left_, uv_right_;
+  TriangulationMethod method_;
+  std::vector<int> slot_;                  // index into points_ per (l, r), -1 until triangulated
+  std::vector<TriangulatedPoint> points_;  // never reallocates (reserved for every pair)
+};
+
+// The body of solve_assignment, with the triangulation of pair (l, r) supplied by point_of(l, r), so that
+// recovery can take the pairs from its cache: same points in the same order, hence the same fit.
+template <typename PointOf>
+SolvedAssignment solve_with(const TargetModel& target, const DiskAssignment& assignment, PointOf&& point_of) {
+  SolvedAssignment s;
+  s.assignment = assignment;
+  std::array<Eigen::Vector3d, kN> p_hub{};
+  for (std::size_t i = 0; i < kN; ++i) {
+    const int l = assignment.left[i], r = assignment.right[i];
+    if (l < 0 || r < 0) continue;
+    const TriangulatedPoint& tp = point_of(l, r);
+    if (!tp.valid) continue;
+    const auto k = static_cast<std::size_t>(s.count++);
+    p_hub[k] = tp.p_hub;
+    s.points[k] = tp;
+    s.p_f0[k] = target.p_f0_hub[i];
+    s.disk[k] = static_cast<int>(i);
+  }
+  const auto n = static_cast<std::size_t>(s.count);
+  if (n >= 3) s.fit = fit_attitude_svd(std::span(s.p_f0.data(), n), std::span(p_hub.data(), n));
+  return s;
+}
+
+// Largest distance of the middle disks of a target column from the line through its end disks, mm.
+double column_bow_mm(const TargetModel& target, std::size_t first) {
+  const Eigen::Vector3d& a = target.p_f0_hub[first];
+  const Eigen::Vector3d axis = (target.p_f0_hub[first + kRowsPerColumn - 1] - a).normalized();
+  double bow = 0.0;
+  for (std::size_t r = 1; r + 1 < kRowsPerColumn; ++r) {
+    bow = std::max(bow, (target.p_f0_hub[first + r] - a).cross(axis).norm());
+  }
+  return bow;
+}
+
+// A cheap proof that predict_other_image would reject this labelling, to skip cv::solvePnP (most of the cost
+// of recovery) where its answer is known. Why it is a proof: every pose projects the four disks of a straight
+// column onto a straight line of the undistorted image, so the total-least-squares misfit of the observed
+// column to a line (undistorted pixels) is at most the pose's reprojection misfit there; the undistortion
+// stretches distances by at most `gain` (largest Jacobian norm over the blobs, Frobenius >= spectral), so a
+// labelling that passes the PnP gate (RMS <= gate/2 over 8 disks, distorted pixels) has a line misfit of at
+// most gain^2 * 8 * (gate/2)^2. The test uses twice the gain: the Jacobian is taken at the blobs, not at the
+// projections, which lie within sqrt(8) * gate/2 px of them, where it varies by far less than that.
+// A mislabelled image (a displaced blob inside the eight) is off by tens of pixels and is caught; anything
+// short of a sure rejection returns false and PnP decides as before. Only for straight columns (mm-level
+// bow would need its own term): returns false otherwise.
+bool surely_inconsistent(const CameraIntrinsics& cam, const TargetModel& target, std::span<const Eigen::Vector2d> uv,
+                         const DiskLabels& labels, double gate_px) {
+  constexpr double kStraightMm = 1e-6;
+  if (column_bow_mm(target, 0) > kStraightMm || column_bow_mm(target, kRowsPerColumn) > kStraightMm) return false;
+  const Eigen::Vector2d f(cam.K(0, 0), cam.K(1, 1));
+  double gain = 0.0, misfit_sq = 0.0;
+  for (std::size_t first = 0; first < kN; first += kRowsPerColumn) {
+    std::array<Eigen::Vector2d, kRowsPerColumn> p;
+    Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+    for (std::size_t r = 0; r < kRowsPerColumn; ++r) {
+      const NormalizedPoint n = undistort_pixel(cam, uv[static_cast<std::size_t>(labels[first + r])]);
+      if (!n.converged) return false;
+      p[r] = f.cwiseProduct(n.xy);  // undistorted pixels
+      mean += p[r];
+      gain = std::max(gain, (f.asDiagonal() * n.d_xy_d_uv).norm());
+    }
+    mean /= kRowsPerColumn;
+    Eigen::Matrix2d scatter = Eigen::Matrix2d::Zero();
+    for (const auto& q : p) scatter += (q - mean) * (q - mean).transpose();
+    // Smallest eigenvalue of the scatter: the least sum of squared distances to any line.
+    const double half_trace = 0.5 * scatter.trace();
+    const double half_gap = std::hypot(0.5 * (scatter(0, 0) - scatter(1, 1)), scatter(0, 1));
+    misfit_sq += std::max(0.0, half_trace - half_gap);
+  }
+  const double pass_limit_sq = (2.0 * gain) * (2.0 * gain) * kN * (0.5 * gate_px) * (0.5 * gate_px);
+  return misfit_sq > pass_limit_sq;
+}
+
 // Monocular pose of the target from one image's eight labelled blobs, and the prediction of every disk in
 // the other image. Returns false when PnP fails or the image's own labels are not self-consistent.
 bool predict_other_image(const StereoModel& model, const TargetModel& target, bool from_left,
@@ -164,24 +272,10 @@ Decision decide(const std::vector<SolvedAssignment>& hyps, const RecoveryParamet
 SolvedAssignment solve_assignment(const StereoModel& model, const TargetModel& target,
                                   std::span<const Eigen::Vector2d> uv_left, std::span<const Eigen::Vector2d> uv_right,
                                   const DiskAssignment& assignment, TriangulationMethod method) {
-  SolvedAssignment s;
-  s.assignment = assignment;
-  std::array<Eigen::Vector3d, kN> p_hub{};
-  for (std::size_t i = 0; i < kN; ++i) {
-    const int l = assignment.left[i], r = assignment.right[i];
-    if (l < 0 || r < 0) continue;
-    TriangulatedPoint tp =
-        triangulate_point(model, uv_left[static_cast<std::size_t>(l)], uv_right[static_cast<std::size_t>(r)], method);
-    if (!tp.valid) continue;
-    const auto k = static_cast<std::size_t>(s.count++);
-    p_hub[k] = tp.p_hub;
-    s.points[k] = tp;
-    s.p_f0[k] = target.p_f0_hub[i];
-    s.disk[k] = static_cast<int>(i);
-  }
-  const auto n = static_cast<std::size_t>(s.count);
-  if (n >= 3) s.fit = fit_attitude_svd(std::span(s.p_f0.data(), n), std::span(p_hub.data(), n));
-  return s;
+  return solve_with(target, assignment, [&](int l, int r) {
+    return triangulate_point(model, uv_left[static_cast<std::size_t>(l)], uv_right[static_cast<std::size_t>(r)],
+                             method);
+  });
 }
 
 RecoveryResult recover_sample(const StereoModel& model, const TargetModel& target, const MatchingLayout& layout,
@@ -205,10 +299,10 @@ RecoveryResult recover_sample(const StereoModel& model, const TargetModel& targe
   const auto labels_right = match_disks(uv_right, layout.right, params.matching);
   std::vector<SolvedAssignment> hyps;
   hyps.reserve(64);
+  PairTriangulations pairs(model, uv_left, uv_right, params.triangulation);
   auto add = [&](const DiskAssignment& a) {
-    if (count_used(a) >= params.min_disks) {
-      hyps.push_back(solve_assignment(model, target, uv_left, uv_right, a, params.triangulation));
-    }
+    if (count_used(a) >= params.min_disks)
+      hyps.push_back(solve_with(target, a, [&](int l, int r) -> const TriangulatedPoint& { return pairs.get(l, r); }));
   };
   auto finish = [&](const Decision& d) {
     if (!d.accepted) {
@@ -252,6 +346,8 @@ RecoveryResult recover_sample(const StereoModel& model, const TargetModel& targe
     if (!labels) continue;
     const auto uv_this = from_left ? uv_left : uv_right;
     const auto uv_other = from_left ? uv_right : uv_left;
+    if (surely_inconsistent(from_left ? model.left : model.right, target, uv_this, *labels, params.prediction_gate_px))
+      continue;  // predict_other_image would reject it; skipping it changes nothing
     std::array<Eigen::Vector2d, kN> predicted;
     if (!predict_other_image(model, target, from_left, uv_this, *labels, params.prediction_gate_px, predicted))
       continue;

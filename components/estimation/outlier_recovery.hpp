@@ -17,6 +17,9 @@
 //   (3) it uses at least min_disks disks, and (4) every hypothesis whose pose differs from W's (by more than
 //   pose_agreement_deg on any angle) has a residual above max_residual_mm AND at least ambiguity_ratio times
 //   W's. Hypotheses that agree with W are the same answer; among them the one with most disks is returned.
+// Cost, without changing any outcome (docs/matching-and-recovery.md): each left/right blob pair is
+// triangulated once per sample and shared by the hypotheses; solvePnP is skipped for a labelling whose
+// columns are provably too far from straight lines to pass its gate.
 #include <Eigen/Core>
 
 #include <array>
