@@ -1,27 +1,36 @@
 // rsms_acquisition_throughput: the acquisition path under load (LLR-ACQ-023). Two simulated cameras write
 // real 8-blob frames into pseudo-terminals at --rate stereo frames per second; the acquisition component reads
 // the slave sides, decodes, pairs and converts to StereoCentroids on ONE thread (its own io_context), whose
-// CPU time is measured. The cameras and the 1/rev sensor run on a second thread (they stand for hardware).
+// CPU time is measured. The triggers come from an external trigger source (TriggerSource::kExternal): a
+// timer on a second thread, standing for a hardware trigger generator, issues trigger i at t0 + i / rate,
+// tells the acquisition (on_external_trigger) and strobes both cameras, which run on that thread too. The
+// 1/rev pulse -> trigger generator path is not measured here (at 300x the real rate it would be fed by
+// thread-scheduling jitter of a sizeable fraction of the 0.7 ms revolution: TriggerGenerator tests cover it).
+// --timeout-ms: the assembler's timeout (default 200 ms: the worst scheduling stall tolerated on a shared
+// machine); max_pending is sized to twice rate x timeout so that the timeout, not the capacity, decides.
 // Reports the achieved rate, loss, the acquisition thread's CPU share and the latency from the last byte
 // read to the sink. Exit 1 on any loss or if the achieved rate is below 99 % of the requested one.
 //
-// Run: rsms_acquisition_throughput [--rate 10000] [--duration 10]
+// Run: rsms_acquisition_throughput [--rate 10000] [--duration 10] [--timeout-ms 200]
 #include <time.h>
 
+#include <stdlib.h>
 #include <algorithm>
+
 #include <boost/asio/io_context.hpp>
+#include <boost/asio/post.hpp>
 #include <boost/asio/steady_timer.hpp>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include "components/acquisition/acquisition_component.hpp"
-#include "simulation/rotor_pulse_source.hpp"
 #include "simulation/simulated_camera.hpp"
 
 namespace {
@@ -43,22 +52,33 @@ void eight_blobs(const acquisition::Trigger& t, std::uint8_t camera, acquisition
   }
 }
 
+std::string load_text() {
+  double l[3] = {0, 0, 0};
+  if (getloadavg(l, 3) != 3) return "?";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.2f %.2f %.2f", l[0], l[1], l[2]);
+  return buf;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   double rate = 10000.0;
   double duration_s = 10.0;
+  double timeout_ms = 200.0;
   for (int i = 1; i + 1 < argc; i += 2) {
     if (std::strcmp(argv[i], "--rate") == 0) rate = std::atof(argv[i + 1]);
     if (std::strcmp(argv[i], "--duration") == 0) duration_s = std::atof(argv[i + 1]);
+    if (std::strcmp(argv[i], "--timeout-ms") == 0) timeout_ms = std::atof(argv[i + 1]);
   }
-  if (!(rate > 0.0 && duration_s > 0.0)) {
-    std::fprintf(stderr, "usage: rsms_acquisition_throughput [--rate FRAMES_PER_S] [--duration S]\n");
+  if (!(rate > 0.0 && duration_s > 0.0 && timeout_ms > 0.0)) {
+    std::fprintf(stderr, "usage: rsms_acquisition_throughput [--rate FRAMES_PER_S] [--duration S] [--timeout-ms MS]\n");
     return 2;
   }
+  const std::string load_start = load_text();
   char templ[] = "/tmp/rsms-throughput-XXXXXX";
   const std::filesystem::path dir = mkdtemp(templ);
-  boost::asio::io_context hardware;     // cameras and the 1/rev sensor (second thread)
+  boost::asio::io_context hardware;     // cameras and the external trigger source (second thread)
   boost::asio::io_context acquisition;  // the measured path (this thread)
 
   std::array<std::unique_ptr<simulation::SimulatedCamera>, 2> cameras;
@@ -75,9 +95,9 @@ int main(int argc, char** argv) {
 
   acquisition::AcquisitionConfig ac;
   ac.serial_devices = {cameras[0]->config().device_path, cameras[1]->config().device_path};
-  ac.assembler.timeout = 50ms;
-  ac.assembler.max_pending = 8192;
-  ac.trigger.pulse_wait_fraction = 0.07;  // the pulse crosses threads (max: half a trigger spacing)
+  ac.trigger_source = acquisition::TriggerSource::kExternal;
+  ac.assembler.timeout = std::chrono::nanoseconds(static_cast<std::int64_t>(timeout_ms * 1e6));
+  ac.assembler.max_pending = static_cast<std::size_t>(2.0 * rate * timeout_ms * 1e-3) + 64;
   std::uint64_t samples = 0, complete = 0;
   std::vector<std::int64_t> latency_ns;  // last byte read -> sink
   latency_ns.reserve(static_cast<std::size_t>(rate * duration_s * 1.1) + 1024);
@@ -90,20 +110,44 @@ int main(int argc, char** argv) {
           latency_ns.push_back(acquisition::AcquisitionComponent::now().count() - s.frame_bytes_time_ns());
         }
       },
-      [&](const acquisition::Trigger& t) {
-        for (auto& c : cameras) c->on_trigger(t);
-      });
+      {});
 
-  const double rpm = rate * 60.0 / 7.0;
-  const auto t0 = acquisition::AcquisitionComponent::now();
-  simulation::RotorPulseSource pulses(hardware, simulation::RotorSpeedProfile(rpm), t0,
-                                      [&](std::chrono::nanoseconds t) { acq.on_pulse(t); });
+  // The external trigger source: trigger i at t0 + i / rate (revolution i / 7, k = i % 7). A late wake-up
+  // issues every trigger due by then, with its own time (a hardware generator's times do not slip).
+  const auto spacing = std::chrono::nanoseconds(static_cast<std::int64_t>(1e9 / rate));
+  boost::asio::steady_timer trigger_timer(hardware);
+  std::uint64_t next_trigger = 0;
+  bool triggering = true;
+  std::chrono::nanoseconds t0{0};
+  std::function<void()> arm = [&] {
+    const auto due = t0 + static_cast<std::int64_t>(next_trigger) * spacing;
+    trigger_timer.expires_at(
+        std::chrono::steady_clock::time_point(std::chrono::duration_cast<std::chrono::steady_clock::duration>(due)));
+    trigger_timer.async_wait([&](const boost::system::error_code& ec) {
+      if (ec || !triggering) return;
+      const auto now = acquisition::AcquisitionComponent::now();
+      while (t0 + static_cast<std::int64_t>(next_trigger) * spacing <= now) {
+        acquisition::Trigger t;
+        t.seq_no = next_trigger;
+        t.revolution = static_cast<std::uint32_t>(next_trigger / 7);
+        t.k = static_cast<std::uint16_t>(next_trigger % 7);
+        t.time = t0 + static_cast<std::int64_t>(next_trigger) * spacing;
+        t.azimuth_deg = 360.0 * t.k / 7.0;
+        acq.on_external_trigger(t);  // posted before the cameras can write: the sample is open first
+        for (auto& c : cameras) c->on_trigger(t);
+        ++next_trigger;
+      }
+      arm();
+    });
+  };
   acq.start();
-  pulses.start();
+  acquisition.run_for(100ms);  // the links open
+  t0 = acquisition::AcquisitionComponent::now() + 10ms;
+  boost::asio::post(hardware, [&] { arm(); });
   auto hw_guard = boost::asio::make_work_guard(hardware);
   std::thread hw([&] { hardware.run(); });
 
-  // Warm-up (links open, the generator measures its first periods), then the measured window.
+  // Warm-up, then the measured window.
   acquisition.run_for(500ms);
   const auto c0 = acq.counters();
   const std::uint64_t samples0 = samples, complete0 = complete;
@@ -117,7 +161,11 @@ int main(int argc, char** argv) {
   const std::uint64_t window_samples = samples - samples0, window_complete = complete - complete0;
 
   // End: no more triggers; drain; stop.
-  pulses.stop();
+  boost::asio::post(hardware, [&] {
+    triggering = false;
+    trigger_timer.cancel();
+  });
+  acquisition.run_for(20ms);
   acq.stop_triggers();
   const auto drain_end = std::chrono::steady_clock::now() + 2s;
   while (samples < acq.counters().triggers && std::chrono::steady_clock::now() < drain_end) {
@@ -145,8 +193,10 @@ int main(int argc, char** argv) {
   std::uint64_t rejected = 0;
   for (const auto& cam : end.camera) rejected += cam.decoder.frames_rejected() + cam.decoder.garbage_bytes;
   const std::uint64_t lost = end.missing;
-  std::printf("requested %.0f stereo frames/s for %.1f s (rotor %.0f rpm, N = 7), 8-blob frames (61 bytes)\n", rate,
-              wall_s, rpm);
+  std::printf(
+      "requested %.0f stereo frames/s for %.1f s (external triggers, N = 7), 8-blob frames (61 bytes); load "
+      "average at start %s\n",
+      rate, wall_s, load_start.c_str());
   std::printf("measured window: triggers %llu, samples %llu, paired %llu -> %.0f paired stereo frames/s\n",
               static_cast<unsigned long long>(window_triggers), static_cast<unsigned long long>(window_samples),
               static_cast<unsigned long long>(window_complete), static_cast<double>(window_complete) / wall_s);
@@ -159,14 +209,11 @@ int main(int argc, char** argv) {
       static_cast<unsigned long long>(cameras[1]->log().counters().overrun),
       static_cast<unsigned long long>(end.camera[0].assembler.late),
       static_cast<unsigned long long>(end.camera[1].assembler.late));
-  const auto& g = end.trigger_generator;
   std::printf(
-      "trigger generator: pulses %llu (late %llu, missing %llu, spurious %llu), triggers %llu (extrapolated "
-      "%llu, skipped %llu)\n",
-      static_cast<unsigned long long>(g.pulses), static_cast<unsigned long long>(g.pulses_late),
-      static_cast<unsigned long long>(g.pulses_missing), static_cast<unsigned long long>(g.pulses_spurious),
-      static_cast<unsigned long long>(g.triggers), static_cast<unsigned long long>(g.triggers_extrapolated),
-      static_cast<unsigned long long>(g.triggers_skipped));
+      "external trigger source: issued %llu, rejected %llu; assembler timeout %.0f ms, max pending %zu; getloadavg "
+      "at end: %s\n",
+      static_cast<unsigned long long>(next_trigger), static_cast<unsigned long long>(end.external_triggers_rejected),
+      timeout_ms, ac.assembler.max_pending, load_text().c_str());
   std::printf("acquisition thread: %.2f s CPU in %.2f s wall = %.0f %% of one core (%.1f us per stereo frame)\n", cpu_s,
               wall_s, 100.0 * cpu_s / wall_s, 1e6 * cpu_s / std::max<double>(1.0, window_samples));
   std::printf("latency last byte read -> sink (us): p50 %.1f, p99 %.1f, max %.1f\n", pct(0.5), pct(0.99), pct(1.0));

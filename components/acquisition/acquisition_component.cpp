@@ -146,6 +146,10 @@ void AcquisitionComponent::on_pulse(nanoseconds t) {
   asio::post(strand_, [this, t] { handle_pulse(t); });
 }
 
+void AcquisitionComponent::on_external_trigger(const Trigger& trigger) {
+  asio::post(strand_, [this, trigger] { handle_external_trigger(trigger); });
+}
+
 void AcquisitionComponent::stop_triggers() {
   asio::post(strand_, [this] {
     triggering_ = false;
@@ -195,7 +199,7 @@ AcquisitionCounters AcquisitionComponent::counters() const {
 // --- trigger path ---------------------------------------------------------------------------------------
 
 void AcquisitionComponent::handle_pulse(nanoseconds t) {
-  if (!triggering_ || stopped_) {
+  if (!triggering_ || stopped_ || config_.trigger_source != TriggerSource::kPulses) {
     ++counters_.pulses_ignored;
     return;
   }
@@ -209,11 +213,31 @@ void AcquisitionComponent::handle_pulse(nanoseconds t) {
 
 void AcquisitionComponent::run_trigger_generator(nanoseconds at) {
   generator_time_ = std::max(generator_time_, at);
-  while (const std::optional<Trigger> trigger = generator_.poll(generator_time_)) {
-    ++counters_.triggers;
-    assembler_.on_trigger(*trigger);  // the sample exists before any camera can answer
-    if (trigger_output_) trigger_output_(*trigger);
+  while (const std::optional<Trigger> trigger = generator_.poll(generator_time_)) issue(*trigger);
+  arm_deadline_timer();
+}
+
+void AcquisitionComponent::issue(const Trigger& trigger) {
+  ++counters_.triggers;
+  assembler_.on_trigger(trigger);  // the sample exists before any camera can answer
+  if (trigger_output_) trigger_output_(trigger);
+}
+
+void AcquisitionComponent::handle_external_trigger(const Trigger& t) {
+  if (!triggering_ || stopped_ || config_.trigger_source != TriggerSource::kExternal) {
+    ++counters_.external_triggers_ignored;
+    return;
   }
+  const bool k_ok = t.k < config_.trigger.triggers_per_rev;
+  const bool follows = !last_external_ || (t.seq_no == last_external_->seq_no + 1 && t.time >= last_external_->time &&
+                                           (t.revolution > last_external_->revolution ||
+                                            (t.revolution == last_external_->revolution && t.k > last_external_->k)));
+  if (!k_ok || !follows) {
+    ++counters_.external_triggers_rejected;
+    return;
+  }
+  last_external_ = t;
+  issue(t);
   arm_deadline_timer();
 }
 

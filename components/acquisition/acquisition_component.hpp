@@ -4,6 +4,7 @@
 // the TriggerGenerator and the StereoAssembler, and moves data between them and the world:
 //
 //   1/rev pulse times --on_pulse()--> TriggerGenerator --steady_timer at next_event_time()--> Trigger
+//       (or, with an external trigger source, on_external_trigger(Trigger))
 //       --> StereoAssembler::on_trigger, then the trigger output (the wire to the cameras and the strobe)
 //   link bytes --> FrameDecoder (per camera) --> camera id checked against the link --> on_frame(now)
 //   StereoAssembler (advance() by a steady_timer at next_deadline()) --> StereoSample
@@ -43,6 +44,13 @@ namespace rsms::acquisition {
 
 enum class CameraLinkKind { kSerial, kUdp };
 
+// Where the triggers come from.
+//  - kPulses: the 1/rev pulses given to on_pulse() drive the component's TriggerGenerator (paper §4.2).
+//  - kExternal: an external trigger source issues them and hands each one, with its identity, to
+//    on_external_trigger(): a hardware trigger generator that strobes the cameras itself, a replayed trigger
+//    log, or a test rig. The generator is not used and pulses are ignored (counted).
+enum class TriggerSource { kPulses, kExternal };
+
 struct AcquisitionConfig {
   CameraLinkKind link = CameraLinkKind::kSerial;
   // Serial: one tty per camera ([0] left, [1] right), e.g. /dev/ttyRS422-0 or a pty symlink.
@@ -51,7 +59,8 @@ struct AcquisitionConfig {
   std::chrono::milliseconds reopen_interval{200};  // retry period of a missing device or socket
   // UDP: one local port per camera (one frame per datagram).
   std::array<platform::UdpLinkConfig, 2> udp;
-  TriggerGeneratorConfig trigger;
+  TriggerSource trigger_source = TriggerSource::kPulses;
+  TriggerGeneratorConfig trigger;  // with kExternal only triggers_per_rev is used (the k < N check)
   AssemblerConfig assembler;
   // A frame held incomplete by a decoder for longer than this after its last byte is ended (flush(): counted
   // as truncated). ICD §1: an idle gap ends an incomplete frame. 0 disables the idle flush (a link loss
@@ -76,11 +85,15 @@ struct CameraChannelCounters {
 };
 
 struct AcquisitionCounters {
-  std::uint64_t triggers = 0;         // triggers issued to the assembler and the cameras
-  std::uint64_t samples = 0;          // StereoCentroids handed to the sink (== closed triggers)
-  std::uint64_t paired = 0;           // complete samples
-  std::uint64_t missing = 0;          // MISSING records (incomplete samples)
-  std::uint64_t pulses_ignored = 0;   // pulses after stop_triggers() or stop()
+  std::uint64_t triggers = 0;        // triggers issued to the assembler and the cameras
+  std::uint64_t samples = 0;         // StereoCentroids handed to the sink (== closed triggers)
+  std::uint64_t paired = 0;          // complete samples
+  std::uint64_t missing = 0;         // MISSING records (incomplete samples)
+  std::uint64_t pulses_ignored = 0;  // pulses after stop_triggers() or stop(), or with an external source
+  // External source: triggers refused because they do not follow the previous one (seq no + 1, (revolution,
+  // k) increasing, k < N, time not decreasing), and triggers ignored (pulse source, or not triggering).
+  std::uint64_t external_triggers_rejected = 0;
+  std::uint64_t external_triggers_ignored = 0;
   TriggerCounters trigger_generator;  // pulses, late, missing, extrapolated ...
   AssemblerCounters stereo;           // as the assembler counts them
   std::array<CameraChannelCounters, 2> camera{};
@@ -108,6 +121,11 @@ class AcquisitionComponent {
   // A 1/rev pulse latched at `t` (host steady clock). Pulses must come in time order; one stamped earlier
   // than the generator's last event is taken at that event's time (it can then only be late).
   void on_pulse(std::chrono::nanoseconds t);
+  // A trigger issued by the external trigger source (TriggerSource::kExternal), any thread. It is opened in the
+  // assembler and handed to the trigger output like a generated one if it follows the previous external
+  // trigger: seq_no one more (the first may start anywhere), (revolution, k) strictly increasing, k < N,
+  // time not decreasing; otherwise it is refused and counted (external_triggers_rejected).
+  void on_external_trigger(const Trigger& trigger);
   // No more triggers (pulses are ignored from now on); frames of triggers already issued are still paired.
   void stop_triggers();
   // Stops the links and timers and closes every open sample as MISSING (kShutdown), then calls `done` on
@@ -129,6 +147,8 @@ class AcquisitionComponent {
   void handle_frame(int camera, const CameraFrame& frame);
   void handle_state(int camera, platform::LinkState state, const std::string& detail);
   void handle_pulse(std::chrono::nanoseconds t);
+  void handle_external_trigger(const Trigger& trigger);
+  void issue(const Trigger& trigger);
   void run_trigger_generator(std::chrono::nanoseconds now);
   void arm_trigger_timer();
   void arm_deadline_timer();
@@ -147,6 +167,7 @@ class AcquisitionComponent {
   std::optional<std::chrono::nanoseconds> armed_trigger_;
   std::optional<std::chrono::nanoseconds> armed_deadline_;
   std::chrono::nanoseconds generator_time_{0};  // the last time given to the generator
+  std::optional<Trigger> last_external_;        // the last external trigger accepted
   std::array<std::unique_ptr<Channel>, 2> channels_;
   rsms::StereoCentroids message_;  // reused: no allocation per sample once the blob vectors have grown
   bool started_ = false;

@@ -12,6 +12,8 @@ namespace {
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
 constexpr double kDegToRad = std::numbers::pi / 180.0;
 
+using std::chrono::nanoseconds;
+
 double seconds(std::chrono::nanoseconds t) { return static_cast<double>(t.count()) * 1e-9; }
 
 }  // namespace
@@ -88,7 +90,10 @@ void TriggerGenerator::reschedule_from(std::chrono::nanoseconds anchor) {
   const RateSample& last = history_[history_size_ - 1];
   alpha_ = predicted_alpha();
   omega_anchor_ = last.rate_rad_s + alpha_ * (seconds(anchor) - last.t_mid_s);
-  if (!(omega_anchor_ > 0.0)) {  // an extrapolated deceleration to a stop: keep the measured rate
+  // A deceleration that would more than halve the rate within two revolutions (omega^2 + 2 alpha theta <
+  // omega^2 / 4 at theta = 4 pi) is noise, not a rotor: keep the measured rate. It also keeps the quadratic
+  // of offset_to_azimuth() solvable over the revolution, so the trigger times increase with k.
+  if (!(omega_anchor_ > 0.0) || omega_anchor_ * omega_anchor_ * 0.75 + 2.0 * alpha_ * 2.0 * kTwoPi <= 0.0) {
     alpha_ = 0.0;
     omega_anchor_ = last.rate_rad_s;
   }
@@ -209,6 +214,9 @@ std::optional<Trigger> TriggerGenerator::poll(std::chrono::nanoseconds now) {
   trig.revolution = revolution_;
   trig.k = static_cast<std::uint16_t>(next_k_);
   trig.time = std::max(due, due_time());  // a speculative k = 0 fires after its wait, not in the past
+  // Trigger times never decrease (LLR-ACQ-010); by construction they increase, this only makes it certain.
+  if (last_trigger_time_ && trig.time <= *last_trigger_time_) trig.time = *last_trigger_time_ + nanoseconds(1);
+  last_trigger_time_ = trig.time;
   trig.azimuth_deg = config_.psi0_deg + 360.0 * next_k_ / n;
   trig.extrapolated = state_ == TriggerState::kExtrapolating;
   ++next_k_;

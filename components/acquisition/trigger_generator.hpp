@@ -13,14 +13,15 @@
 //  - kTrend: the mean angular rate over a revolution equals the rate at its mid-time when the acceleration is
 //    constant, so alpha is the slope of (mid-time, mean rate) over the last periods. It is used only when three
 //    successive slope estimates agree (a ramp); otherwise (a step, noise, too little history) the predictor
-//    falls back to alpha = 0, i.e. to the paper's scheme. Three estimates are what tell a step in the middle
-//    of a revolution (slopes 0, +, +) from a ramp (+, +, +).
+//    falls back to alpha = 0, i.e. to the paper's scheme. A trend that would more than halve the rate within
+//    two revolutions is not a rotor's either (noisy periods): alpha = 0 then too. Three estimates are what tell a step
+//    in the middle of a revolution (slopes 0, +, +) from a ramp (+, +, +).
 //
 // Lost pulse: the k = 0 trigger of the next revolution is due when the pulse is; if the pulse has not come by
 // then plus a small wait, that revolution is extrapolated from the prediction and its triggers flagged. A
 // pulse arriving within the first half of an extrapolated revolution re-anchors it (a late pulse; remaining
-// triggers unflagged). At most max_extrapolated_revolutions consecutive revolutions are extrapolated; then
-// triggers stop (state kStopped) until the next pulse.
+// triggers unflagged; the k already issued are never issued again). At most max_extrapolated_revolutions consecutive
+// revolutions are extrapolated; then triggers stop (state kStopped) until the next pulse.
 #include <chrono>
 #include <cstdint>
 #include <optional>
@@ -118,8 +119,9 @@ class TriggerGenerator {
   bool have_real_pulse_ = false;
   std::chrono::nanoseconds last_real_pulse_{0};
   std::uint32_t last_real_revolution_ = 0;
-  double omega_anchor_ = 0.0;  // rad/s at anchor_
-  double alpha_ = 0.0;         // rad/s^2 over the current revolution
+  double omega_anchor_ = 0.0;                                  // rad/s at anchor_
+  double alpha_ = 0.0;                                         // rad/s^2 over the current revolution
+  std::optional<std::chrono::nanoseconds> last_trigger_time_;  // of the last trigger issued
   static constexpr int kHistory = 4;
   RateSample history_[kHistory]{};
   int history_size_ = 0;

@@ -117,4 +117,73 @@ TEST(AcquisitionComponent, PairsUdpDatagramsAndDiscardsFramesNamingTheWrongCamer
   io.run_for(20ms);
 }
 
+// An external trigger source: its triggers are opened and paired like generated ones; one that does not follow
+// the previous (repeated (revolution, k), seq gap, k >= N) is refused and counted; pulses are ignored.
+TEST(AcquisitionComponent, TakesTriggersFromAnExternalSourceAndRefusesOnesThatDoNotFollow) {
+  RSMS_VERIFIES("LLR-ACQ-018", "LLR-ACQ-019");
+  asio::io_context io;
+  const auto base = static_cast<unsigned short>(45000 + (getpid() % 4000) * 2);
+  AcquisitionConfig c;
+  c.link = CameraLinkKind::kUdp;
+  c.udp[0].port = base;
+  c.udp[1].port = static_cast<unsigned short>(base + 1);
+  c.trigger_source = rsms::acquisition::TriggerSource::kExternal;
+  c.assembler.timeout = 30ms;
+  asio::ip::udp::socket tx(io, asio::ip::udp::endpoint(asio::ip::make_address("127.0.0.1"), 0));
+  std::vector<rsms::StereoCentroids> out;
+  AcquisitionComponent acq(
+      io, c, [&](const rsms::StereoCentroids& s) { out.push_back(s); },
+      [&](const Trigger& t) {
+        for (int cam = 0; cam < 2; ++cam) {
+          CameraFrame f;
+          f.camera_id = static_cast<std::uint8_t>(cam);
+          f.frame_counter = static_cast<std::uint32_t>(t.seq_no);
+          f.trigger_index = static_cast<std::uint8_t>(t.k);
+          f.blob_count = 1;
+          f.blobs[0] = {100.0F, 200.0F, 50.0F};
+          std::byte buf[rsms::acquisition::kMaxFrameBytes];
+          const std::size_t n = encode_frame(f, buf);
+          tx.send_to(asio::buffer(buf, n),
+                     asio::ip::udp::endpoint(asio::ip::make_address("127.0.0.1"), cam == 0 ? base : base + 1));
+        }
+      });
+  acq.start();
+  ASSERT_TRUE(run_until(io, [&] { return acq.counters().camera[1].link_state == rsms::platform::LinkState::kOpen; }));
+  const auto t0 = AcquisitionComponent::now();
+  auto trig = [&](std::uint64_t seq, std::uint32_t rev, std::uint16_t k) {
+    Trigger t;
+    t.seq_no = seq;
+    t.revolution = rev;
+    t.k = k;
+    t.time = t0 + std::chrono::microseconds(100) * static_cast<std::int64_t>(seq);
+    t.azimuth_deg = 360.0 / 7 * k;
+    return t;
+  };
+  acq.on_pulse(t0);  // ignored: the source is external
+  for (std::uint64_t i = 0; i < 10; ++i) acq.on_external_trigger(trig(i, static_cast<std::uint32_t>(i / 7), i % 7));
+  acq.on_external_trigger(trig(10, 1, 2));  // (1, 2) again
+  acq.on_external_trigger(trig(12, 1, 3));  // seq gap
+  acq.on_external_trigger(trig(10, 1, 7));  // k >= N
+  acq.on_external_trigger(trig(10, 1, 3));  // follows: accepted
+  ASSERT_TRUE(run_until(io, [&] { return out.size() >= 11; }));
+  acq.stop_triggers();
+  bool done = false;
+  acq.stop([&] { done = true; });
+  ASSERT_TRUE(run_until(io, [&] { return done; }));
+  const auto k = acq.counters();
+  EXPECT_EQ(k.triggers, 11U);
+  EXPECT_EQ(k.external_triggers_rejected, 3U);
+  EXPECT_EQ(k.pulses_ignored, 1U);
+  EXPECT_EQ(k.trigger_generator.triggers, 0U);
+  EXPECT_EQ(k.paired, 11U);
+  ASSERT_EQ(out.size(), 11U);
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    EXPECT_EQ(out[i].seq_no(), i);
+    EXPECT_EQ(out[i].k(), i % 7);
+    EXPECT_TRUE(out[i].complete());
+  }
+  io.restart();
+  io.run_for(20ms);
+}
+
 }  // namespace

@@ -8,8 +8,11 @@
 #include <cmath>
 #include <functional>
 #include <iostream>
+#include <map>
 #include <numbers>
+#include <random>
 #include <set>
+#include <sstream>
 #include <vector>
 
 #include "tests/support/requirement_tag.hpp"
@@ -399,6 +402,176 @@ TEST(TriggerGenerator, InvalidConfigurationIsRefusedWithValueAndBound) {
   c.pulse_wait_fraction = 0.2;
   EXPECT_FALSE(validate(c).empty());
   EXPECT_TRUE(validate(TriggerGeneratorConfig{}).empty());
+}
+
+// --- trigger identity under pulse jitter -----------------------------------------------------------------
+// The rotor turns at a constant rate; its 1/rev pulses reach the generator displaced by a jitter (the latch
+// or the thread that delivers them), a fraction of the period. The rotor itself is exact, so each trigger's
+// true revolution is known from its time. Whatever the jitter, a trigger is identified by (revolution, k):
+// (revolution, k), seq_no and time strictly increase, at most N triggers fall in one true revolution and the
+// revolution a trigger carries is the one the rotor is in (LLR-ACQ-025).
+
+struct JitterCase {
+  double rpm;
+  std::vector<double> offsets;  // per pulse, fraction of the period (+ late, - early); pulse m at (m + off) P
+  TriggerGeneratorConfig config;
+};
+
+struct IdentityReport {
+  std::size_t triggers = 0;
+  std::size_t max_per_true_rev = 0;
+  std::size_t identity_violations = 0;  // (revolution, k) not strictly increasing
+  std::size_t time_violations = 0;      // time not strictly increasing
+  std::size_t seq_violations = 0;
+  std::size_t wrong_revolution = 0;  // revolution number differs from the rotor's
+  std::string first_violation;
+};
+
+// Runs the generator over the pulses (the loop of run(): events before a pulse are polled at their own time).
+IdentityReport check_identity(const JitterCase& c, std::vector<Trigger>* out = nullptr) {
+  TriggerGenerator gen(c.config);
+  const double period_s = 60.0 / c.rpm;
+  const double t0_s = 1.0;  // pulse 0 (the rotor at azimuth 0) at t0 + offset
+  const int n = c.config.triggers_per_rev;
+  std::vector<Trigger> shots;
+  const auto pulse_at = [&](std::size_t m) { return ns(t0_s + (static_cast<double>(m) + c.offsets[m]) * period_s); };
+  for (std::size_t m = 0; m < c.offsets.size();) {
+    const nanoseconds pulse = pulse_at(m);
+    const auto next = gen.next_event_time();
+    if (next && *next <= pulse) {
+      if (auto t = gen.poll(*next)) shots.push_back(*t);
+      continue;
+    }
+    while (auto t = gen.poll(pulse)) shots.push_back(*t);
+    gen.on_pulse(pulse);
+    ++m;
+  }
+  IdentityReport r;
+  r.triggers = shots.size();
+  std::map<std::int64_t, std::size_t> per_rev;
+  for (std::size_t i = 0; i < shots.size(); ++i) {
+    const Trigger& t = shots[i];
+    // True azimuth (turns since pulse 0's true time) at the trigger, minus the nominal psi_k.
+    const double turns = (to_s(t.time) - t0_s) / period_s - t.azimuth_deg / 360.0;
+    const auto rev = static_cast<std::int64_t>(std::floor(turns + 0.5));
+    ++per_rev[rev];
+    std::ostringstream what;
+    what << "seq " << t.seq_no << " (rev " << t.revolution << ", k " << t.k << ", t " << to_s(t.time) - t0_s
+         << " s, true rev " << rev << ")";
+    const auto note = [&](std::size_t& counter, const char* why) {
+      if (counter++ == 0 && r.first_violation.empty()) {
+        const Trigger& p = shots[i - 1];
+        std::ostringstream prev;
+        prev << " after seq " << p.seq_no << " (rev " << p.revolution << ", k " << p.k << ", t " << to_s(p.time) - t0_s
+             << " s)";
+        r.first_violation = std::string(why) + ": " + what.str() + prev.str();
+      }
+    };
+    if (t.seq_no != i) ++r.seq_violations;
+    if (rev != static_cast<std::int64_t>(t.revolution)) {
+      if (r.wrong_revolution++ == 0 && r.first_violation.empty()) r.first_violation = "wrong revolution: " + what.str();
+    }
+    if (i > 0) {
+      const Trigger& p = shots[i - 1];
+      if (!(t.revolution > p.revolution || (t.revolution == p.revolution && t.k > p.k)))
+        note(r.identity_violations, "(revolution, k) not increasing");
+      if (!(t.time > p.time)) note(r.time_violations, "time not increasing");
+    }
+  }
+  for (const auto& [rev, count] : per_rev) r.max_per_true_rev = std::max(r.max_per_true_rev, count);
+  (void)n;
+  if (out) *out = std::move(shots);
+  return r;
+}
+
+// Uniform jitter in [-j, +j] of the period, deterministic (seeded; mapped from the raw 64-bit draws).
+std::vector<double> uniform_jitter(std::size_t pulses, double j, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::vector<double> off(pulses);
+  for (double& o : off) o = j * (2.0 * static_cast<double>(rng() >> 11) * 0x1.0p-53 - 1.0);
+  return off;
+}
+
+TriggerGeneratorConfig config_of(PeriodPredictor p, double wait) {
+  TriggerGeneratorConfig c;
+  c.predictor = p;
+  c.pulse_wait_fraction = wait;
+  return c;
+}
+
+// Jitter a realistic fraction of the period (0.1 %, 1 %, 5 %) and single late / early pulses, at 50, 100 and
+// 150 % of 293 rpm and at the throughput tool's 85,714 rpm (0.7 ms revolution): never more than N triggers in
+// a revolution, no (revolution, k) twice, seq no, (revolution, k) and time strictly increasing, and every
+// trigger numbered with the rotor's own revolution.
+TEST(TriggerGenerator, TriggerIdentityHoldsUnderRealisticPulseJitterAndLateOrEarlyPulses) {
+  RSMS_VERIFIES("LLR-ACQ-025", "LLR-ACQ-010");
+  std::size_t cases = 0;
+  for (double rpm : {0.5 * kNominalRpm, kNominalRpm, 1.5 * kNominalRpm, 85714.0}) {
+    for (double wait : {0.001, 0.07}) {
+      for (PeriodPredictor p : {PeriodPredictor::kOnePeriodBehind, PeriodPredictor::kTrend}) {
+        std::vector<std::pair<std::string, std::vector<double>>> pulses;
+        for (double j : {0.001, 0.01, 0.05}) {
+          pulses.emplace_back("jitter " + std::to_string(j), uniform_jitter(2000, j, 7 + static_cast<int>(j * 1e3)));
+        }
+        for (double off : {0.02, 0.1, 0.3, -0.02, -0.1, -0.05}) {
+          std::vector<double> o(60, 0.0);
+          o[20] = off;
+          pulses.emplace_back("pulse 20 displaced by " + std::to_string(off), o);
+        }
+        for (const auto& [what, offsets] : pulses) {
+          const JitterCase c{rpm, offsets, config_of(p, wait)};
+          const IdentityReport r = check_identity(c);
+          const std::string where = what + " at " + std::to_string(rpm) + " rpm, " + name(p) + ", wait " +
+                                    std::to_string(wait) + ": " + r.first_violation;
+          ASSERT_GT(r.triggers, 7 * (offsets.size() - 3) * 99 / 100) << where;
+          EXPECT_LE(r.max_per_true_rev, 7u) << where;
+          EXPECT_EQ(r.identity_violations, 0u) << where;
+          EXPECT_EQ(r.time_violations, 0u) << where;
+          EXPECT_EQ(r.seq_violations, 0u) << where;
+          EXPECT_EQ(r.wrong_revolution, 0u) << where;
+          ++cases;
+        }
+      }
+    }
+  }
+  EXPECT_EQ(cases, 4u * 2 * 2 * 9);
+}
+
+// KNOWN DEFECT (open, see the issue 5 note): one pulse early by 20 to 30 % of a period (0.7 P after the previous
+// one, above min_period_fraction) is taken as a whole revolution; the period then collapses to 0.7 P and the
+// next pulses are counted over the extrapolated revolutions, so that revolution of the rotor gets 16
+// triggers and every later trigger carries a revolution number one too high. Enable when fixed.
+TEST(TriggerGenerator, DISABLED_ASinglePulseEarlyBy30PercentDoesNotAddARevolution) {
+  RSMS_VERIFIES("LLR-ACQ-025");
+  std::vector<double> o(60, 0.0);
+  o[20] = -0.3;
+  const IdentityReport r = check_identity({kNominalRpm, o, config_of(PeriodPredictor::kOnePeriodBehind, 0.001)});
+  EXPECT_LE(r.max_per_true_rev, 7u);
+  EXPECT_EQ(r.wrong_revolution, 0u) << r.first_violation;
+}
+
+// Whatever the pulses do (here jitter of 20 to 60 % of the period, far outside what a 1/rev sensor gives),
+// the triggers keep their identity: seq no +1, (revolution, k) and time strictly increasing. Before the fix
+// the trend predictor, fed such noisy periods, could find three agreeing slopes of a deceleration that
+// would stop the rotor within the revolution; the timing quadratic then had no root for the late k and
+// their times went backwards (e.g. 20 % jitter, seed 42: k = 5 at 104.391 periods after k = 4 at 104.717).
+TEST(TriggerGenerator, TriggerTimesAndIdentityNeverGoBackwardsWhateverThePulses) {
+  RSMS_VERIFIES("LLR-ACQ-025", "LLR-ACQ-010");
+  for (double rpm : {kNominalRpm, 85714.0}) {
+    for (PeriodPredictor p : {PeriodPredictor::kOnePeriodBehind, PeriodPredictor::kTrend}) {
+      for (double j : {0.2, 0.3, 0.45, 0.6}) {
+        for (std::uint64_t seed : {42u, 43u, 44u}) {
+          const JitterCase c{rpm, uniform_jitter(3000, j, seed), config_of(p, 0.001)};
+          const IdentityReport r = check_identity(c);
+          const std::string where = "jitter " + std::to_string(j) + " seed " + std::to_string(seed) + " " + name(p);
+          ASSERT_GT(r.triggers, 1000u) << where;
+          EXPECT_EQ(r.identity_violations, 0u) << where << ": " << r.first_violation;
+          EXPECT_EQ(r.time_violations, 0u) << where << ": " << r.first_violation;
+          EXPECT_EQ(r.seq_violations, 0u) << where;
+        }
+      }
+    }
+  }
 }
 
 }  // namespace
