@@ -3,8 +3,11 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <boost/asio/post.hpp>
 #include <chrono>
+
 #include <condition_variable>
+#include <future>
 #include <mutex>
 #include <thread>
 
@@ -81,12 +84,31 @@ TEST(EstimationComponent, CentroidsFromTheBusBecomeBladeStatesAndHarmonicsOnTheB
                                                                            {}});
   rsms::dds::TypedWriter<rsms::StereoCentroidsPubSubType> acquisition(consumer, rsms::dds::kStereoCentroidsTopic);
 
-  std::thread io([&] { runtime.run(20s); });
-  for (int i = 0; i < 500 && (acquisition.matched_readers() == 0 || state_reader.matched_writers() == 0 ||
-                              harmonics_reader.matched_writers() == 0);
-       ++i) {
-    std::this_thread::sleep_for(10ms);
+  std::thread io([&] { runtime.run(30s); });
+  // Discovery completes on each side at its own time: a sample written before the component's BladeState writer
+  // knows this reader is gone for good (VOLATILE). Warm up until one probe sample has made the whole round trip.
+  bool warm = false;
+  for (int i = 0; i < 200 && !warm; ++i) {
+    auto probe = centroids(projector, motion, 90 + static_cast<std::uint32_t>(i), 6);  // k = 6 closes its revolution
+    probe.seq_no(100000 + static_cast<std::uint64_t>(i));
+    acquisition.write(probe);
+    std::unique_lock lock(mutex);
+    warm = changed.wait_for(lock, 50ms, [&] { return !states.empty(); });
   }
+  ASSERT_TRUE(warm) << "no BladeState came back from the component";
+  std::this_thread::sleep_for(100ms);
+  std::uint64_t triggers_before = 0, valid_before = 0;
+  {
+    const std::lock_guard lock(mutex);
+    states.clear();
+    harmonics.clear();
+  }
+  std::promise<void> counted;
+  boost::asio::post(runtime.context(), [&] { counted.set_value(); });  // the probes are processed by now
+  counted.get_future().wait();
+  triggers_before = component.counters().triggers;
+  valid_before = component.counters().valid;
+
   for (std::uint32_t rev = 0; rev < 3; ++rev) {
     for (int k = 0; k < 7; ++k) acquisition.write(centroids(projector, motion, rev, k));
   }
@@ -109,6 +131,6 @@ TEST(EstimationComponent, CentroidsFromTheBusBecomeBladeStatesAndHarmonicsOnTheB
   EXPECT_NEAR(harmonics[2].flap().mean_deg(), motion.flap.mean_deg, 0.05);
   EXPECT_NEAR(harmonics[2].flap().cos_deg()[0], motion.flap.c1_deg, 0.05);
   EXPECT_NEAR(harmonics[2].flap().sin_deg()[0], motion.flap.s1_deg, 0.05);
-  EXPECT_EQ(component.counters().triggers, 21u);
-  EXPECT_EQ(component.counters().valid, 21u);
+  EXPECT_EQ(component.counters().triggers - triggers_before, 21u);
+  EXPECT_EQ(component.counters().valid - valid_before, 21u);
 }

@@ -21,10 +21,8 @@ TEST(PaiProcess, ShowsEveryRevolutionAndSaysWhenDataStop) {
   RSMS_VERIFIES("LLR-PAI-001", "LLR-PAI-003", "LLR-PAI-004");
   const int domain = 60 + static_cast<int>(getpid() % 150);
   const std::string summary = "/tmp/rsms-pai-summary-" + std::to_string(getpid()) + ".json";
-  auto pai = std::async(std::launch::async, [&] {
-    return rsms::test::run_process(
-        RSMS_CLI_PATH, {"pai", "--domain", std::to_string(domain), "--duration", "6", "--summary-json", summary});
-  });
+  rsms::test::ChildProcess pai(
+      RSMS_CLI_PATH, {"pai", "--domain", std::to_string(domain), "--duration", "6", "--summary-json", summary});
 
   rsms::dds::ParticipantOptions options;
   options.domain_id = domain;
@@ -32,7 +30,10 @@ TEST(PaiProcess, ShowsEveryRevolutionAndSaysWhenDataStop) {
   rsms::dds::DdsParticipant participant(options);
   rsms::dds::TypedWriter<rsms::BladeStatePubSubType> states(participant, rsms::dds::kBladeStateTopic, 10);
   rsms::dds::TypedWriter<rsms::RotorHarmonicsPubSubType> harmonics(participant, rsms::dds::kRotorHarmonicsTopic);
-  for (int i = 0; i < 300 && (states.matched_readers() == 0 || harmonics.matched_readers() == 0); ++i) {
+  // Both sides of discovery: our writers see the PAI's readers, and the PAI says it found the publisher.
+  for (int i = 0; i < 300 && (states.matched_readers() == 0 || harmonics.matched_readers() == 0 ||
+                              pai.output_so_far().find("BladeState publisher found") == std::string::npos);
+       ++i) {
     std::this_thread::sleep_for(10ms);
   }
   ASSERT_GT(states.matched_readers(), 0) << "rsms pai never subscribed";
@@ -62,7 +63,7 @@ TEST(PaiProcess, ShowsEveryRevolutionAndSaysWhenDataStop) {
     harmonics.write(h);
   }
   // Then silence: the PAI must say the data stopped.
-  const auto result = pai.get();
+  const auto result = pai.wait(20);
   EXPECT_EQ(result.exit_code, 0) << result.output;
   for (int rev = 0; rev < 5; ++rev) {
     EXPECT_NE(result.output.find("rev      " + std::to_string(rev) + " blade 0"), std::string::npos) << result.output;
