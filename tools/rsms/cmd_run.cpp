@@ -56,6 +56,9 @@ std::string file_text_of(Save save) {
   return text;
 }
 
+// How long `rsms run` lets DDS discovery settle before the first trigger (participant announcements every 1 s).
+constexpr auto kDiscoverySettle = std::chrono::milliseconds(1500);
+
 std::int64_t now_ns() {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch())
       .count();
@@ -213,22 +216,36 @@ int run_run(const std::vector<std::string>& args) {
             << (duration_s > 0 ? ", " + std::to_string(static_cast<int>(duration_s)) + " s" : std::string("")) << "\n"
             << std::flush;
 
+  // Subscribers already on the bus (a recorder, the PAI) need a moment to match this new participant; samples
+  // written before a VOLATILE reader has matched are lost to it. The rig starts after discovery has settled.
+  boost::asio::steady_timer settle(runtime.context());
+  boost::asio::steady_timer end(runtime.context());
+  bool started = false;
   bool finishing = false;
   auto finish = [&] {
     if (finishing) return;
     finishing = true;
+    settle.cancel();
     health_timer.cancel();
+    if (!started) {  // stopped while discovery settled: no trigger was issued, nothing to account for
+      runtime.stop();
+      return;
+    }
     rig.finish([&] { estimation.finish([&] { runtime.stop(); }); });
   };
-  rig.start();
-  schedule_health();
-  boost::asio::steady_timer end(runtime.context());
-  if (duration_s > 0) {
-    end.expires_after(std::chrono::milliseconds(static_cast<std::int64_t>(duration_s * 1000)));
-    end.async_wait([&](const boost::system::error_code& ec) {
-      if (!ec) finish();
-    });
-  }
+  settle.expires_after(kDiscoverySettle);
+  settle.async_wait([&](const boost::system::error_code& ec) {
+    if (ec || finishing) return;
+    started = true;
+    rig.start();
+    schedule_health();
+    if (duration_s > 0) {
+      end.expires_after(std::chrono::milliseconds(static_cast<std::int64_t>(duration_s * 1000)));
+      end.async_wait([&](const boost::system::error_code& e) {
+        if (!e) finish();
+      });
+    }
+  });
   runtime.on_termination_signal([&](int) { finish(); });
   runtime.run();
 
