@@ -2,6 +2,8 @@
 
 #include <cstdio>
 
+#include "platform/dds/wire_names.hpp"
+
 namespace rsms::pai {
 
 namespace ss = rsms::sample_status;
@@ -29,20 +31,6 @@ void StatusCounts::add(ss::SampleStatus status) {
 }
 
 namespace {
-
-const char* health_name(hs::HealthState state) {
-  switch (state) {
-    case hs::OK:
-      return "OK";
-    case hs::DEGRADED:
-      return "DEGRADED";
-    case hs::FAILED:
-      return "FAILED";
-    case hs::STALE:
-      return "STALE";
-  }
-  return "?";
-}
 
 // How many revolutions of sample counts are kept while waiting for their harmonics: bounded memory.
 constexpr std::size_t kRevolutionsKept = 64;
@@ -100,7 +88,7 @@ PaiModel::Lines PaiModel::on_health(const rsms::HealthStatus& health) {
   health_[key] = health;
   if (!changed) return {};
   std::string source = key.first + (key.second.empty() ? "" : "/" + key.second);
-  std::string line = "health " + source + ": " + health_name(health.state());
+  std::string line = "health " + source + ": " + rsms::dds::to_string(health.state());
   if (!std::string(health.reason()).empty()) line += " (" + std::string(health.reason()) + ")";
   return {line};
 }
@@ -150,7 +138,7 @@ std::string PaiModel::health_text() const {
       where = key.first + (key.second.empty() ? "" : "/" + key.second);
     }
   }
-  return worst == hs::OK ? "OK" : std::string(health_name(worst)) + " " + where;
+  return worst == hs::OK ? "OK" : std::string(rsms::dds::to_string(worst)) + " " + where;
 }
 
 }  // namespace rsms::pai

@@ -2,40 +2,11 @@
 
 #include <filesystem>
 
+#include "platform/dds/wire_names.hpp"
 #include "tools/recording/recording_schema.hpp"
 #include "tools/recording/text_format.hpp"
 
 namespace rsms::recording {
-
-const char* status_name(rsms::sample_status::SampleStatus status) {
-  switch (status) {
-    case rsms::sample_status::VALID:
-      return "VALID";
-    case rsms::sample_status::RECOVERED:
-      return "RECOVERED";
-    case rsms::sample_status::DEGRADED:
-      return "DEGRADED";
-    case rsms::sample_status::INVALID:
-      return "INVALID";
-    case rsms::sample_status::MISSING:
-      return "MISSING";
-  }
-  return "UNKNOWN";
-}
-
-const char* health_state_name(rsms::health_state::HealthState state) {
-  switch (state) {
-    case rsms::health_state::OK:
-      return "OK";
-    case rsms::health_state::DEGRADED:
-      return "DEGRADED";
-    case rsms::health_state::FAILED:
-      return "FAILED";
-    case rsms::health_state::STALE:
-      return "STALE";
-  }
-  return "UNKNOWN";
-}
 
 namespace {
 
@@ -189,7 +160,7 @@ void RecordingWriter::insert(const rsms::BladeState& s, std::int64_t rec_seq, st
   q.bind(++i, s.sigma_lag_deg());
   q.bind(++i, s.sigma_flap_deg());
   q.bind(++i, s.sigma_pitch_deg());
-  q.bind(++i, std::string_view(status_name(s.status())));
+  q.bind(++i, std::string_view(dds::to_string(s.status())));
   q.bind(++i, std::string_view(s.reason().c_str(), s.reason().size()));
   q.bind(++i, std::int64_t{s.disks_used()});
   const char dropped = s.dropped_disk();
@@ -242,7 +213,7 @@ void RecordingWriter::insert(const rsms::HealthStatus& s, std::int64_t rec_seq, 
   q.bind(++i, std::string_view(s.unit_name().c_str(), s.unit_name().size()));
   q.bind(++i, as_int(s.seq_no()));
   q.bind(++i, std::int64_t{s.time_ns()});
-  q.bind(++i, std::string_view(health_state_name(s.state())));
+  q.bind(++i, std::string_view(dds::to_string(s.state())));
   q.bind(++i, std::string_view(s.reason().c_str(), s.reason().size()));
   for (const std::uint64_t count : {s.triggers(), s.valid(), s.recovered(), s.degraded(), s.invalid(), s.missing()}) {
     q.bind(++i, as_int(count));

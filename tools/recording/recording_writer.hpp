@@ -70,8 +70,4 @@ class RecordingWriter {
   std::uint64_t commits_ = 0;
 };
 
-// The IDL names of the enumerations as stored in the tables ("VALID", ..., "OK", ...).
-const char* status_name(rsms::sample_status::SampleStatus status);
-const char* health_state_name(rsms::health_state::HealthState state);
-
 }  // namespace rsms::recording
