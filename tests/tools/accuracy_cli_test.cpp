@@ -1,5 +1,6 @@
 // rsms accuracy and rsms estimate as a user runs them: the real executable, real files, exit codes, JSON.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <fstream>
@@ -43,7 +44,8 @@ std::string json_string(const std::string& text, const std::string& key) {
   return text.substr(start, text.find('"', start) - start);
 }
 
-std::string temp(const std::string& name) { return ::testing::TempDir() + name; }
+// Per process: CTest runs the tests of this binary in parallel processes, which must not share files.
+std::string temp(const std::string& name) { return ::testing::TempDir() + std::to_string(getpid()) + "_" + name; }
 
 // A calibration, a target and a centroid CSV of Table 3 frames (frame = case number), pattern C.
 struct EstimateFiles {
