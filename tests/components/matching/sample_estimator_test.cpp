@@ -1,5 +1,6 @@
 // Disk matching, 7-of-8 recovery and the sample estimator on the virtual rig's Table 3 campaign.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <array>
 #include <cmath>
@@ -70,7 +71,10 @@ std::string rig_variant(const std::string& from, const std::string& to) {
   const auto pos = text.find(from);
   EXPECT_NE(pos, std::string::npos);
   text.replace(pos, from.size(), to);
-  const std::string path = ::testing::TempDir() + "rig_variant.yaml";
+  // Per process and variant: CTest runs tests in parallel processes, which must not share files.
+  static int variant = 0;
+  const std::string path =
+      ::testing::TempDir() + "rig_variant_" + std::to_string(getpid()) + "_" + std::to_string(variant++) + ".yaml";
   std::ofstream(path) << text;
   return path;
 }
