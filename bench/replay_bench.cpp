@@ -104,8 +104,11 @@ struct Fixture {
       s.lag_deg(e.angles.lag_deg);
       s.flap_deg(e.angles.flap_deg);
       s.pitch_deg(e.angles.pitch_deg);
-      writer.append({t += 14'000'000, c}, t);
-      writer.append({t += 14'000'000, s}, t);
+      // One statement per step: the order in which function arguments are evaluated is unspecified.
+      t += 14'000'000;
+      writer.append({t, c}, t);
+      t += 14'000'000;
+      writer.append({t, s}, t);
     }
     writer.close();
   }

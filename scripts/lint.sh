@@ -12,7 +12,10 @@ if [ -n "$unformatted" ]; then
   echo "lint: not clang-formatted:"; echo "$unformatted" | sed 's/^/  /'; status=1
 fi
 mapfile -t units < <(printf '%s\n' "${sources[@]}" | grep '\.cpp$')
-printf '%s\n' "${units[@]}" | xargs -P "$(nproc)" -n 4 clang-tidy -p "$build_dir" --quiet 2>/dev/null |
-  grep -E '^/.*(error|warning):' && status=1
+findings=$(printf '%s\n' "${units[@]}" | xargs -P "$(nproc)" -n 4 clang-tidy -p "$build_dir" --quiet 2>/dev/null |
+  grep -E '^/.*(error|warning):' || true)
+if [ -n "$findings" ]; then
+  echo "$findings"; status=1
+fi
 [ $status -eq 0 ] && echo "lint: ${#sources[@]} files formatted, ${#units[@]} translation units pass clang-tidy"
 exit $status

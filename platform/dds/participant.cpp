@@ -79,7 +79,7 @@ void DdsParticipant::teardown() {
 fdds::Topic* DdsParticipant::topic(const TopicSpec& spec, fdds::TypeSupport type) {
   const auto found = topics_.find(spec.topic_name);
   if (found != topics_.end()) return found->second;
-  const std::string type_name = type.get_type_name();
+  const std::string& type_name = type.get_type_name();
   if (participant_->register_type(type) != ReturnCode_t::RETCODE_OK) {
     throw DdsError("cannot register DDS type " + type_name);
   }

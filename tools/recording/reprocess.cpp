@@ -67,7 +67,11 @@ auto load_from_text(const std::string& text, const std::string& what, Load load)
 }
 
 // NaN == NaN here: SQLite keeps no NaN payload, and a NaN angle is "no angle" whatever its bits.
-bool same_bits(double a, double b) { return (std::isnan(a) && std::isnan(b)) || std::memcmp(&a, &b, sizeof a) == 0; }
+// Bit comparison on purpose (not ==): -0.0 and 0.0 must differ, reprocessing is judged bit for bit.
+bool same_bits(double a, double b) {
+  return (std::isnan(a) && std::isnan(b)) ||
+         std::memcmp(&a, &b, sizeof a) == 0;  // NOLINT(bugprone-suspicious-memory-comparison)
+}
 
 std::uint64_t instance_key(std::uint16_t blade_id, std::uint64_t seq_no) {
   return (static_cast<std::uint64_t>(blade_id) << 48) ^ seq_no;

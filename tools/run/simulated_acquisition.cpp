@@ -10,7 +10,7 @@ using namespace std::chrono_literals;
 
 SimulatedAcquisition::SimulatedAcquisition(boost::asio::io_context& io, const SimulatedAcquisitionOptions& o, Sink sink,
                                            acquisition::AcquisitionComponent::LinkEvent link_event)
-    : io_(io), installation_(simulation::default_virtual_installation()), drain_timer_(io) {
+    : installation_(simulation::default_virtual_installation()), drain_timer_(io) {
   char folder[] = "/tmp/rsms-cameras-XXXXXX";
   if (mkdtemp(folder) == nullptr) throw std::runtime_error("cannot create a folder for the camera ptys in /tmp");
   dir_ = folder;

@@ -60,7 +60,6 @@ class SimulatedAcquisition {
  private:
   void drain(std::function<void()> done);
 
-  boost::asio::io_context& io_;
   std::filesystem::path dir_;
   simulation::VirtualInstallation installation_;
   std::shared_ptr<simulation::ProjectedBlobSource> source_;

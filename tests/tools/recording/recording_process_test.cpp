@@ -438,9 +438,12 @@ void write_estimation_recording(const TempDir& dir, const std::string& path, int
       }
     }
     if (i == 7) c.left().blobs().resize(3);  // too few blobs: INVALID
-    writer.append({t += 1000, c}, t);
+    // One statement per step: the order in which function arguments are evaluated is unspecified.
+    t += 1000;
+    writer.append({t, c}, t);
     const rsms::BladeState s = stage.process(c, t).state;
-    writer.append({t += 1000, s}, t);
+    t += 1000;
+    writer.append({t, s}, t);
   }
   writer.close();
 }
