@@ -146,13 +146,7 @@ StereoModel load_calibration(const std::string& path) {
 
 void save_calibration(const std::string& path, const StereoModel& model) {
   validate_stereo_model(model, path);
-  cv::FileStorage fs;
-  try {
-    fs.open(path, cv::FileStorage::WRITE | cv::FileStorage::FORMAT_YAML);
-  } catch (const cv::Exception& e) {
-    throw ConfigError(path, "", "cannot be written", e.err, "");
-  }
-  if (!fs.isOpened()) throw ConfigError(path, "", "cannot be written", "", "a writable path");
+  cv::FileStorage fs = open_for_writing(path);
   fs << "image_width" << model.image_width;
   fs << "image_height" << model.image_height;
   fs << "K_left" << to_cv(model.left.K);

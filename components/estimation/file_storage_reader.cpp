@@ -94,4 +94,15 @@ cv::Mat FileStorageReader::read_matrix(const std::string& key, int rows, int col
   return m;
 }
 
+cv::FileStorage open_for_writing(const std::string& path) {
+  cv::FileStorage fs;
+  try {
+    fs.open(path, cv::FileStorage::WRITE | cv::FileStorage::FORMAT_YAML);
+  } catch (const cv::Exception& e) {
+    throw ConfigError(path, "", "cannot be written", e.err, "");
+  }
+  if (!fs.isOpened()) throw ConfigError(path, "", "cannot be written", "", "a writable path");
+  return fs;
+}
+
 }  // namespace rsms::estimation

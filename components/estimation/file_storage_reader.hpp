@@ -36,4 +36,7 @@ class FileStorageReader {
 // Short number formatting for error messages ("0.93", "1e-06").
 std::string format_number(double value);
 
+// Opens `path` for writing as OpenCV YAML; throws ConfigError naming the file when it cannot.
+cv::FileStorage open_for_writing(const std::string& path);
+
 }  // namespace rsms::estimation

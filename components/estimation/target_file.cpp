@@ -72,13 +72,7 @@ TargetModel load_target(const std::string& path) {
 
 void save_target(const std::string& path, const TargetModel& target) {
   validate_target_model(target, path);
-  cv::FileStorage fs;
-  try {
-    fs.open(path, cv::FileStorage::WRITE | cv::FileStorage::FORMAT_YAML);
-  } catch (const cv::Exception& e) {
-    throw ConfigError(path, "", "cannot be written", e.err, "");
-  }
-  if (!fs.isOpened()) throw ConfigError(path, "", "cannot be written", "", "a writable path");
+  cv::FileStorage fs = open_for_writing(path);
   cv::Mat p(kDiskCount, 3, CV_64F);
   for (int i = 0; i < kDiskCount; ++i) {
     for (int c = 0; c < 3; ++c) p.at<double>(i, c) = target.p_f0_hub[static_cast<std::size_t>(i)](c);

@@ -1,5 +1,7 @@
 #include "tools/recording/recorded_sample.hpp"
 
+#include "tools/recording/text_format.hpp"
+
 #include <fastcdr/exceptions/Exception.h>
 
 #include <cstring>
@@ -7,6 +9,15 @@
 #include <string>
 
 namespace rsms::recording {
+
+std::string counts_json(const std::array<std::uint64_t, kTopicCount>& counts) {
+  std::string out = "{";
+  for (const Topic topic : kAllTopics) {
+    out += (out.size() == 1 ? "" : ", ") + json_string(topic_name(topic)) + ": " +
+           std::to_string(counts[static_cast<std::size_t>(topic)]);
+  }
+  return out + "}";
+}
 
 std::string_view topic_name(Topic topic) {
   switch (topic) {

@@ -52,6 +52,8 @@ constexpr Topic topic_of_type() {
 
 // "StereoCentroids", "BladeState", ... (the IDL type name; the CSV file names and summaries use it).
 std::string_view topic_name(Topic topic);
+// Per-topic counts as a JSON object keyed by topic_name: {"StereoCentroids": 3, "BladeState": 3, ...}.
+std::string counts_json(const std::array<std::uint64_t, kTopicCount>& counts);
 // The SQL table of the topic: "stereo_centroids", "blade_state", "rotor_harmonics", "health_status", "session".
 std::string_view table_name(Topic topic);
 

@@ -40,15 +40,6 @@ std::uint64_t total(const std::array<std::uint64_t, rec::kTopicCount>& counts) {
   return sum;
 }
 
-std::string counts_json(const std::array<std::uint64_t, rec::kTopicCount>& counts) {
-  std::string out = "{";
-  for (const rec::Topic topic : rec::kAllTopics) {
-    out += (out.size() == 1 ? "" : ", ") + rec::json_string(rec::topic_name(topic)) + ": " +
-           std::to_string(counts[static_cast<std::size_t>(topic)]);
-  }
-  return out + "}";
-}
-
 }  // namespace
 
 int run_record(const std::vector<std::string>& args) {
@@ -151,9 +142,9 @@ int run_record(const std::vector<std::string>& args) {
     const std::string path = vm["summary-json"].as<std::string>();
     std::ofstream json(path);
     json << "{\"file\": " << rec::json_string(out) << ", \"stopped_by\": " << rec::json_string(stopped_by)
-         << ", \"duration_s\": " << rec::json_number(duration_s) << ", \"rows\": " << counts_json(stats.rows)
-         << ", \"rows_total\": " << total(stats.rows) << ", \"received\": " << counts_json(stats.received)
-         << ", \"dropped\": " << counts_json(stats.dropped) << ", \"commits\": " << stats.commits << "}\n";
+         << ", \"duration_s\": " << rec::json_number(duration_s) << ", \"rows\": " << rec::counts_json(stats.rows)
+         << ", \"rows_total\": " << total(stats.rows) << ", \"received\": " << rec::counts_json(stats.received)
+         << ", \"dropped\": " << rec::counts_json(stats.dropped) << ", \"commits\": " << stats.commits << "}\n";
     if (!json) throw rec::RecordingError(path + ": cannot write the summary");
   }
   return total(stats.dropped) == 0 ? kExitOk : kExitFailure;

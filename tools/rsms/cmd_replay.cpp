@@ -32,15 +32,6 @@ std::string counts_line(const std::array<std::uint64_t, rec::kTopicCount>& count
   return out;
 }
 
-std::string counts_json(const std::array<std::uint64_t, rec::kTopicCount>& counts) {
-  std::string out = "{";
-  for (const rec::Topic topic : rec::kAllTopics) {
-    out += (out.size() == 1 ? "" : ", ") + rec::json_string(rec::topic_name(topic)) + ": " +
-           std::to_string(counts[static_cast<std::size_t>(topic)]);
-  }
-  return out + "}";
-}
-
 }  // namespace
 
 int run_replay(const std::vector<std::string>& args) {
@@ -122,7 +113,8 @@ int run_replay(const std::vector<std::string>& args) {
     const std::string path = vm["summary-json"].as<std::string>();
     std::ofstream json(path);
     json << "{\"file\": " << rec::json_string(file) << ", \"duration_s\": " << rec::json_number(result.duration_s)
-         << ", \"published\": " << counts_json(result.published) << ", \"refused\": " << counts_json(result.refused)
+         << ", \"published\": " << rec::counts_json(result.published)
+         << ", \"refused\": " << rec::counts_json(result.refused)
          << ", \"readers_matched\": " << (result.readers_matched ? "true" : "false")
          << ", \"all_acknowledged\": " << (result.all_acknowledged ? "true" : "false")
          << ", \"stopped\": " << (result.stopped ? "true" : "false") << "}\n";
