@@ -29,6 +29,7 @@ const AcquisitionConfig& checked(const AcquisitionConfig& config) {
 void fill_camera(const CameraCentroids& in, rsms::CameraCentroids& out) {
   out.received(in.received);
   out.frame_counter(in.received ? in.frame_counter : 0U);
+  out.frame_flags(in.received ? in.flags : std::uint8_t{0});
   auto& blobs = out.blobs();
   blobs.resize(in.received ? in.blob_count : 0U);  // keeps its capacity: no allocation once grown
   for (std::size_t i = 0; i < blobs.size(); ++i) {

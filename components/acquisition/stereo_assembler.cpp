@@ -188,6 +188,7 @@ void StereoAssembler::on_frame(const CameraFrame& frame, std::chrono::nanosecond
   }
   part.received = true;
   part.frame_counter = frame.frame_counter;
+  part.flags = frame.flags;
   part.blob_count = frame.blob_count;
   std::copy_n(frame.blobs.begin(), frame.blob_count, part.blobs.begin());
   (cam == 0 ? s.sample.left_reason : s.sample.right_reason) = MissingReason::kNone;

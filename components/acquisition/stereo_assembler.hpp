@@ -40,6 +40,7 @@ const char* to_string(MissingReason reason);
 struct CameraCentroids {
   bool received = false;
   std::uint32_t frame_counter = 0;
+  std::uint8_t flags = 0;  // the frame's flags byte, as sent (ICD §4)
   std::uint8_t blob_count = 0;
   std::array<FrameBlob, kMaxBlobs> blobs{};
   std::span<const FrameBlob> used_blobs() const { return {blobs.data(), blob_count}; }

@@ -17,6 +17,15 @@
 //    two revolutions is not a rotor's either (noisy periods): alpha = 0 then too. Three estimates are what tell a step
 //    in the middle of a revolution (slopes 0, +, +) from a ramp (+, +, +).
 //
+// Outlier pulse: a pulse is placed in the revolution its time rounds to, counted in reference periods (the
+// median of the last measured ones) from the last pulse that fitted, and it times that revolution only if it
+// lies within pulse_outlier_fraction of a period of where the reference puts it. An outlier (an early or late pulse, a
+// glitch) still confirms that the rotor turned, so the revolution count stays the rotor's, but it is never measured as
+// a period: the revolution it starts is timed from the prediction and its triggers flagged, and the next good pulse is
+// measured against the last good one. One displaced pulse therefore cannot collapse the period (LLR-ACQ-025). Three
+// pulses in a row that do not fit mean the reference is off (it was a displaced pulse itself, or the rotor changed
+// speed): the third is taken as fitting and becomes the reference (counted in relocks).
+//
 // Lost pulse: the k = 0 trigger of the next revolution is due when the pulse is; if the pulse has not come by
 // then plus a small wait, that revolution is extrapolated from the prediction and its triggers flagged. A
 // pulse arriving within the first half of an extrapolated revolution re-anchors it (a late pulse; remaining
@@ -37,9 +46,9 @@ struct TriggerGeneratorConfig {
   PeriodPredictor predictor = PeriodPredictor::kTrend;
   int max_extrapolated_revolutions = 2;  // consecutive revolutions without a pulse before stopping, >= 0
   double pulse_wait_fraction = 0.001;    // wait for a late pulse before extrapolating, fraction of period
-  // Pulses that would imply a revolution shorter than this fraction of the predicted period are ignored as
-  // spurious (a 150 % step shortens it to 0.67).
-  double min_period_fraction = 0.5;
+  // A pulse further than this fraction of a period from its predicted time is an outlier, (0, 0.5). A 1/rev
+  // sensor's jitter is microseconds; a 10 % speed step moves the next pulse by less than 0.1.
+  double pulse_outlier_fraction = 0.15;
   // Trend acceptance: slope estimates must agree within abs + rel * |slope| (rad/s^2).
   double trend_tolerance_abs_rad_s2 = 0.05;
   double trend_tolerance_rel = 0.25;
@@ -67,7 +76,8 @@ const char* to_string(TriggerState state);
 
 struct TriggerCounters {
   std::uint64_t pulses = 0;           // pulses given to on_pulse()
-  std::uint64_t pulses_spurious = 0;  // ignored: too early to be a revolution
+  std::uint64_t pulses_spurious = 0;  // ignored: too early to be a revolution, or a second outlier for one
+  std::uint64_t pulses_outlier = 0;   // counted a revolution but too far from the prediction to time it
   std::uint64_t pulses_late = 0;      // arrived after their revolution had been started by extrapolation
   std::uint64_t pulses_missing = 0;   // revolutions extrapolated through to their end without a pulse
   std::uint64_t revolutions_extrapolated = 0;
@@ -75,6 +85,7 @@ struct TriggerCounters {
   std::uint64_t triggers_extrapolated = 0;
   std::uint64_t triggers_skipped = 0;  // planned but not issued: the next pulse came first (period shrank > 1/N)
   std::uint64_t stops = 0;             // times the generator entered kStopped
+  std::uint64_t relocks = 0;           // pulses taken as the new reference after misfits in a row
 };
 
 class TriggerGenerator {
@@ -102,9 +113,14 @@ class TriggerGenerator {
     double rate_rad_s;  // mean angular rate over it
   };
   void start_revolution(std::chrono::nanoseconds anchor, bool virtual_anchor);
+  void accept_pulse(std::chrono::nanoseconds t);  // a pulse that times its revolution
+  void on_pulse_while_timing(std::chrono::nanoseconds t);
+  void measure_afresh(std::chrono::nanoseconds t);  // from the pulse at t, untriggered until the next
   void reschedule_from(std::chrono::nanoseconds anchor);
   void record_period(std::chrono::nanoseconds from, std::chrono::nanoseconds to, std::uint32_t revolutions);
   double predicted_alpha() const;
+  double reference_period_s() const;
+  std::chrono::nanoseconds extrapolated_anchor() const;  // of revolution_, started without its pulse
   std::chrono::nanoseconds offset_to_azimuth(double theta_rad) const;
   std::chrono::nanoseconds due_time() const;  // of trigger next_k_ (next_k_ == N: next revolution's k = 0)
 
@@ -122,6 +138,10 @@ class TriggerGenerator {
   double omega_anchor_ = 0.0;                                  // rad/s at anchor_
   double alpha_ = 0.0;                                         // rad/s^2 over the current revolution
   std::optional<std::chrono::nanoseconds> last_trigger_time_;  // of the last trigger issued
+  bool current_pulse_seen_ = false;  // the current revolution's pulse came (as its anchor or as an outlier)
+  bool next_pulse_seen_ = false;     // the next revolution's pulse came early, as an outlier
+  int consecutive_misfits_ = 0;      // outlier or spurious pulses since the last pulse that fitted
+  static constexpr int kMisfitsToRelock = 3;
   static constexpr int kHistory = 4;
   RateSample history_[kHistory]{};
   int history_size_ = 0;

@@ -8,7 +8,7 @@
 namespace rsms::recording {
 
 // Bumped on every change of a table or column; readers refuse other versions.
-inline constexpr int kSchemaVersion = 1;
+inline constexpr int kSchemaVersion = 2;  // 2: frame flags per camera (StereoCentroids.idl frame_flags)
 
 // The DDL of a new recording, run once in one transaction.
 std::string_view schema_sql();

@@ -17,7 +17,7 @@ std::string insert_sql(std::string_view table, int columns) {
 }
 
 // Number of columns of each table, in Topic order (recording_schema.cpp).
-constexpr std::array<int, kTopicCount> kColumns{22, 25, 25, 16, 13};
+constexpr std::array<int, kTopicCount> kColumns{24, 25, 25, 16, 13};
 
 std::string blobs_json(const std::vector<rsms::Blob>& blobs) {
   std::string out = "[";
@@ -132,6 +132,7 @@ void RecordingWriter::insert(const rsms::StereoCentroids& s, std::int64_t rec_se
   for (const rsms::CameraCentroids* camera : {&s.left(), &s.right()}) {
     q.bind(++i, std::int64_t{camera->received()});
     q.bind(++i, std::int64_t{camera->frame_counter()});
+    q.bind(++i, std::int64_t{camera->frame_flags()});
     q.bind(++i, static_cast<std::int64_t>(camera->blobs().size()));
     q.bind(++i, blobs_json(camera->blobs()));
   }

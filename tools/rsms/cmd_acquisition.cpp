@@ -150,11 +150,12 @@ class SimulatedAcquisitionRun {
 
     std::printf("summary after %.1f s:\n", elapsed_s_);
     std::printf(
-        "  triggers %llu, paired samples %llu, MISSING records %llu (1/rev pulses %llu, late %llu, extrapolated "
-        "triggers %llu)\n",
+        "  triggers %llu, paired samples %llu, MISSING records %llu (1/rev pulses %llu, late %llu, outliers %llu, "
+        "extrapolated triggers %llu)\n",
         static_cast<unsigned long long>(c.triggers), static_cast<unsigned long long>(c.paired),
         static_cast<unsigned long long>(c.missing), static_cast<unsigned long long>(c.trigger_generator.pulses),
         static_cast<unsigned long long>(c.trigger_generator.pulses_late),
+        static_cast<unsigned long long>(c.trigger_generator.pulses_outlier),
         static_cast<unsigned long long>(c.trigger_generator.triggers_extrapolated));
     for (int cam = 0; cam < 2; ++cam) {
       const auto& ac = c.camera[cam].assembler;
@@ -212,6 +213,9 @@ class SimulatedAcquisitionRun {
       << ", \"samples\": " << c.samples << ",\n \"trigger_generator\": {\"pulses\": " << c.trigger_generator.pulses
       << ", \"pulses_late\": " << c.trigger_generator.pulses_late
       << ", \"pulses_missing\": " << c.trigger_generator.pulses_missing
+      << ", \"pulses_spurious\": " << c.trigger_generator.pulses_spurious
+      << ", \"pulses_outlier\": " << c.trigger_generator.pulses_outlier
+      << ", \"relocks\": " << c.trigger_generator.relocks
       << ", \"triggers_extrapolated\": " << c.trigger_generator.triggers_extrapolated << "},\n \"cameras\": {";
     for (int cam = 0; cam < 2; ++cam) {
       const auto& ac = c.camera[cam].assembler;

@@ -65,6 +65,7 @@ TEST(AcquisitionComponent, PairsUdpDatagramsAndDiscardsFramesNamingTheWrongCamer
     f.camera_id = id;
     f.frame_counter = static_cast<std::uint32_t>(t.seq_no);
     f.trigger_index = static_cast<std::uint8_t>(t.k);
+    f.flags = t.seq_no % 4 == 1 ? rsms::acquisition::kFlagOverexposed : std::uint8_t{0};  // passed through
     f.blob_count = 2;
     f.blobs[0] = {100.5F + static_cast<float>(cam), 200.25F, 150.0F};
     f.blobs[1] = {300.0F, 400.0F, 90.0F};
@@ -106,6 +107,9 @@ TEST(AcquisitionComponent, PairsUdpDatagramsAndDiscardsFramesNamingTheWrongCamer
     EXPECT_EQ(s.left().blobs()[0].x_px(), 100.5F);
     EXPECT_EQ(s.right().blobs()[0].x_px(), 101.5F);
     EXPECT_EQ(s.left().frame_counter(), s.seq_no());
+    const std::uint8_t flags = s.seq_no() % 4 == 1 ? rsms::acquisition::kFlagOverexposed : std::uint8_t{0};
+    EXPECT_EQ(s.left().frame_flags(), flags) << s.seq_no();
+    EXPECT_EQ(s.right().frame_flags(), flags) << s.seq_no();
     EXPECT_GE(s.frame_bytes_time_ns(), s.trigger_time_ns());
     EXPECT_EQ(s.triggers_per_rev(), 7);
     EXPECT_NEAR(s.azimuth_deg(), 360.0 / 7 * s.k(), 1e-9);

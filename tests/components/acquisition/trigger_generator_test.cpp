@@ -425,6 +425,7 @@ struct IdentityReport {
   std::size_t seq_violations = 0;
   std::size_t wrong_revolution = 0;  // revolution number differs from the rotor's
   std::string first_violation;
+  TriggerCounters counters;
 };
 
 // Runs the generator over the pulses (the loop of run(): events before a pulse are polled at their own time).
@@ -480,6 +481,7 @@ IdentityReport check_identity(const JitterCase& c, std::vector<Trigger>* out = n
   }
   for (const auto& [rev, count] : per_rev) r.max_per_true_rev = std::max(r.max_per_true_rev, count);
   (void)n;
+  r.counters = gen.counters();
   if (out) *out = std::move(shots);
   return r;
 }
@@ -537,17 +539,59 @@ TEST(TriggerGenerator, TriggerIdentityHoldsUnderRealisticPulseJitterAndLateOrEar
   EXPECT_EQ(cases, 4u * 2 * 2 * 9);
 }
 
-// KNOWN DEFECT (open, see the issue 5 note): one pulse early by 20 to 30 % of a period (0.7 P after the previous
-// one, above min_period_fraction) is taken as a whole revolution; the period then collapses to 0.7 P and the
-// next pulses are counted over the extrapolated revolutions, so that revolution of the rotor gets 16
-// triggers and every later trigger carries a revolution number one too high. Enable when fixed.
-TEST(TriggerGenerator, DISABLED_ASinglePulseEarlyBy30PercentDoesNotAddARevolution) {
+// One displaced pulse, early or late by any fraction of a period (0.51 late was once ambiguous), two displaced
+// in a row, and a lasting shift of the pulse's phase: the revolution count stays the rotor's and no revolution
+// gets more than N triggers. Before the fix a pulse 20 to 30 % early was measured as a whole revolution; the
+// period collapsed to 0.7 P, one revolution of the rotor got 15 to 27 triggers and every later trigger carried
+// a revolution number one too high (LLR-ACQ-025).
+TEST(TriggerGenerator, DisplacedPulsesNeverChangeTheRevolutionCount) {
   RSMS_VERIFIES("LLR-ACQ-025");
-  std::vector<double> o(60, 0.0);
-  o[20] = -0.3;
-  const IdentityReport r = check_identity({kNominalRpm, o, config_of(PeriodPredictor::kOnePeriodBehind, 0.001)});
-  EXPECT_LE(r.max_per_true_rev, 7u);
-  EXPECT_EQ(r.wrong_revolution, 0u) << r.first_violation;
+  std::vector<std::pair<std::string, std::vector<double>>> pulses;
+  for (double off : {-0.45, -0.3, -0.2, -0.16, 0.16, 0.2, 0.3, 0.45, 0.51, 0.6, 0.8, 0.95}) {
+    std::vector<double> o(60, 0.0);
+    o[20] = off;
+    pulses.emplace_back("pulse 20 displaced by " + std::to_string(off), o);
+  }
+  for (auto [a, b] : std::vector<std::pair<double, double>>{{-0.3, -0.3}, {0.3, -0.3}, {-0.3, 0.3}, {0.45, 0.45}}) {
+    std::vector<double> o(60, 0.0);
+    o[20] = a;
+    o[21] = b;
+    pulses.emplace_back("pulses 20, 21 displaced by " + std::to_string(a) + ", " + std::to_string(b), o);
+  }
+  for (double shift : {-0.3, 0.3}) {
+    std::vector<double> o(60, 0.0);
+    std::fill(o.begin() + 20, o.end(), shift);
+    pulses.emplace_back("pulse phase shifted by " + std::to_string(shift) + " from pulse 20", o);
+  }
+  std::uint64_t outliers = 0;
+  for (double rpm : {0.5 * kNominalRpm, kNominalRpm, 1.5 * kNominalRpm, 85714.0}) {
+    for (PeriodPredictor p : {PeriodPredictor::kOnePeriodBehind, PeriodPredictor::kTrend}) {
+      for (const auto& [what, offsets] : pulses) {
+        const IdentityReport r = check_identity({rpm, offsets, config_of(p, 0.001)});
+        const std::string where = what + " at " + std::to_string(rpm) + " rpm, " + name(p) + ": " + r.first_violation;
+        EXPECT_LE(r.max_per_true_rev, 7u) << where;
+        EXPECT_EQ(r.wrong_revolution, 0u) << where;
+        EXPECT_EQ(r.identity_violations, 0u) << where;
+        EXPECT_GT(r.triggers, 7u * 50) << where;
+        outliers += r.counters.pulses_outlier;
+      }
+    }
+  }
+  EXPECT_GT(outliers, 0u);  // the displaced pulses were seen as such
+}
+
+// Realistic 1/rev jitter (5 % of a period and less) is never taken for an outlier: every revolution is timed
+// from its own pulse. (A pulse later than the wait still flags its k = 0, fired speculatively.)
+TEST(TriggerGenerator, RealisticJitterIsNeverAnOutlier) {
+  RSMS_VERIFIES("LLR-ACQ-025");
+  for (double j : {0.001, 0.01, 0.05}) {
+    const IdentityReport r =
+        check_identity({kNominalRpm, uniform_jitter(3000, j, 11), config_of(PeriodPredictor::kTrend, 0.001)});
+    EXPECT_EQ(r.counters.pulses_outlier, 0u) << j;
+    EXPECT_EQ(r.counters.relocks, 0u) << j;
+    EXPECT_EQ(r.counters.pulses_missing, 0u) << j;
+    EXPECT_EQ(r.wrong_revolution, 0u) << j;
+  }
 }
 
 // Whatever the pulses do (here jitter of 20 to 60 % of the period, far outside what a 1/rev sensor gives),

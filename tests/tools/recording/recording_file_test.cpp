@@ -11,6 +11,7 @@
 #include "tools/recording/csv_export.hpp"
 #include "tools/recording/recorder.hpp"
 #include "tools/recording/recording_reader.hpp"
+#include "tools/recording/recording_schema.hpp"
 #include "tools/recording/recording_writer.hpp"
 
 namespace rec = rsms::recording;
@@ -125,6 +126,7 @@ TEST(RecordingFile, TypedColumnsHoldTheFieldsForAnalysts) {
   EXPECT_EQ(q.column_double(6), -0.2);
   // Sequences are JSON text that SQLite itself can take apart.
   EXPECT_EQ(db.query_text("SELECT json_array_length(left_blobs) FROM stereo_centroids WHERE seq_no = 2"), "8");
+  EXPECT_EQ(db.query_text("SELECT left_frame_flags FROM stereo_centroids WHERE seq_no = 3"), "3");
   EXPECT_EQ(db.query_text("SELECT json_extract(left_blobs, '$[1][0]') FROM stereo_centroids WHERE seq_no = 0"),
             "110.25");
   EXPECT_EQ(db.query_text("SELECT json_extract(counters, '$.crc_errors') FROM health_status LIMIT 1"), "17");
@@ -140,7 +142,9 @@ TEST(RecordingFile, MetaHoldsSchemaVersionAndWhetherTheRecorderClosedIt) {
   TempDir dir;
   write_recording(dir.file("closed.sqlite"), 3, true);
   write_recording(dir.file("open.sqlite"), 3, false);  // as if killed: never closed
-  EXPECT_EQ(rec::RecordingReader(dir.file("closed.sqlite")).meta().at("schema_version"), "1");
+  EXPECT_EQ(rec::RecordingReader(dir.file("closed.sqlite")).meta().at("schema_version"),
+            std::to_string(rec::kSchemaVersion));
+  EXPECT_EQ(rec::kSchemaVersion, 2);  // 2: frame flags (a version 1 file is refused, not misread)
   EXPECT_EQ(rec::RecordingReader(dir.file("closed.sqlite")).meta().at("recorder_state"), "closed");
   EXPECT_EQ(rec::RecordingReader(dir.file("open.sqlite")).meta().at("recorder_state"), "recording");
 }

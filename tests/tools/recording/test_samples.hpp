@@ -25,6 +25,7 @@ inline rsms::StereoCentroids centroids_sample(std::uint64_t seq) {
   s.complete(seq % 9 != 0);
   s.left().received(true);
   s.left().frame_counter(static_cast<std::uint32_t>(seq + 100));
+  s.left().frame_flags(static_cast<std::uint8_t>(seq % 4));
   s.right().received(seq % 9 != 0);
   s.right().frame_counter(static_cast<std::uint32_t>(seq + 200));
   for (int i = 0; i < 8; ++i) {
