@@ -13,6 +13,8 @@ packages=(
   cyclonedds-dev cyclonedds-tools
   # maths, vision, runtime
   libeigen3-dev libopencv-dev libboost-dev libboost-program-options-dev libsqlite3-dev
+  # real chessboard photographs (OpenCV's stereo sample pairs left01..right14) for the calibration tests
+  opencv-doc
   # tests and benchmarks
   googletest libgtest-dev libgmock-dev libbenchmark-dev
   # certification tooling (ground side): trace tool, coverage

@@ -2,4 +2,5 @@
 add_subdirectory(pai)
 add_subdirectory(run)
 add_subdirectory(recording)
+add_subdirectory(calibration)
 add_subdirectory(rsms)
