@@ -13,3 +13,9 @@ rsms_add_library(rsms_rotor_model SOURCES rotor_model.cpp DEPS Eigen3::Eigen)
 rsms_add_library(rsms_simulated_cameras
   SOURCES simulated_camera.cpp rotor_pulse_source.cpp projected_blob_source.cpp acquisition_audit.cpp
   DEPS rsms_simulation rsms_rotor_model rsms_acquisition rsms_idl Boost::boost Threads::Threads util)
+
+# The image renderer of the virtual rig (issue 4 items 2 and 6b): chessboard views for calibration and the
+# target at any blade pose, through the true camera models (docs/rendering.md).
+rsms_add_library(rsms_image_renderer
+  SOURCES pixel_ray_map.cpp image_sensor.cpp chessboard_renderer.cpp
+  DEPS rsms_simulation opencv_core opencv_imgproc)
