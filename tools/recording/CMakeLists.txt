@@ -11,11 +11,13 @@ rsms_add_library(rsms_recording
     recording_subscriber.cpp
     recording_writer.cpp
     replay_publisher.cpp
+    recorded_blob_source.cpp
     reprocess.cpp
     sqlite_db.cpp
     text_format.cpp
   DEPS
     rsms_estimation
+    rsms_acquisition
     rsms_simulation
     rsms_platform_dds
     rsms_idl

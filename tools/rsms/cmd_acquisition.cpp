@@ -14,6 +14,7 @@
 
 #include "components/acquisition/acquisition_component.hpp"
 #include "platform/runtime/runtime.hpp"
+#include "tools/recording/recorded_blob_source.hpp"
 #include "tools/rsms/command_line.hpp"
 #include "tools/rsms/json_writer.hpp"
 #include "tools/run/simulated_acquisition.hpp"
@@ -49,6 +50,8 @@ struct Options {
   std::uint64_t seed = 1;
   double processing_delay_ms = 20.0;
   double noise_px = 0.05;
+  int blade = 0;               // the blade this stereo system looks at, 0..4
+  std::string from_recording;  // feed the cameras with this recording's blobs instead of projected ones
 };
 
 // A memory growth allowance for the flat-memory check (heap noise of the allocator and Asio's handler
@@ -126,6 +129,15 @@ class SimulatedAcquisitionRun {
     r.drop_rate = o.drop_rate;
     r.seed = o.seed;
     r.processing_delay_ms = o.processing_delay_ms;
+    r.blade_id = static_cast<std::uint16_t>(o.blade);
+    if (!o.from_recording.empty()) {
+      auto recorded = std::make_shared<recording::RecordedBlobSource>(o.from_recording, r.blade_id);
+      std::printf("cameras fed from %s: %zu recorded triggers, cyclically\n", o.from_recording.c_str(),
+                  recorded->size());
+      r.blob_source = [recorded](const acquisition::Trigger& t, std::uint8_t id, acquisition::CameraFrame& f) {
+        (*recorded)(t, id, f);
+      };
+    }
     return r;
   }
 
@@ -271,13 +283,19 @@ int run_acquisition(const std::vector<std::string>& args) {
       "drop-rate", po::value<double>(&o.drop_rate)->default_value(0.0), "probability per frame of not sending it")(
       "seed", po::value<std::uint64_t>(&o.seed)->default_value(1), "seed of the centroid noise and the faults")(
       "processing-delay-ms", po::value<double>(&o.processing_delay_ms)->default_value(20.0),
-      "camera processing time from trigger to frame, ms")("summary-json", po::value<std::string>(),
-                                                          "also write the summary to this JSON file");
+      "camera processing time from trigger to frame, ms")("blade", po::value<int>(&o.blade)->default_value(0),
+                                                          "blade id of the samples, 0..4")(
+      "from-recording", po::value<std::string>(&o.from_recording),
+      "the cameras send the blobs of this recording (rsms record) instead of projected ones")(
+      "summary-json", po::value<std::string>(), "also write the summary to this JSON file");
   const auto parsed = parse_options(
       "acquisition",
-      "--simulate [--duration S] [--rpm R] [--byte-error-rate X] [--drop-rate Y] [--seed N] [--summary-json FILE]",
+      "--simulate [--duration S] [--rpm R] [--byte-error-rate X] [--drop-rate Y] [--seed N] [--from-recording "
+      "FILE [--blade B]] [--summary-json FILE]",
       "Runs two simulated smart cameras writing real camera-link frames into pseudo-terminals, and the acquisition\n"
       "reading them like RS-422 devices (1/rev pulses from the virtual rotor, N = 7 triggers per revolution).\n"
+      "The cameras see the target projected at the blade pose of the trigger's true azimuth, or, with\n"
+      "--from-recording, send the blobs each camera sent for the recorded trigger of the same seq no.\n"
       "Prints a progress line every 10 s and a summary: triggers, paired samples, MISSING records, and per camera\n"
       "frames accepted, lost = rejected + never arrived (trigger level), and link rejections by reason. Checks:\n"
       "paired + missing = triggers; per camera accepted + lost = triggers; no corrupted frame accepted (every\n"
@@ -299,6 +317,7 @@ int run_acquisition(const std::vector<std::string>& args) {
   if (!(o.drop_rate >= 0.0 && o.drop_rate <= 1.0)) {
     return report_usage_error("acquisition", "--drop-rate must be in [0, 1]");
   }
+  if (o.blade < 0 || o.blade > 4) return report_usage_error("acquisition", "--blade must be in 0..4");
   if (!(o.processing_delay_ms >= 0.0 && o.processing_delay_ms <= 1000.0)) {
     return report_usage_error("acquisition", "--processing-delay-ms must be in [0, 1000]");
   }

@@ -25,10 +25,11 @@ SimulatedAcquisition::SimulatedAcquisition(boost::asio::io_context& io, const Si
     c.processing_delay = std::chrono::microseconds(static_cast<std::int64_t>(o.processing_delay_ms * 1000.0));
     c.processing_jitter = 1ms;
     c.faults = {o.byte_error_rate, o.drop_rate, o.seed * 2 + static_cast<std::uint64_t>(cam)};
-    cameras_[cam] = std::make_unique<simulation::SimulatedCamera>(
-        io, c, [src = source_](const acquisition::Trigger& t, std::uint8_t id, acquisition::CameraFrame& f) {
-          (*src)(t, id, f);
-        });
+    simulation::BlobSource blobs =
+        o.blob_source ? o.blob_source
+                      : simulation::BlobSource([src = source_](const acquisition::Trigger& t, std::uint8_t id,
+                                                               acquisition::CameraFrame& f) { (*src)(t, id, f); });
+    cameras_[cam] = std::make_unique<simulation::SimulatedCamera>(io, c, std::move(blobs));
   }
   audit_ = std::make_unique<simulation::AcquisitionAudit>(cameras_[0]->log(), cameras_[1]->log());
   acquisition::AcquisitionConfig ac;

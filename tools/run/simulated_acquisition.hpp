@@ -29,6 +29,9 @@ struct SimulatedAcquisitionOptions {
   estimation::Pattern pattern = estimation::Pattern::C;
   simulation::BladeMotion motion;
   std::uint16_t blade_id = 0;  // the blade this stereo system looks at
+  // What the cameras see. Empty: blobs projected from the blade pose at the trigger's true azimuth
+  // (ProjectedBlobSource). Else this source, e.g. a recording's blobs (recording::RecordedBlobSource).
+  simulation::BlobSource blob_source;
 };
 
 class SimulatedAcquisition {
