@@ -281,6 +281,13 @@ TEST(BlobExtractor, OddWidthsAndStrideLargerThanWidthReadOnlyTheImage) {
     const BlobExtraction e = run(extractor, view);
     expect_same_as_opencv(e, view.clone(), kThreshold, 8);
     for (const Blob& b : e.blobs) EXPECT_LT(b.x_max, width);
+    // The same pixels in a buffer of exactly width x height bytes (stride = width): a read past the last row's
+    // end is outside the allocation, which the sanitizer build (scripts/run-tests.sh --sanitize) reports.
+    const cv::Mat copy = view.clone();
+    const std::vector<std::uint8_t> exact(copy.datastart, copy.dataend);
+    ASSERT_EQ(exact.size(), static_cast<std::size_t>(width) * kHeight);
+    const BlobExtraction packed = extractor.extract(exact.data(), width, kHeight, width);
+    expect_same_as_opencv(packed, copy, kThreshold, 8);
   }
 }
 
