@@ -19,3 +19,6 @@ rsms_add_library(rsms_simulated_cameras
 rsms_add_library(rsms_image_renderer
   SOURCES pixel_ray_map.cpp image_sensor.cpp chessboard_renderer.cpp
   DEPS rsms_simulation opencv_core opencv_imgproc)
+
+# What the estimation receives from a smart camera for an image (firmware model + camera link quantisation).
+rsms_add_library(rsms_camera_blobs SOURCES camera_blobs.cpp DEPS rsms_smart_camera rsms_estimation opencv_core)

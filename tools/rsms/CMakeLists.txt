@@ -19,3 +19,5 @@ target_sources(rsms PRIVATE cmd_record.cpp cmd_replay.cpp cmd_replay_reprocess.c
 target_link_libraries(rsms PRIVATE rsms_recording)  # record, replay, export
 target_sources(rsms PRIVATE cmd_acquisition.cpp)  # acquisition --simulate
 target_link_libraries(rsms PRIVATE rsms_acquisition_component rsms_simulated_cameras rsms_run)  # acquisition
+target_sources(rsms PRIVATE cmd_calibrate.cpp)  # calibrate: Zhang stereo calibration + hub registration
+target_link_libraries(rsms PRIVATE rsms_calibration)

@@ -12,6 +12,7 @@ int run_pai(const std::vector<std::string>& args);          // cmd_pai.cpp
 int run_acquisition(const std::vector<std::string>& args);  // cmd_acquisition.cpp
 int run_estimation(const std::vector<std::string>& args);   // cmd_estimation.cpp
 int run_run(const std::vector<std::string>& args);          // cmd_run.cpp
+int run_calibrate(const std::vector<std::string>& args);    // cmd_calibrate.cpp
 
 std::span<const Subcommand> subcommands() {
   static const Subcommand table[] = {
@@ -23,6 +24,8 @@ std::span<const Subcommand> subcommands() {
       {"pai", "the Pilot Acoustic Indicator stand-in: flap harmonics per revolution, live from DDS", run_pai},
       {"acquisition", "simulated cameras on ptys plus the acquisition alone: accounting checks", run_acquisition},
       {"estimate", "estimate lag, flap and pitch of frames given as centroid lists (CSV)", run_estimate},
+      {"calibrate", "Zhang stereo calibration from chessboard images, then hub registration from fixture views",
+       run_calibrate},
       {"record", "record every RSMS topic from DDS into a SQLite file (WAL, batched commits)", run_record},
       {"replay", "republish a recording on DDS with its timing, or --reprocess it through estimation", run_replay},
       {"export", "export a recording as one CSV file per topic: rsms export FILE --csv DIR", run_export},

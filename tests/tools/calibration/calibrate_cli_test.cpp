@@ -1,0 +1,79 @@
+// `rsms calibrate` as a real process on OpenCV's real stereo photographs (package opencv-doc).
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "components/estimation/calibration_file.hpp"
+#include "tests/support/requirement_tag.hpp"
+#include "tests/support/subprocess.hpp"
+
+namespace {
+
+const std::string kSamples = RSMS_OPENCV_SAMPLES_DIR;
+
+std::string temp(const std::string& name) {
+  return (std::filesystem::temp_directory_path() / ("rsms-calib-cli-" + std::to_string(getpid()) + "-" + name))
+      .string();
+}
+
+TEST(CalibrateCommand, WritesACalibrationFileFromRealPhotographsAndReportsRmsAndViews) {
+  RSMS_VERIFIES("LLR-CAL-001", "LLR-CAL-004");
+  const std::string out = temp("calib.yaml"), json = temp("calib.json");
+  std::filesystem::remove(out);
+  const auto r = rsms::test::run_process(
+      RSMS_CLI_PATH, {"calibrate", "--left", kSamples + "/left[0-9]*.jpg", "--right", kSamples + "/right[0-9]*.jpg",
+                      "--board", "9x6", "--square", "25", "--out", out, "--unregistered", "--json", json});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("stereo calibration: 13 view(s) used, 0 rejected"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("RMS reprojection error: left 0.19"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("hub_T_left NOT registered"), std::string::npos) << r.output;
+  const auto model = rsms::estimation::load_calibration(out);  // the measurement core reads it
+  EXPECT_NEAR(model.left_T_right.translation().norm(), 3.33 * 25.0, 2.5);
+  EXPECT_NEAR(model.left.K(0, 0), 533.4, 5.0);
+  std::ifstream in(json);
+  std::stringstream text;
+  text << in.rdbuf();
+  EXPECT_NE(text.str().find("\"views_used\": 13"), std::string::npos) << text.str();
+  EXPECT_NE(text.str().find("\"hub_registration\": null"), std::string::npos) << text.str();
+  // An existing file is kept unless --force.
+  const auto again = rsms::test::run_process(
+      RSMS_CLI_PATH, {"calibrate", "--left", kSamples + "/left0*.jpg", "--right", kSamples + "/right0*.jpg", "--board",
+                      "9x6", "--square", "25", "--out", out, "--unregistered"});
+  EXPECT_EQ(again.exit_code, 2);
+  EXPECT_NE(again.output.find("exists (use --force to overwrite)"), std::string::npos) << again.output;
+  std::filesystem::remove(out);
+  std::filesystem::remove(json);
+}
+
+TEST(CalibrateCommand, RefusesBadArgumentsNamingThem) {
+  RSMS_VERIFIES("LLR-CAL-002", "LLR-CAL-004");
+  const std::string out = temp("bad.yaml");
+  const std::vector<std::string> base = {"calibrate", "--left",  kSamples + "/left0*.jpg", "--right",
+                                         kSamples + "/right0*.jpg", "--out", out};
+  auto with = [&](std::vector<std::string> extra) {
+    std::vector<std::string> a = base;
+    a.insert(a.end(), extra.begin(), extra.end());
+    return rsms::test::run_process(RSMS_CLI_PATH, a);
+  };
+  auto r = with({"--board", "9x6", "--square", "25"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("hub_T_left needs --fixture FILE"), std::string::npos) << r.output;
+  r = with({"--board", "9-6", "--square", "25", "--unregistered"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("--board '9-6' is not COLSxROWS"), std::string::npos) << r.output;
+  r = with({"--board", "9x6", "--square", "-1", "--unregistered"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("--square -1 mm is outside (0, 1000]"), std::string::npos) << r.output;
+  r = with({"--board", "12x10", "--square", "25", "--unregistered"});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.output.find("only 0 of 9 views show the board 12x10"), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(out));  // nothing written on failure
+  r = with({"--board", "9x6", "--square", "25", "--fixture", temp("no-such-fixture.yaml")});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.output.find("no-such-fixture.yaml"), std::string::npos) << r.output;
+}
+
+}  // namespace

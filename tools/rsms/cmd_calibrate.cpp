@@ -1,0 +1,152 @@
+// rsms calibrate: Zhang calibration of each camera and of the pair from chessboard images on disk, then the
+// hub registration from fixture views of the target (issue 4 item 4). Writes the measurement core's
+// calibration file.
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "components/estimation/calibration_file.hpp"
+#include "components/estimation/target_file.hpp"
+#include "tools/calibration/fixture_file.hpp"
+#include "tools/calibration/hub_registration.hpp"
+#include "tools/calibration/stereo_calibration.hpp"
+#include "tools/rsms/command_line.hpp"
+#include "tools/rsms/json_writer.hpp"
+
+namespace po = boost::program_options;
+
+namespace rsms::cli {
+namespace {
+
+void print_stereo(const calibration::StereoCalibrationResult& r) {
+  std::printf("stereo calibration: %d view(s) used, %zu rejected\n", r.views_used, r.rejected.size());
+  for (const auto& v : r.rejected) {
+    std::printf("  rejected: %s + %s: %s\n", v.left_name.c_str(), v.right_name.c_str(), v.reason.c_str());
+  }
+  std::printf("  RMS reprojection error: left %.4f px, right %.4f px, stereo %.4f px\n", r.rms_left_px, r.rms_right_px,
+              r.rms_stereo_px);
+  const auto& m = r.model;
+  std::printf("  left:  fx %.2f fy %.2f cx %.2f cy %.2f px; right: fx %.2f fy %.2f cx %.2f cy %.2f px\n",
+              m.left.K(0, 0), m.left.K(1, 1), m.left.K(0, 2), m.left.K(1, 2), m.right.K(0, 0), m.right.K(1, 1),
+              m.right.K(0, 2), m.right.K(1, 2));
+  std::printf("  baseline %.3f mm\n", r.baseline_mm());
+}
+
+void print_registration(const calibration::HubRegistrationResult& r) {
+  std::printf("hub registration: %d fixture view(s) used, %zu rejected; residual RMS %.4f mm, max %.4f mm\n",
+              r.views_used, r.rejected.size(), r.rms_residual_mm, r.max_residual_mm);
+  for (const auto& v : r.rejected) std::printf("  rejected: %s: %s\n", v.name.c_str(), v.reason.c_str());
+}
+
+std::string result_json(const calibration::StereoCalibrationResult& s,
+                        const std::optional<calibration::HubRegistrationResult>& h, const std::string& out) {
+  std::ostringstream o;
+  o << "{\"calibration_file\": " << json::string(out) << ", \"views_used\": " << s.views_used << ", \"rejected\": [";
+  for (std::size_t i = 0; i < s.rejected.size(); ++i) {
+    o << (i ? ", " : "") << "{\"left\": " << json::string(s.rejected[i].left_name)
+      << ", \"right\": " << json::string(s.rejected[i].right_name)
+      << ", \"reason\": " << json::string(s.rejected[i].reason) << "}";
+  }
+  o << "], \"rms_left_px\": " << json::number(s.rms_left_px) << ", \"rms_right_px\": " << json::number(s.rms_right_px)
+    << ", \"rms_stereo_px\": " << json::number(s.rms_stereo_px)
+    << ", \"baseline_mm\": " << json::number(s.baseline_mm()) << ", \"hub_registration\": ";
+  if (!h) {
+    o << "null";
+  } else {
+    o << "{\"views_used\": " << h->views_used << ", \"rejected\": " << h->rejected.size()
+      << ", \"rms_residual_mm\": " << json::number(h->rms_residual_mm)
+      << ", \"max_residual_mm\": " << json::number(h->max_residual_mm) << "}";
+  }
+  o << "}\n";
+  return o.str();
+}
+
+}  // namespace
+
+int run_calibrate(const std::vector<std::string>& args) {
+  po::options_description options("Options");
+  double square_mm = 0.0;
+  options.add_options()("left", po::value<std::string>()->required(), "glob of the left chessboard images")(
+      "right", po::value<std::string>()->required(), "glob of the right chessboard images (paired in name order)")(
+      "board", po::value<std::string>()->required(), "inner corners COLSxROWS, e.g. 9x6")(
+      "square", po::value<double>(&square_mm)->required(), "side of one square, mm")(
+      "out", po::value<std::string>()->required(), "calibration file to write (YAML)")(
+      "fixture", po::value<std::string>(), "fixture file: target views at known poses, for hub_T_left")(
+      "unregistered", po::bool_switch(), "write the file without hub registration (hub_T_left = identity)")(
+      "force", po::bool_switch(), "overwrite --out if it exists")("json", po::value<std::string>(),
+                                                                  "also write the results to this JSON file");
+  const auto parsed = parse_options(
+      "calibrate",
+      "--left GLOB --right GLOB --board COLSxROWS --square MM --out FILE (--fixture FILE | --unregistered) "
+      "[--json FILE] [--force]",
+      "Zhang calibration of each camera and of the pair with OpenCV (5-term distortion k1 k2 p1 p2 k3) from\n"
+      "chessboard images on disk (PNG, JPEG, ...; quote the globs), then the registration of the pair in the hub\n"
+      "frame (hub_T_left) from views of the target at known fixture poses (--fixture; format in\n"
+      "tools/docs/calibration.md). Prints the per-camera and stereo RMS reprojection errors, the views used and\n"
+      "each view rejected with the reason, and writes the calibration file of the measurement core. Without a\n"
+      "fixture the file can only be written with --unregistered: its hub_T_left is then the identity and its\n"
+      "angles are meaningless until registered.",
+      options, args);
+  if (parsed.exit_now) return *parsed.exit_now;
+  const auto& vm = parsed.values;
+  const std::string out = vm["out"].as<std::string>();
+  const bool unregistered = vm["unregistered"].as<bool>();
+  const std::optional<std::string> fixture =
+      vm.count("fixture") ? std::optional(vm["fixture"].as<std::string>()) : std::nullopt;
+  calibration::BoardSpec board;
+  try {
+    board = calibration::parse_board(vm["board"].as<std::string>(), square_mm);
+    if (fixture && unregistered) throw UsageError{"--fixture and --unregistered exclude each other"};
+    if (!fixture && !unregistered) {
+      throw UsageError{
+          "hub_T_left needs --fixture FILE (target views at known poses); --unregistered writes the "
+          "file without it"};
+    }
+    if (fixture) require_readable_file("--fixture", *fixture);
+    if (std::filesystem::exists(out) && !vm["force"].as<bool>()) {
+      throw UsageError{"--out " + out + " exists (use --force to overwrite)"};
+    }
+  } catch (const std::invalid_argument& e) {
+    return report_usage_error("calibrate", e.what());
+  } catch (const UsageError& e) {
+    return report_usage_error("calibrate", e.message);
+  }
+  try {
+    const auto views = calibration::load_stereo_views(vm["left"].as<std::string>(), vm["right"].as<std::string>());
+    std::printf("calibrating from %zu view(s), board %dx%d, square %g mm\n", views.size(), board.cols, board.rows,
+                board.square_mm);
+    std::fflush(stdout);
+    const auto stereo = calibration::calibrate_stereo(views, board);
+    print_stereo(stereo);
+    estimation::StereoModel model = stereo.model;
+    std::optional<calibration::HubRegistrationResult> hub;
+    if (fixture) {
+      const auto spec = calibration::load_fixture(*fixture);
+      hub = calibration::register_hub(model, spec.nominal_hub_T_left, estimation::load_target(spec.target_path),
+                                      calibration::fixture_views_from_images(spec));
+      print_registration(*hub);
+      model.hub_T_left = hub->hub_T_left;
+    } else {
+      std::printf("hub_T_left NOT registered: the identity is written (--unregistered)\n");
+    }
+    estimation::save_calibration(out, model);
+    std::printf("wrote %s\n", out.c_str());
+    if (vm.count("json")) {
+      std::ofstream j(vm["json"].as<std::string>());
+      if (!(j << result_json(stereo, hub, out))) {
+        std::cerr << "rsms calibrate: cannot write '" << vm["json"].as<std::string>() << "'\n";
+        return kExitFailure;
+      }
+    }
+    return kExitOk;
+  } catch (const std::exception& e) {
+    std::cerr << "rsms calibrate: " << e.what() << "\n";
+    return kExitFailure;
+  }
+}
+
+}  // namespace rsms::cli
