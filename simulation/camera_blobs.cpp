@@ -7,7 +7,7 @@
 
 namespace rsms::simulation {
 
-CameraBlobs camera_blobs(const cv::Mat& image, smart_camera::BlobExtractor& extractor) {
+SmartCameraOutput camera_blobs(const cv::Mat& image, smart_camera::BlobExtractor& extractor) {
   if (image.type() != CV_8UC1) {
     throw std::invalid_argument("camera_blobs: the image must be 8-bit with one channel (CV_8UC1), not type " +
                                 std::to_string(image.type()));
@@ -15,7 +15,7 @@ CameraBlobs camera_blobs(const cv::Mat& image, smart_camera::BlobExtractor& extr
   const auto extraction =
       extractor.extract(image.data, image.cols, image.rows, static_cast<std::ptrdiff_t>(image.step));
   const acquisition::CameraFrame frame = acquisition::quantize(smart_camera::to_camera_frame(extraction, 0, 0, 0));
-  CameraBlobs out;
+  SmartCameraOutput out;
   out.flags = frame.flags;
   out.components = extraction.components;
   out.blobs.reserve(frame.blob_count);

@@ -14,7 +14,7 @@
 
 namespace rsms::simulation {
 
-struct CameraBlobs {
+struct SmartCameraOutput {
   std::vector<estimation::Blob> blobs;  // at most 32 (acquisition::kMaxBlobs), in the frame's order
   std::uint8_t flags = 0;               // the frame's flags (kFlagBlobsOmitted, kFlagOverexposed)
   std::size_t components = 0;           // components the camera found before its area selection
@@ -22,6 +22,6 @@ struct CameraBlobs {
 
 // `image`: 8-bit, 1 channel (CV_8UC1), at most the extractor's max size; throws std::invalid_argument
 // otherwise (naming the type or size).
-CameraBlobs camera_blobs(const cv::Mat& image, smart_camera::BlobExtractor& extractor);
+SmartCameraOutput camera_blobs(const cv::Mat& image, smart_camera::BlobExtractor& extractor);
 
 }  // namespace rsms::simulation
