@@ -1,0 +1,703 @@
+// rsms_e2e_latency: end-to-end latency of the RSMS host path beside Fast DDS's own one-way latency for the
+// same message (issue 9, issue 6; HLR-PUB-001: host latency p99 <= 0.3 ms, within 3x of bare DDS).
+//
+// Path "rsms": per sample, the tool issues an external trigger to an AcquisitionComponent (as a hardware
+// trigger generator would), then writes the encoded 8-blob camera-link frames (components/acquisition
+// frame_codec) into the master sides of two real pseudo-terminals; the component reads the slave sides like
+// RS-422 devices, decodes, pairs and publishes the StereoCentroids with the project's TypedWriter; a
+// TypedReader receives it, in a second participant of this process (--mode same-process) or in a second
+// process (--mode two-process: this program run again with --subscriber).
+// Path "bare": a TypedWriter of the same topic, QoS and participant profile writes a StereoCentroids of the
+// same content (8 + 8 blobs, complete) to the same kind of reader: Fast DDS's bare one-way latency.
+//
+// Latency = the reader's receive time (taken first thing in its handler) - the time just before the call
+// that hands over the last byte (the write() of the later frame into its pty, or DataWriter::write()): so
+// the syscall itself is counted, never missed. Both on CLOCK_MONOTONIC (std::chrono::steady_clock), which
+// is one clock for every process of a Linux host.
+//
+// DDS: the project's profiles (rsms.participant.loopback: UDPv4 on 127.0.0.1 only, no shared memory), a
+// domain of its own (default 60 + pid % 150) and a partition per path and run. Each path streams --warmup
+// samples first (not counted), then --samples at --rate. Bounded: every wait has a timeout; the subscriber
+// process ends itself after its deadline. Exit 0 if every measured sample of both paths arrived, 1 if not,
+// 2 on a usage error.
+#include <fcntl.h>
+#include <poll.h>
+#include <pty.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <termios.h>
+#include <time.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <array>
+#include <atomic>
+#include <boost/asio/executor_work_guard.hpp>
+#include <boost/asio/io_context.hpp>
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <memory>
+#include <optional>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "components/acquisition/acquisition_component.hpp"
+#include "components/acquisition/frame_codec.hpp"
+#include "platform/dds/participant.hpp"
+#include "platform/dds/typed_reader.hpp"
+#include "platform/dds/typed_writer.hpp"
+#include "rsms_idl/StereoCentroidsPubSubTypes.h"
+#include "tools/rsms/json_writer.hpp"
+
+namespace {
+
+using namespace std::chrono_literals;
+using Clock = std::chrono::steady_clock;
+using rsms::StereoCentroids;
+using Reader = rsms::dds::TypedReader<rsms::StereoCentroidsPubSubType>;
+using Writer = rsms::dds::TypedWriter<rsms::StereoCentroidsPubSubType>;
+
+constexpr const char* kUsage =
+    "usage: rsms_e2e_latency [--samples N] [--warmup N] [--rate HZ] [--mode same-process|two-process]\n"
+    "                        [--domain D] [--json FILE]\n"
+    "\n"
+    "End-to-end latency of the RSMS host path (camera-link bytes written into two pseudo-terminals ->\n"
+    "AcquisitionComponent -> StereoCentroids on the project's DDS writer -> a DDS reader) beside Fast DDS's\n"
+    "bare one-way latency for the same message, same participant profile (UDPv4 loopback only).\n"
+    "\n"
+    "  --samples N   measured samples per path (default 2000, 10..1000000)\n"
+    "  --warmup N    samples streamed first and not counted (default 100)\n"
+    "  --rate HZ     samples per second (default 200, 1..20000)\n"
+    "  --mode M      same-process: the reader is a second participant of this process;\n"
+    "                two-process (default): the reader runs in a second process (this program, forked)\n"
+    "  --domain D    DDS domain (default 60 + pid % 150)\n"
+    "  --json FILE   also write the results as JSON\n"
+    "Prints p50/p90/p99/max per path and the ratio of the RSMS p99 to the bare p99. Exit 0 when every measured\n"
+    "sample of both paths arrived, 1 otherwise, 2 on a usage error.\n";
+
+std::int64_t now_ns() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now().time_since_epoch()).count();
+}
+
+void sleep_until_ns(std::int64_t t) {
+  const timespec ts{static_cast<time_t>(t / 1'000'000'000), static_cast<long>(t % 1'000'000'000)};
+  while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) == EINTR) {
+  }
+}
+
+struct Options {
+  std::size_t samples = 2000;
+  std::size_t warmup = 100;
+  double rate_hz = 200.0;
+  bool two_process = true;
+  int domain = 60 + static_cast<int>(getpid() % 150);
+  std::string json_file;
+  // Hidden: the subscriber process.
+  bool subscriber = false;
+  std::string partition;
+  double deadline_s = 60.0;
+};
+
+// The same blobs for both paths: eight disks per camera, as the throughput tool uses.
+void fill_frame(std::uint64_t seq, std::uint8_t camera, rsms::acquisition::CameraFrame& f) {
+  f.camera_id = camera;
+  f.frame_counter = static_cast<std::uint32_t>(seq);
+  f.trigger_index = static_cast<std::uint8_t>(seq % 7);
+  f.flags = 0;
+  f.blob_count = 8;
+  for (int i = 0; i < 8; ++i) {
+    f.blobs[i] = {100.0F + 40.0F * static_cast<float>(i % 4) + 0.01F * static_cast<float>(seq % 100),
+                  200.0F + 40.0F * static_cast<float>(i / 4) + camera, 300.0F + static_cast<float>(i)};
+  }
+}
+
+rsms::dds::ParticipantOptions participant_options(const Options& o, const std::string& partition, const char* name) {
+  rsms::dds::ParticipantOptions p;
+  p.domain_id = o.domain;
+  p.partition = partition;
+  p.name = name;
+  return p;
+}
+
+// --- the receiving side ----------------------------------------------------------------------------------
+
+// A reader that stamps each complete sample's arrival by its seq no (0 = not received).
+class ReceiveLog {
+ public:
+  ReceiveLog(const rsms::dds::ParticipantOptions& options, std::size_t total)
+      : participant_(options),
+        times_(total),
+        reader_(participant_, rsms::dds::kStereoCentroidsTopic, {[this](StereoCentroids&& s) { on_sample(s); }, {}}) {}
+
+  bool matched() const { return reader_.matched_writers() > 0; }
+  std::size_t received() const { return received_.load(std::memory_order_acquire); }
+  std::vector<std::int64_t> times() const {
+    std::vector<std::int64_t> out(times_.size());
+    for (std::size_t i = 0; i < out.size(); ++i) out[i] = times_[i].load(std::memory_order_acquire);
+    return out;
+  }
+
+ private:
+  void on_sample(const StereoCentroids& s) {
+    const std::int64_t t = now_ns();  // first: what follows is not the bus's time
+    if (!s.complete() || s.seq_no() >= times_.size()) return;
+    std::int64_t expected = 0;
+    if (times_[s.seq_no()].compare_exchange_strong(expected, t, std::memory_order_acq_rel)) {
+      received_.fetch_add(1, std::memory_order_acq_rel);
+    }
+  }
+
+  rsms::dds::DdsParticipant participant_;  // first: outlives the reader
+  std::vector<std::atomic<std::int64_t>> times_;
+  std::atomic<std::size_t> received_{0};
+  Reader reader_;
+};
+
+// Where the reader lives: here or in a child process. wait_ready() says when the reader has matched the
+// writer; collect() returns the receive times by seq no once all arrived or `grace` has passed.
+class Receiver {
+ public:
+  virtual ~Receiver() = default;
+  virtual bool wait_ready(std::chrono::milliseconds bound) = 0;
+  virtual std::vector<std::int64_t> collect(std::size_t total, std::chrono::milliseconds grace) = 0;
+};
+
+class LocalReceiver : public Receiver {
+ public:
+  LocalReceiver(const rsms::dds::ParticipantOptions& options, std::size_t total) : log_(options, total) {}
+  bool wait_ready(std::chrono::milliseconds bound) override {
+    const auto end = Clock::now() + bound;
+    while (!log_.matched() && Clock::now() < end) std::this_thread::sleep_for(5ms);
+    return log_.matched();
+  }
+  std::vector<std::int64_t> collect(std::size_t total, std::chrono::milliseconds grace) override {
+    const auto end = Clock::now() + grace;
+    while (log_.received() < total && Clock::now() < end) std::this_thread::sleep_for(1ms);
+    return log_.times();
+  }
+
+ private:
+  ReceiveLog log_;
+};
+
+// This program again, with --subscriber: it prints READY when its reader has matched, then, when it has
+// every sample or its stdin is closed, one line "R seq time_ns" per sample received and END.
+class ChildReceiver : public Receiver {
+ public:
+  ChildReceiver(const Options& o, const std::string& partition, std::size_t total) {
+    char exe[4096] = {};
+    const ssize_t n = ::readlink("/proc/self/exe", exe, sizeof exe - 1);
+    if (n <= 0) throw std::runtime_error(std::string("readlink /proc/self/exe: ") + std::strerror(errno));
+    const double deadline_s = static_cast<double>(total) / o.rate_hz + 60.0;
+    std::vector<std::string> args = {
+        exe,         "--subscriber",        "--domain",     std::to_string(o.domain),  "--partition", partition,
+        "--samples", std::to_string(total), "--deadline-s", std::to_string(deadline_s)};
+    std::vector<char*> argv;
+    for (auto& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    int in[2], out[2];
+    if (::pipe2(in, O_CLOEXEC) != 0 || ::pipe2(out, O_CLOEXEC) != 0) {
+      throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
+    }
+    pid_ = ::fork();
+    if (pid_ < 0) throw std::runtime_error(std::string("fork: ") + std::strerror(errno));
+    if (pid_ == 0) {  // only async-signal-safe calls until exec
+      ::dup2(in[0], 0);
+      ::dup2(out[1], 1);
+      ::execv(exe, argv.data());
+      ::_exit(127);
+    }
+    ::close(in[0]);
+    ::close(out[1]);
+    to_child_ = in[1];
+    from_child_ = out[0];
+  }
+  ~ChildReceiver() override {
+    close_stdin();
+    if (from_child_ >= 0) ::close(from_child_);
+    reap(5s);
+  }
+
+  bool wait_ready(std::chrono::milliseconds bound) override {
+    const auto end = Clock::now() + bound;
+    while (text_.find("READY\n") == std::string::npos && Clock::now() < end) {
+      if (!read_some(end)) break;
+    }
+    return text_.find("READY\n") != std::string::npos;
+  }
+
+  std::vector<std::int64_t> collect(std::size_t total, std::chrono::milliseconds grace) override {
+    // The child ends by itself when it has everything; after `grace` it is told to end (stdin closed).
+    const auto tell = Clock::now() + grace;
+    const auto end = tell + 10s;
+    while (text_.find("END\n") == std::string::npos && Clock::now() < end) {
+      if (Clock::now() >= tell) close_stdin();
+      if (!read_some(std::min(end, Clock::now() + 50ms)) && child_exited_) break;
+    }
+    std::vector<std::int64_t> times(total, 0);
+    std::istringstream lines(text_);
+    std::string line;
+    while (std::getline(lines, line)) {  // anything else the child printed (Fast DDS logs) is skipped
+      unsigned long long seq = 0;
+      long long t = 0;
+      if (std::sscanf(line.c_str(), "R %llu %lld", &seq, &t) == 2 && seq < total) times[seq] = t;
+    }
+    close_stdin();
+    reap(5s);
+    return times;
+  }
+
+ private:
+  // Reads what the child printed until `until`; false on EOF or timeout without data.
+  bool read_some(Clock::time_point until) {
+    if (from_child_ < 0) return false;
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(until - Clock::now()).count();
+    pollfd p{from_child_, POLLIN, 0};
+    if (::poll(&p, 1, static_cast<int>(std::max<long long>(0, left))) <= 0) return false;
+    char buf[65536];
+    const ssize_t n = ::read(from_child_, buf, sizeof buf);
+    if (n <= 0) {
+      child_exited_ = true;
+      return false;
+    }
+    text_.append(buf, static_cast<std::size_t>(n));
+    return true;
+  }
+  void close_stdin() {
+    if (to_child_ >= 0) ::close(to_child_);
+    to_child_ = -1;
+  }
+  void reap(std::chrono::seconds bound) {
+    if (pid_ <= 0) return;
+    const auto end = Clock::now() + bound;
+    int status = 0;
+    while (::waitpid(pid_, &status, WNOHANG) == 0) {
+      if (Clock::now() >= end) {
+        ::kill(pid_, SIGKILL);  // our own child only, by its pid
+        ::waitpid(pid_, &status, 0);
+        break;
+      }
+      std::this_thread::sleep_for(10ms);
+    }
+    pid_ = -1;
+  }
+
+  pid_t pid_ = -1;
+  int to_child_ = -1;
+  int from_child_ = -1;
+  bool child_exited_ = false;
+  std::string text_;
+};
+
+int run_subscriber(const Options& o) {
+  ReceiveLog log(participant_options(o, o.partition, "rsms-e2e-sub"), o.samples);
+  const auto deadline = Clock::now() + std::chrono::duration<double>(o.deadline_s);
+  bool ready = false;
+  bool stdin_open = true;
+  while (Clock::now() < deadline && log.received() < o.samples && stdin_open) {
+    if (!ready && log.matched()) {
+      std::fputs("READY\n", stdout);
+      std::fflush(stdout);
+      ready = true;
+    }
+    pollfd p{0, POLLIN, 0};
+    if (::poll(&p, 1, 5) > 0) {
+      char buf[256];
+      if (::read(0, buf, sizeof buf) <= 0) stdin_open = false;  // EOF: the parent says stop
+    }
+  }
+  const std::vector<std::int64_t> times = log.times();
+  std::string out;
+  out.reserve(times.size() * 32);
+  char line[64];
+  for (std::size_t i = 0; i < times.size(); ++i) {
+    if (times[i] == 0) continue;
+    std::snprintf(line, sizeof line, "R %zu %lld\n", i, static_cast<long long>(times[i]));
+    out += line;
+  }
+  out += "END\n";
+  std::fwrite(out.data(), 1, out.size(), stdout);
+  std::fflush(stdout);
+  return 0;
+}
+
+std::unique_ptr<Receiver> make_receiver(const Options& o, const std::string& partition, std::size_t total) {
+  if (o.two_process) return std::make_unique<ChildReceiver>(o, partition, total);
+  return std::make_unique<LocalReceiver>(participant_options(o, partition, "rsms-e2e-sub"), total);
+}
+
+// --- the two paths -------------------------------------------------------------------------------------------
+
+struct PathResult {
+  std::string name;
+  std::string description;
+  std::size_t measured = 0;
+  std::vector<std::int64_t> latency_ns;  // of the measured samples received
+  std::string error;                     // set if the path could not run
+};
+
+// A pseudo-terminal in raw mode; the acquisition opens the slave by name like an RS-422 device.
+struct Pty {
+  int master = -1;
+  int slave = -1;
+  std::string slave_name;
+  Pty() {
+    char name[256] = {};
+    if (::openpty(&master, &slave, name, nullptr, nullptr) != 0) {
+      throw std::runtime_error(std::string("openpty: ") + std::strerror(errno));
+    }
+    termios t{};
+    ::tcgetattr(slave, &t);
+    ::cfmakeraw(&t);  // before anyone reads: no echo or translation
+    ::tcsetattr(slave, TCSANOW, &t);
+    ::fcntl(master, F_SETFD, FD_CLOEXEC);
+    ::fcntl(slave, F_SETFD, FD_CLOEXEC);
+    slave_name = name;
+  }
+  ~Pty() {
+    ::close(master);
+    ::close(slave);
+  }
+  Pty(const Pty&) = delete;
+  Pty& operator=(const Pty&) = delete;
+  bool write_all(const std::byte* data, std::size_t n) const {
+    while (n > 0) {
+      const ssize_t w = ::write(master, data, n);
+      if (w < 0 && errno == EINTR) continue;
+      if (w <= 0) return false;
+      data += w;
+      n -= static_cast<std::size_t>(w);
+    }
+    return true;
+  }
+};
+
+// Paces `total` samples at the rate; `send(seq)` returns the time stamped for that sample (0 if it failed).
+template <typename Send>
+std::vector<std::int64_t> stream(const Options& o, std::size_t total, Send send) {
+  std::vector<std::int64_t> sent(total, 0);
+  const auto period = static_cast<std::int64_t>(1e9 / o.rate_hz);
+  const std::int64_t t0 = now_ns() + 1'000'000;
+  for (std::size_t seq = 0; seq < total; ++seq) {
+    sleep_until_ns(t0 + static_cast<std::int64_t>(seq) * period);
+    sent[seq] = send(seq);
+  }
+  return sent;
+}
+
+void latencies(PathResult& r, const Options& o, const std::vector<std::int64_t>& sent,
+               const std::vector<std::int64_t>& received) {
+  r.measured = o.samples;
+  for (std::size_t seq = o.warmup; seq < sent.size(); ++seq) {
+    if (sent[seq] != 0 && received[seq] != 0) r.latency_ns.push_back(received[seq] - sent[seq]);
+  }
+}
+
+PathResult run_rsms_path(const Options& o) {
+  PathResult r;
+  r.name = "rsms";
+  r.description =
+      "camera-link frames written into two ptys -> AcquisitionComponent (decode, pair) -> StereoCentroids on "
+      "TypedWriter -> TypedReader";
+  const std::size_t total = o.warmup + o.samples;
+  const std::string partition = "rsms-e2e-" + std::to_string(getpid()) + "-rsms";
+  std::unique_ptr<Receiver> receiver = make_receiver(o, partition, total);  // forks before threads start
+  rsms::dds::DdsParticipant participant(participant_options(o, partition, "rsms-e2e-pub"));
+  Writer writer(participant, rsms::dds::kStereoCentroidsTopic);
+  std::array<Pty, 2> ptys;
+
+  boost::asio::io_context io;
+  rsms::acquisition::AcquisitionConfig ac;
+  ac.serial_devices = {ptys[0].slave_name, ptys[1].slave_name};
+  ac.trigger_source = rsms::acquisition::TriggerSource::kExternal;
+  std::atomic<int> links_open{0};
+  std::atomic<std::size_t> published{0}, refused{0};
+  auto acq = std::make_unique<rsms::acquisition::AcquisitionComponent>(
+      io, ac,
+      [&](const StereoCentroids& s) {
+        if (!writer.write(s)) refused.fetch_add(1);
+        published.fetch_add(1, std::memory_order_release);
+      },
+      rsms::acquisition::AcquisitionComponent::TriggerOutput{},
+      [&](int, rsms::platform::LinkState state, const std::string&) {
+        if (state == rsms::platform::LinkState::kOpen) links_open.fetch_add(1);
+      });
+  auto guard = boost::asio::make_work_guard(io);
+  acq->start();
+  std::thread acquisition_thread([&] { io.run(); });
+
+  const auto ready_by = Clock::now() + 10s;
+  while (links_open.load() < 2 && Clock::now() < ready_by) std::this_thread::sleep_for(5ms);
+  const bool links_ok = links_open.load() >= 2;
+  bool ready = links_ok && receiver->wait_ready(10s);
+  while (ready && writer.matched_readers() < 1 && Clock::now() < ready_by) std::this_thread::sleep_for(5ms);
+  ready = ready && writer.matched_readers() >= 1;
+
+  if (ready) {
+    rsms::acquisition::CameraFrame left, right;
+    std::byte left_bytes[rsms::acquisition::kMaxFrameBytes], right_bytes[rsms::acquisition::kMaxFrameBytes];
+    const std::vector<std::int64_t> sent = stream(o, total, [&](std::size_t seq) -> std::int64_t {
+      fill_frame(seq, 0, left);
+      fill_frame(seq, 1, right);
+      const std::size_t nl = rsms::acquisition::encode_frame(left, left_bytes);
+      const std::size_t nr = rsms::acquisition::encode_frame(right, right_bytes);
+      rsms::acquisition::Trigger t;
+      t.seq_no = seq;
+      t.revolution = static_cast<std::uint32_t>(seq / 7);
+      t.k = static_cast<std::uint16_t>(seq % 7);
+      t.azimuth_deg = 360.0 * t.k / 7.0;
+      t.time = std::chrono::nanoseconds(now_ns());
+      acq->on_external_trigger(t);  // posted before the bytes exist: the sample is open first
+      if (!ptys[0].write_all(left_bytes, nl)) return 0;
+      const std::int64_t stamp = now_ns();  // just before the last byte is handed over
+      return ptys[1].write_all(right_bytes, nr) ? stamp : 0;
+    });
+    const auto drained_by = Clock::now() + 2s;
+    while (published.load(std::memory_order_acquire) < total && Clock::now() < drained_by) {
+      std::this_thread::sleep_for(1ms);
+    }
+    latencies(r, o, sent, receiver->collect(total, 2s));
+    if (refused.load() != 0) r.error = std::to_string(refused.load()) + " samples refused by the DDS writer";
+  } else {
+    r.measured = o.samples;
+    r.error = links_ok ? "the DDS reader and writer did not match within 10 s" : "the pty links did not open";
+    receiver->collect(total, 0ms);
+  }
+
+  std::atomic<bool> stopped{false};
+  acq->stop_triggers();
+  acq->stop([&] { stopped.store(true); });
+  const auto stop_by = Clock::now() + 5s;
+  while (!stopped.load() && Clock::now() < stop_by) std::this_thread::sleep_for(1ms);
+  guard.reset();
+  io.stop();
+  acquisition_thread.join();
+  acq.reset();
+  receiver.reset();
+  return r;
+}
+
+PathResult run_bare_path(const Options& o) {
+  PathResult r;
+  r.name = "fastdds_bare";
+  r.description = "the same StereoCentroids (8 + 8 blobs) written by a TypedWriter straight to the TypedReader";
+  const std::size_t total = o.warmup + o.samples;
+  const std::string partition = "rsms-e2e-" + std::to_string(getpid()) + "-bare";
+  std::unique_ptr<Receiver> receiver = make_receiver(o, partition, total);
+  rsms::dds::DdsParticipant participant(participant_options(o, partition, "rsms-e2e-pub"));
+  Writer writer(participant, rsms::dds::kStereoCentroidsTopic);
+
+  const auto ready_by = Clock::now() + 10s;
+  bool ready = receiver->wait_ready(10s);
+  while (ready && writer.matched_readers() < 1 && Clock::now() < ready_by) std::this_thread::sleep_for(5ms);
+  ready = ready && writer.matched_readers() >= 1;
+  if (!ready) {
+    r.measured = o.samples;
+    r.error = "the DDS reader and writer did not match within 10 s";
+    receiver->collect(total, 0ms);
+    return r;
+  }
+
+  // What the acquisition publishes for a complete trigger, field for field.
+  StereoCentroids m;
+  rsms::acquisition::CameraFrame frame;
+  std::size_t refused = 0;
+  const std::vector<std::int64_t> sent = stream(o, total, [&](std::size_t seq) -> std::int64_t {
+    m.seq_no(seq);
+    m.revolution(static_cast<std::uint32_t>(seq / 7));
+    m.k(static_cast<std::uint16_t>(seq % 7));
+    m.triggers_per_rev(7);
+    m.azimuth_deg(360.0 * m.k() / 7.0);
+    m.complete(true);
+    for (std::uint8_t cam = 0; cam < 2; ++cam) {
+      fill_frame(seq, cam, frame);
+      rsms::CameraCentroids& c = cam == 0 ? m.left() : m.right();
+      c.received(true);
+      c.frame_counter(frame.frame_counter);
+      c.frame_flags(frame.flags);
+      c.blobs().resize(frame.blob_count);
+      for (std::size_t b = 0; b < frame.blob_count; ++b) {
+        c.blobs()[b].x_px(frame.blobs[b].x_px);
+        c.blobs()[b].y_px(frame.blobs[b].y_px);
+        c.blobs()[b].area_px(frame.blobs[b].area_px);
+      }
+    }
+    const std::int64_t stamp = now_ns();
+    m.trigger_time_ns(stamp);
+    m.frame_bytes_time_ns(stamp);
+    if (!writer.write(m)) {
+      ++refused;
+      return 0;
+    }
+    return stamp;
+  });
+  latencies(r, o, sent, receiver->collect(total, 2s));
+  if (refused != 0) r.error = std::to_string(refused) + " samples refused by the DDS writer";
+  return r;
+}
+
+// --- report ----------------------------------------------------------------------------------------------
+
+struct Stats {
+  std::int64_t min = 0, p50 = 0, p90 = 0, p99 = 0, max = 0;
+  double mean = 0.0;
+};
+
+Stats stats_of(std::vector<std::int64_t> v) {
+  Stats s;
+  if (v.empty()) return s;
+  std::sort(v.begin(), v.end());
+  auto rank = [&](double p) {  // nearest rank
+    const auto i = static_cast<std::size_t>(std::ceil(p * static_cast<double>(v.size())));
+    return v[std::min(v.size(), std::max<std::size_t>(1, i)) - 1];
+  };
+  s.min = v.front();
+  s.p50 = rank(0.50);
+  s.p90 = rank(0.90);
+  s.p99 = rank(0.99);
+  s.max = v.back();
+  double sum = 0.0;
+  for (const auto x : v) sum += static_cast<double>(x);
+  s.mean = sum / static_cast<double>(v.size());
+  return s;
+}
+
+std::string path_json(const PathResult& r, const Stats& s) {
+  namespace json = rsms::cli::json;
+  std::ostringstream o;
+  o << "{\"description\": " << json::string(r.description) << ", \"measured\": " << r.measured
+    << ", \"received\": " << r.latency_ns.size() << ", \"lost\": " << (r.measured - r.latency_ns.size())
+    << ", \"min_ns\": " << s.min << ", \"p50_ns\": " << s.p50 << ", \"p90_ns\": " << s.p90 << ", \"p99_ns\": " << s.p99
+    << ", \"max_ns\": " << s.max << ", \"mean_ns\": " << json::number(s.mean)
+    << ", \"error\": " << json::string(r.error) << "}";
+  return o.str();
+}
+
+std::optional<Options> parse(int argc, char** argv, std::string& error) {
+  Options o;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--subscriber") {
+      o.subscriber = true;
+      continue;
+    }
+    if (i + 1 >= argc) {
+      error = "option " + a + " needs a value (or is unknown)";
+      return std::nullopt;
+    }
+    const std::string v = argv[++i];
+    char* end = nullptr;
+    const double x = std::strtod(v.c_str(), &end);
+    const bool numeric = end != v.c_str() && *end == '\0' && std::isfinite(x);
+    auto bad = [&](const char* bound) {
+      error = a + " " + v + ": must be " + bound;
+      return std::nullopt;
+    };
+    if (a == "--samples") {
+      if (!numeric || x < 10 || x > 1e6) return bad("10..1000000");
+      o.samples = static_cast<std::size_t>(x);
+    } else if (a == "--warmup") {
+      if (!numeric || x < 0 || x > 1e5) return bad("0..100000");
+      o.warmup = static_cast<std::size_t>(x);
+    } else if (a == "--rate") {
+      if (!numeric || x < 1 || x > 20000) return bad("1..20000 Hz");
+      o.rate_hz = x;
+    } else if (a == "--domain") {
+      if (!numeric || x < 0 || x > 232) return bad("0..232");
+      o.domain = static_cast<int>(x);
+    } else if (a == "--mode") {
+      if (v != "same-process" && v != "two-process") return bad("same-process or two-process");
+      o.two_process = v == "two-process";
+    } else if (a == "--json") {
+      o.json_file = v;
+    } else if (a == "--partition") {
+      o.partition = v;
+    } else if (a == "--deadline-s") {
+      if (!numeric || x <= 0) return bad("> 0");
+      o.deadline_s = x;
+    } else {
+      error = "unknown option " + a;
+      return std::nullopt;
+    }
+  }
+  return o;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--help") == 0 || std::strcmp(argv[i], "-h") == 0) {
+      std::fputs(kUsage, stdout);
+      return 0;
+    }
+  }
+  std::string error;
+  const std::optional<Options> parsed = parse(argc, argv, error);
+  if (!parsed) {
+    std::fprintf(stderr, "rsms_e2e_latency: %s\n%s", error.c_str(), kUsage);
+    return 2;
+  }
+  const Options& o = *parsed;
+  ::signal(SIGPIPE, SIG_IGN);  // a subscriber that died must not kill us mid-write
+  try {
+    if (o.subscriber) return run_subscriber(o);
+
+    const PathResult rsms_path = run_rsms_path(o);
+    const PathResult bare_path = run_bare_path(o);
+    const Stats rs = stats_of(rsms_path.latency_ns), bs = stats_of(bare_path.latency_ns);
+    const double ratio_p99 = bs.p99 > 0 ? static_cast<double>(rs.p99) / static_cast<double>(bs.p99) : 0.0;
+    const double ratio_p50 = bs.p50 > 0 ? static_cast<double>(rs.p50) / static_cast<double>(bs.p50) : 0.0;
+    const char* mode = o.two_process ? "two-process" : "same-process";
+
+    std::printf(
+        "rsms_e2e_latency: %s, %zu samples (+%zu warm-up) per path at %.0f Hz, domain %d, rsms::StereoCentroids "
+        "8 + 8 blobs, UDPv4 loopback (rsms.participant.loopback)\n",
+        mode, o.samples, o.warmup, o.rate_hz, o.domain);
+    std::printf("%-46s %11s %9s %9s %9s %9s\n", "path (latency in us)", "received", "p50", "p90", "p99", "max");
+    for (const auto* p : {&rsms_path, &bare_path}) {
+      const Stats& s = p == &rsms_path ? rs : bs;
+      const char* label =
+          p == &rsms_path ? "RSMS host path (pty bytes -> reader)" : "Fast DDS bare one-way (writer -> reader)";
+      std::printf("%-46s %5zu/%-5zu %9.1f %9.1f %9.1f %9.1f%s%s\n", label, p->latency_ns.size(), p->measured,
+                  static_cast<double>(s.p50) * 1e-3, static_cast<double>(s.p90) * 1e-3,
+                  static_cast<double>(s.p99) * 1e-3, static_cast<double>(s.max) * 1e-3, p->error.empty() ? "" : "  ",
+                  p->error.c_str());
+    }
+    std::printf("ratio RSMS / bare: p50 %.2f, p99 %.2f (target: RSMS p99 <= 300 us, ratio p99 <= 3)\n", ratio_p50,
+                ratio_p99);
+
+    if (!o.json_file.empty()) {
+      std::ofstream f(o.json_file);
+      f << "{\"tool\": \"rsms_e2e_latency\", \"mode\": \"" << mode << "\", \"samples\": " << o.samples
+        << ", \"warmup\": " << o.warmup << ", \"rate_hz\": " << rsms::cli::json::number(o.rate_hz)
+        << ", \"domain\": " << o.domain
+        << ", \"message\": \"rsms::StereoCentroids, 8 blobs per camera\", \"transport\": \"UDPv4 on 127.0.0.1 "
+           "(rsms.participant.loopback, no shared memory)\", \"clock\": \"CLOCK_MONOTONIC\",\n \"paths\": {\n  "
+           "\"rsms\": "
+        << path_json(rsms_path, rs) << ",\n  \"fastdds_bare\": " << path_json(bare_path, bs)
+        << "},\n \"ratio_p50\": " << rsms::cli::json::number(ratio_p50)
+        << ", \"ratio_p99\": " << rsms::cli::json::number(ratio_p99) << "}\n";
+      if (!f) {
+        std::fprintf(stderr, "rsms_e2e_latency: cannot write %s\n", o.json_file.c_str());
+        return 1;
+      }
+    }
+    const bool ok = rsms_path.error.empty() && bare_path.error.empty() &&
+                    rsms_path.latency_ns.size() == rsms_path.measured &&
+                    bare_path.latency_ns.size() == bare_path.measured;
+    return ok ? 0 : 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "rsms_e2e_latency: %s\n", e.what());
+    return 1;
+  }
+}
