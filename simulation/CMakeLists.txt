@@ -17,8 +17,10 @@ rsms_add_library(rsms_simulated_cameras
 # The image renderer of the virtual rig (issue 4 items 2 and 6b): chessboard views for calibration and the
 # target at any blade pose, through the true camera models (docs/rendering.md).
 rsms_add_library(rsms_image_renderer
-  SOURCES pixel_ray_map.cpp image_sensor.cpp chessboard_renderer.cpp
+  SOURCES pixel_ray_map.cpp image_sensor.cpp chessboard_renderer.cpp image_renderer.cpp
   DEPS rsms_simulation opencv_core opencv_imgproc)
+target_compile_definitions(rsms_image_renderer PRIVATE
+  RSMS_RENDER_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/config/render.yaml")
 
 # What the estimation receives from a smart camera for an image (firmware model + camera link quantisation).
 rsms_add_library(rsms_camera_blobs SOURCES camera_blobs.cpp DEPS rsms_smart_camera rsms_estimation opencv_core)

@@ -5,5 +5,5 @@ rsms_add_test(rsms_simulation_tests
 rsms_add_test(rsms_rotor_model_tests SOURCES rotor_model_test.cpp DEPS rsms_rotor_model)
 rsms_add_test(rsms_simulated_camera_tests SOURCES simulated_camera_test.cpp DEPS rsms_simulated_cameras)
 rsms_add_test(rsms_image_renderer_tests
-  SOURCES chessboard_renderer_test.cpp
+  SOURCES chessboard_renderer_test.cpp image_renderer_test.cpp
   DEPS rsms_image_renderer opencv_calib3d opencv_imgproc)
