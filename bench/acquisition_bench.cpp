@@ -1,5 +1,6 @@
-// Acquisition core throughput: frame decoding (target >= 5 M frames/s, LLR-ACQ-017), encoding, and stereo
-// assembly. Run: rsms_acquisition_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+// Acquisition core throughput: frame decoding (target >= 5 M frames/s, LLR-ACQ-017; and its cost against the
+// blob count, 8 to 32), encoding, and stereo assembly. Run: rsms_acquisition_bench --benchmark_repetitions=5
+// --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
 #include <vector>
@@ -42,6 +43,32 @@ void BM_DecodeFrames(benchmark::State& state) {
   if (decoder.counters().frames_rejected() != 0) state.SkipWithError("decoder rejected a valid frame");
 }
 BENCHMARK(BM_DecodeFrames);
+
+// Scaling (issue 9 item 2): the same 1000-frame stream with 8 to 32 blobs per frame (the link's maximum).
+void BM_DecodeFrames_BlobCount(benchmark::State& state) {
+  const auto blobs = static_cast<std::uint8_t>(state.range(0));
+  std::vector<std::byte> stream;
+  for (std::uint32_t i = 0; i < 1000; ++i) {
+    CameraFrame f = eight_blob_frame(i);
+    f.blob_count = blobs;
+    for (int b = 8; b < blobs; ++b) f.blobs[b] = {20.0F + 19.0F * b, 400.0F + 0.5F * b, 150.0F + b};
+    std::byte buf[kMaxFrameBytes];
+    const std::size_t n = encode_frame(f, buf);
+    stream.insert(stream.end(), buf, buf + n);
+  }
+  std::uint64_t sum = 0;
+  FrameDecoder decoder([&sum](const CameraFrame& f) { sum += f.blob_count; });
+  for (auto _ : state) {
+    for (std::size_t at = 0; at < stream.size(); at += 4096) {
+      decoder.feed({stream.data() + at, std::min<std::size_t>(4096, stream.size() - at)});
+    }
+    benchmark::DoNotOptimize(sum);
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * 1000);
+  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * stream.size()));
+  if (decoder.counters().frames_rejected() != 0) state.SkipWithError("decoder rejected a valid frame");
+}
+BENCHMARK(BM_DecodeFrames_BlobCount)->DenseRange(8, 32, 8);
 
 void BM_EncodeFrame(benchmark::State& state) {
   const CameraFrame f = eight_blob_frame(42);

@@ -8,6 +8,7 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <opencv2/core.hpp>
@@ -54,6 +55,30 @@ const cv::Mat& target_image() {
     return m;
   }();
   return img;
+}
+
+// Scaling (issue 9 item 2): the same kind of image with n = 8..32 disks on an 8 x 4 grid, filled row by row.
+const cv::Mat& grid_image(int n) {
+  static std::array<cv::Mat, 33> images;
+  cv::Mat& m = images[static_cast<std::size_t>(n)];
+  if (!m.empty()) return m;
+  m.create(480, 640, CV_8UC1);
+  for (int y = 0; y < m.rows; ++y) {
+    for (int x = 0; x < m.cols; ++x) {
+      m.at<std::uint8_t>(y, x) = cv::saturate_cast<std::uint8_t>(200.0 + 20.0 * x / m.cols + 10.0 * y / m.rows);
+    }
+  }
+  for (int i = 0; i < n; ++i) {
+    const double x = 45.0 + 78.0 * (i % 8) + 0.31 * i, y = 70.0 + 110.0 * (i / 8) + 0.57 * i;
+    cv::circle(m, cv::Point(static_cast<int>(std::lround(x * 16)), static_cast<int>(std::lround(y * 16))),
+               static_cast<int>(std::lround((11.5 + 0.05 * i) * 16)), cv::Scalar(30), cv::FILLED, cv::LINE_AA, kShift);
+  }
+  cv::Mat noise(m.size(), CV_16SC1), wide;
+  cv::RNG(1).fill(noise, cv::RNG::NORMAL, 0.0, 3.0);
+  m.convertTo(wide, CV_16SC1);
+  wide += noise;
+  wide.convertTo(m, CV_8UC1);
+  return m;
 }
 
 BlobExtractorConfig config() {
@@ -211,6 +236,35 @@ void BM_Ours_Extract_SunlitImage(benchmark::State& state) {
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
 }
 BENCHMARK(BM_Ours_Extract_SunlitImage);
+
+void BM_Ours_Extract_BlobCount(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const cv::Mat& img = grid_image(n);
+  BlobExtractor extractor(config());
+  std::size_t found = 0;
+  for (auto _ : state) {
+    const BlobExtraction e = extractor.extract(img.data, img.cols, img.rows, static_cast<std::ptrdiff_t>(img.step));
+    found = e.blobs.size();
+    benchmark::DoNotOptimize(e.blobs.data());
+    benchmark::ClobberMemory();
+  }
+  if (found != static_cast<std::size_t>(n)) state.SkipWithError("the extractor did not find every disk");
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
+}
+BENCHMARK(BM_Ours_Extract_BlobCount)->DenseRange(8, 32, 8);
+
+void BM_OpenCv_ThresholdConnectedComponentsWithStats_BlobCount(benchmark::State& state) {
+  const cv::Mat& img = grid_image(static_cast<int>(state.range(0)));
+  cv::Mat binary, labels, stats, centroids;
+  int components = 0;
+  for (auto _ : state) {
+    components = connected_components(img, binary, labels, stats, centroids);
+    benchmark::ClobberMemory();
+  }
+  if (components - 1 != state.range(0)) state.SkipWithError("OpenCV did not find every disk");
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()));
+}
+BENCHMARK(BM_OpenCv_ThresholdConnectedComponentsWithStats_BlobCount)->DenseRange(8, 32, 8);
 
 // Reference: one pass over the image that only binarises it.
 void BM_OpenCv_Threshold(benchmark::State& state) {

@@ -130,19 +130,29 @@ rsms::dds::ParticipantOptions participant_options(const Options& o, const std::s
 
 // --- the receiving side ----------------------------------------------------------------------------------
 
-// A reader that stamps each complete sample's arrival by its seq no (0 = not received).
+// What the reader saw of one sample: when it arrived, and when the acquisition had read its last byte
+// (StereoCentroids.frame_bytes_time_ns, the same clock), which splits the RSMS path at the link. 0 = none.
+struct Arrival {
+  std::int64_t received_ns = 0;
+  std::int64_t bytes_read_ns = 0;
+};
+
+// A reader that stamps each complete sample's arrival by its seq no.
 class ReceiveLog {
  public:
   ReceiveLog(const rsms::dds::ParticipantOptions& options, std::size_t total)
       : participant_(options),
         times_(total),
+        bytes_read_(total),
         reader_(participant_, rsms::dds::kStereoCentroidsTopic, {[this](StereoCentroids&& s) { on_sample(s); }, {}}) {}
 
   bool matched() const { return reader_.matched_writers() > 0; }
   std::size_t received() const { return received_.load(std::memory_order_acquire); }
-  std::vector<std::int64_t> times() const {
-    std::vector<std::int64_t> out(times_.size());
-    for (std::size_t i = 0; i < out.size(); ++i) out[i] = times_[i].load(std::memory_order_acquire);
+  std::vector<Arrival> times() const {
+    std::vector<Arrival> out(times_.size());
+    for (std::size_t i = 0; i < out.size(); ++i) {
+      out[i] = {times_[i].load(std::memory_order_acquire), bytes_read_[i].load(std::memory_order_acquire)};
+    }
     return out;
   }
 
@@ -150,6 +160,7 @@ class ReceiveLog {
   void on_sample(const StereoCentroids& s) {
     const std::int64_t t = now_ns();  // first: what follows is not the bus's time
     if (!s.complete() || s.seq_no() >= times_.size()) return;
+    bytes_read_[s.seq_no()].store(s.frame_bytes_time_ns(), std::memory_order_release);
     std::int64_t expected = 0;
     if (times_[s.seq_no()].compare_exchange_strong(expected, t, std::memory_order_acq_rel)) {
       received_.fetch_add(1, std::memory_order_acq_rel);
@@ -158,6 +169,7 @@ class ReceiveLog {
 
   rsms::dds::DdsParticipant participant_;  // first: outlives the reader
   std::vector<std::atomic<std::int64_t>> times_;
+  std::vector<std::atomic<std::int64_t>> bytes_read_;
   std::atomic<std::size_t> received_{0};
   Reader reader_;
 };
@@ -168,7 +180,7 @@ class Receiver {
  public:
   virtual ~Receiver() = default;
   virtual bool wait_ready(std::chrono::milliseconds bound) = 0;
-  virtual std::vector<std::int64_t> collect(std::size_t total, std::chrono::milliseconds grace) = 0;
+  virtual std::vector<Arrival> collect(std::size_t total, std::chrono::milliseconds grace) = 0;
 };
 
 class LocalReceiver : public Receiver {
@@ -179,7 +191,7 @@ class LocalReceiver : public Receiver {
     while (!log_.matched() && Clock::now() < end) std::this_thread::sleep_for(5ms);
     return log_.matched();
   }
-  std::vector<std::int64_t> collect(std::size_t total, std::chrono::milliseconds grace) override {
+  std::vector<Arrival> collect(std::size_t total, std::chrono::milliseconds grace) override {
     const auto end = Clock::now() + grace;
     while (log_.received() < total && Clock::now() < end) std::this_thread::sleep_for(1ms);
     return log_.times();
@@ -235,7 +247,7 @@ class ChildReceiver : public Receiver {
     return text_.find("READY\n") != std::string::npos;
   }
 
-  std::vector<std::int64_t> collect(std::size_t total, std::chrono::milliseconds grace) override {
+  std::vector<Arrival> collect(std::size_t total, std::chrono::milliseconds grace) override {
     // The child ends by itself when it has everything; after `grace` it is told to end (stdin closed).
     const auto tell = Clock::now() + grace;
     const auto end = tell + 10s;
@@ -243,13 +255,13 @@ class ChildReceiver : public Receiver {
       if (Clock::now() >= tell) close_stdin();
       if (!read_some(std::min(end, Clock::now() + 50ms)) && child_exited_) break;
     }
-    std::vector<std::int64_t> times(total, 0);
+    std::vector<Arrival> times(total);
     std::istringstream lines(text_);
     std::string line;
     while (std::getline(lines, line)) {  // anything else the child printed (Fast DDS logs) is skipped
       unsigned long long seq = 0;
-      long long t = 0;
-      if (std::sscanf(line.c_str(), "R %llu %lld", &seq, &t) == 2 && seq < total) times[seq] = t;
+      long long t = 0, read = 0;
+      if (std::sscanf(line.c_str(), "R %llu %lld %lld", &seq, &t, &read) == 3 && seq < total) times[seq] = {t, read};
     }
     close_stdin();
     reap(5s);
@@ -315,13 +327,14 @@ int run_subscriber(const Options& o) {
       if (::read(0, buf, sizeof buf) <= 0) stdin_open = false;  // EOF: the parent says stop
     }
   }
-  const std::vector<std::int64_t> times = log.times();
+  const std::vector<Arrival> times = log.times();
   std::string out;
   out.reserve(times.size() * 32);
   char line[64];
   for (std::size_t i = 0; i < times.size(); ++i) {
-    if (times[i] == 0) continue;
-    std::snprintf(line, sizeof line, "R %zu %lld\n", i, static_cast<long long>(times[i]));
+    if (times[i].received_ns == 0) continue;
+    std::snprintf(line, sizeof line, "R %zu %lld %lld\n", i, static_cast<long long>(times[i].received_ns),
+                  static_cast<long long>(times[i].bytes_read_ns));
     out += line;
   }
   out += "END\n";
@@ -342,7 +355,9 @@ struct PathResult {
   std::string description;
   std::size_t measured = 0;
   std::vector<std::int64_t> latency_ns;  // of the measured samples received
-  std::string error;                     // set if the path could not run
+  // RSMS path, split at the link: last byte handed over -> read by the acquisition; read -> reader.
+  std::vector<std::int64_t> link_ns, after_read_ns;
+  std::string error;  // set if the path could not run
 };
 
 // A pseudo-terminal in raw mode; the acquisition opens the slave by name like an RS-422 device.
@@ -395,10 +410,16 @@ std::vector<std::int64_t> stream(const Options& o, std::size_t total, Send send)
 }
 
 void latencies(PathResult& r, const Options& o, const std::vector<std::int64_t>& sent,
-               const std::vector<std::int64_t>& received) {
+               const std::vector<Arrival>& received, bool split) {
   r.measured = o.samples;
   for (std::size_t seq = o.warmup; seq < sent.size(); ++seq) {
-    if (sent[seq] != 0 && received[seq] != 0) r.latency_ns.push_back(received[seq] - sent[seq]);
+    const Arrival& a = received[seq];
+    if (sent[seq] == 0 || a.received_ns == 0) continue;
+    r.latency_ns.push_back(a.received_ns - sent[seq]);
+    if (split) {
+      r.link_ns.push_back(a.bytes_read_ns - sent[seq]);
+      r.after_read_ns.push_back(a.received_ns - a.bytes_read_ns);
+    }
   }
 }
 
@@ -465,7 +486,7 @@ PathResult run_rsms_path(const Options& o) {
     while (published.load(std::memory_order_acquire) < total && Clock::now() < drained_by) {
       std::this_thread::sleep_for(1ms);
     }
-    latencies(r, o, sent, receiver->collect(total, 2s));
+    latencies(r, o, sent, receiver->collect(total, 2s), true);
     if (refused.load() != 0) r.error = std::to_string(refused.load()) + " samples refused by the DDS writer";
   } else {
     r.measured = o.samples;
@@ -540,7 +561,7 @@ PathResult run_bare_path(const Options& o) {
     }
     return stamp;
   });
-  latencies(r, o, sent, receiver->collect(total, 2s));
+  latencies(r, o, sent, receiver->collect(total, 2s), false);
   if (refused != 0) r.error = std::to_string(refused) + " samples refused by the DDS writer";
   return r;
 }
@@ -577,8 +598,13 @@ std::string path_json(const PathResult& r, const Stats& s) {
   o << "{\"description\": " << json::string(r.description) << ", \"measured\": " << r.measured
     << ", \"received\": " << r.latency_ns.size() << ", \"lost\": " << (r.measured - r.latency_ns.size())
     << ", \"min_ns\": " << s.min << ", \"p50_ns\": " << s.p50 << ", \"p90_ns\": " << s.p90 << ", \"p99_ns\": " << s.p99
-    << ", \"max_ns\": " << s.max << ", \"mean_ns\": " << json::number(s.mean)
-    << ", \"error\": " << json::string(r.error) << "}";
+    << ", \"max_ns\": " << s.max << ", \"mean_ns\": " << json::number(s.mean);
+  if (!r.link_ns.empty()) {
+    const Stats link = stats_of(r.link_ns), after = stats_of(r.after_read_ns);
+    o << ", \"link_p50_ns\": " << link.p50 << ", \"link_p99_ns\": " << link.p99
+      << ", \"read_to_reader_p50_ns\": " << after.p50 << ", \"read_to_reader_p99_ns\": " << after.p99;
+  }
+  o << ", \"error\": " << json::string(r.error) << "}";
   return o.str();
 }
 
@@ -672,6 +698,14 @@ int main(int argc, char** argv) {
                   static_cast<double>(s.p50) * 1e-3, static_cast<double>(s.p90) * 1e-3,
                   static_cast<double>(s.p99) * 1e-3, static_cast<double>(s.max) * 1e-3, p->error.empty() ? "" : "  ",
                   p->error.c_str());
+    }
+    if (!rsms_path.link_ns.empty()) {
+      const Stats link = stats_of(rsms_path.link_ns), after = stats_of(rsms_path.after_read_ns);
+      std::printf(
+          "  RSMS split at the link: bytes handed to the pty -> read by the acquisition p50 %.1f p99 %.1f; "
+          "read -> reader p50 %.1f p99 %.1f\n",
+          static_cast<double>(link.p50) * 1e-3, static_cast<double>(link.p99) * 1e-3,
+          static_cast<double>(after.p50) * 1e-3, static_cast<double>(after.p99) * 1e-3);
     }
     std::printf("ratio RSMS / bare: p50 %.2f, p99 %.2f (target: RSMS p99 <= 300 us, ratio p99 <= 3)\n", ratio_p50,
                 ratio_p99);

@@ -4,7 +4,7 @@
 // rig, 0.05 px noise), cycling through the 40 cases; the peer is cv::undistortPoints + cv::triangulatePoints
 // + a Kabsch fit with cv::SVD on the same centroids with the true labels (no matching, no checks, no sigma:
 // the peer is given the easier job). Recovery: the same cases with one disk displaced/extra (spurious) or
-// removed (missing). Run:
+// removed (missing). Disk matching alone: the splitting line vs the paper's earlier methods, per image. Run:
 //   build-*/bench/rsms_sample_estimation_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 // The medians and the ratio estimator/peer are printed at the end. Budget: estimate <= 5 us, recovery <= 50 us.
 #include <benchmark/benchmark.h>
@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "components/estimation/disk_matcher.hpp"
 #include "components/estimation/sample_estimator.hpp"
 #include "simulation/accuracy_campaign.hpp"
 
@@ -78,6 +79,41 @@ void BM_Recovery_Missing(benchmark::State& state) {
   run_estimator(state, frames().missing, estimation::SampleStatus::kRecovered);
 }
 BENCHMARK(BM_Recovery_Missing);
+
+// Disk matching alone (paper §3.2), per image of 8 blobs, left images of the 40 cases: the splitting line
+// against the paper's earlier methods behind the same function (which mislabel some cases; their time is
+// the peer's, not a claim that they would do).
+void run_matcher(benchmark::State& state, estimation::MatchingMethod method) {
+  const Frames& f = frames();
+  const estimation::MatchingLayout layout = estimation::make_matching_layout(f.rig.stereo, f.target);
+  std::vector<std::vector<Eigen::Vector2d>> images;
+  for (const auto& s : f.clean) {
+    std::vector<Eigen::Vector2d> uv;
+    for (const auto& b : s.left.blobs) uv.push_back(b.uv);
+    images.push_back(std::move(uv));
+  }
+  std::size_t i = 0, failed = 0;
+  for (auto _ : state) {
+    const auto labels = estimation::match_disks(images[i], layout.left, method);
+    failed += labels ? 0 : 1;
+    benchmark::DoNotOptimize(labels);
+    i = i + 1 == images.size() ? 0 : i + 1;
+  }
+  benchmark::DoNotOptimize(failed);
+}
+
+void BM_MatchDisks_SplittingLine(benchmark::State& state) {
+  run_matcher(state, estimation::MatchingMethod::kSplittingLine);
+}
+BENCHMARK(BM_MatchDisks_SplittingLine);
+
+void BM_MatchDisks_HorizontalSpacing(benchmark::State& state) {
+  run_matcher(state, estimation::MatchingMethod::kHorizontalSpacing);
+}
+BENCHMARK(BM_MatchDisks_HorizontalSpacing);
+
+void BM_MatchDisks_LineFit(benchmark::State& state) { run_matcher(state, estimation::MatchingMethod::kLineFit); }
+BENCHMARK(BM_MatchDisks_LineFit);
 
 // The OpenCV-only peer: undistort, triangulate, move to the hub frame, Kabsch with cv::SVD, read the angles.
 void BM_SampleEstimate_OpenCvPeer(benchmark::State& state) {

@@ -1,0 +1,436 @@
+#!/usr/bin/env python3
+"""Turns the raw outputs of bench/run into results.json and BENCHMARKS.md (issue 9 item 3, LLR-BENCH-002).
+
+Inputs (--raw DIR): one Google Benchmark JSON per program (<program>.json), the latency tool's JSON per mode
+(e2e_latency_<mode>.json) and the acquisition throughput tool's text (acquisition_throughput.txt).
+
+results.json: {"machine": {...}, "stages": [{"name", "benchmark", "median_ns", "p99_ns", "peer", "peer_median_ns",
+"ratio", "peers": [...]}], "scaling": [...], "targets": [...]}. Times are medians over the repetitions of
+CPU time per iteration (the machine is shared: CPU time is what the code costs, wall time adds whatever
+else ran), except where a stage says real_time. ratio = ours / peer: below 1, ours is faster. For the latency
+stages median_ns is the p50, p99_ns the p99, and the ratio that of the p99s.
+"""
+
+import argparse
+import datetime
+import json
+import os
+import pathlib
+import platform
+import re
+import subprocess
+import sys
+
+UNIT_NS = {"ns": 1.0, "us": 1e3, "ms": 1e6, "s": 1e9}
+
+# (stage, program, benchmark, time field, note, [(peer label, program, benchmark)]); the first peer is "the" peer.
+STAGES = [
+    ("Blob extraction (smart camera), 640 x 480 image, 8 disks", "rsms_blob_extraction_bench", "BM_Ours_Extract",
+     "cpu_time", "SSE2 runs + union-find, area selection, saturation alarm",
+     [("cv::threshold + cv::connectedComponentsWithStats", "rsms_blob_extraction_bench",
+       "BM_OpenCv_ThresholdConnectedComponentsWithStats"),
+      ("cv::threshold + cv::findContours + cv::moments", "rsms_blob_extraction_bench",
+       "BM_OpenCv_ThresholdFindContoursMoments"),
+      ("cv::SimpleBlobDetector", "rsms_blob_extraction_bench", "BM_OpenCv_SimpleBlobDetector"),
+      ("cv::threshold alone (reference: binarisation only)", "rsms_blob_extraction_bench", "BM_OpenCv_Threshold")]),
+    ("Smart camera per trigger: image -> blobs -> frame bytes", "rsms_blob_extraction_bench",
+     "BM_Ours_ImageToFrameBytes", "cpu_time", "", []),
+    ("Blob extraction, a third of the image in sunlight", "rsms_blob_extraction_bench", "BM_Ours_Extract_SunlitImage",
+     "cpu_time", "worst case of the saturation alarm", []),
+    ("Frame decoding, 1000 8-blob frames in 4 kB chunks", "rsms_acquisition_bench", "BM_DecodeFrames", "cpu_time",
+     "per 1000 frames", []),
+    ("Frame encoding, one 8-blob frame", "rsms_acquisition_bench", "BM_EncodeFrame", "cpu_time", "", []),
+    ("Stereo assembly: one trigger + its two frames", "rsms_acquisition_bench", "BM_AssembleStereoSample", "cpu_time",
+     "", []),
+    ("Disk matching, one image of 8 blobs (splitting line)", "rsms_sample_estimation_bench",
+     "BM_MatchDisks_SplittingLine", "cpu_time", "Table 3 cases, pattern C",
+     [("horizontal spacing (paper ref. [31]; mislabels some poses)", "rsms_sample_estimation_bench",
+       "BM_MatchDisks_HorizontalSpacing"),
+      ("least-squares line fit (mislabels some poses)", "rsms_sample_estimation_bench", "BM_MatchDisks_LineFit")]),
+    ("Undistort + triangulate 8 pairs", "rsms_geometry_bench", "BM_UndistortTriangulate8_Rsms", "cpu_time", "",
+     [("cv::undistortPoints + cv::triangulatePoints", "rsms_geometry_bench", "BM_UndistortTriangulate8_OpenCv")]),
+    ("Attitude: rigid fit of 8 points (paper's SVD)", "rsms_geometry_bench", "BM_Fit_Svd", "cpu_time", "",
+     [("Eigen::umeyama", "rsms_geometry_bench", "BM_Fit_EigenUmeyama"),
+      ("pseudoinverse method (paper §3.1)", "rsms_geometry_bench", "BM_Fit_Pseudoinverse")]),
+    ("1-sigma propagation per sample", "rsms_geometry_bench", "BM_SigmaPropagation", "cpu_time", "", []),
+    ("Geometry of one sample (triangulate, fit, sigma)", "rsms_geometry_bench", "BM_GeometrySample", "cpu_time", "",
+     []),
+    ("Estimation per stereo sample (match, triangulate, fit, checks, sigma)", "rsms_sample_estimation_bench",
+     "BM_SampleEstimate_Rsms", "cpu_time", "Table 3 cases, pattern C, 0.05 px noise",
+     [("OpenCV-only pipeline (true labels, no checks, no sigma)", "rsms_sample_estimation_bench",
+       "BM_SampleEstimate_OpenCvPeer")]),
+    ("7-of-8 recovery, one spurious disk", "rsms_sample_estimation_bench", "BM_Recovery_Spurious", "cpu_time",
+     "budget 50 us", [("estimation of a clean sample", "rsms_sample_estimation_bench", "BM_SampleEstimate_Rsms")]),
+    ("7-of-8 recovery, one missing disk", "rsms_sample_estimation_bench", "BM_Recovery_Missing", "cpu_time",
+     "budget 50 us", [("estimation of a clean sample", "rsms_sample_estimation_bench", "BM_SampleEstimate_Rsms")]),
+    ("Harmonics of one revolution (7 samples)", "rsms_geometry_bench", "BM_HarmonicsRevolution7", "cpu_time",
+     "no peer in the suite", []),
+    ("Recording read-back, 20,000 rows", "rsms_replay_bench", "BM_ReadRows_RecordingReader", "real_time",
+     "SELECT + CDR decode",
+     [("bare SQLite SELECT of the same rows", "rsms_replay_bench", "BM_ReadRows_BareSqliteSelect")]),
+    ("Reprocessing a recording, 20,000 samples", "rsms_replay_bench", "BM_Reprocess_Recording", "real_time",
+     "read + decode + estimate + compare",
+     [("bare estimator on blobs in memory", "rsms_replay_bench", "BM_Reprocess_BareEstimatorInMemory")]),
+]
+
+# (title, program, ours family, peer label, peer family): benchmarks with a /N argument.
+SCALING = [
+    ("Blob extraction vs disks per 640 x 480 image", "rsms_blob_extraction_bench", "BM_Ours_Extract_BlobCount",
+     "cv::threshold + cv::connectedComponentsWithStats", "BM_OpenCv_ThresholdConnectedComponentsWithStats_BlobCount"),
+    ("Frame decoding vs blobs per frame (1000 frames)", "rsms_acquisition_bench", "BM_DecodeFrames_BlobCount", None,
+     None),
+]
+
+
+def load_gbench(raw):
+    """{program: {benchmark name: {"cpu_time": ns, "real_time": ns, "repetitions": n}}} from the JSON files."""
+    out = {}
+    for path in sorted(raw.glob("rsms_*_bench.json")):
+        try:
+            data = json.loads(path.read_text())
+        except (OSError, json.JSONDecodeError) as e:
+            print(f"summarize.py: {path}: {e}", file=sys.stderr)
+            continue
+        runs = {}
+        for b in data.get("benchmarks", []):
+            if b.get("error_occurred"):
+                runs[b.get("run_name", b["name"]).removesuffix("/real_time")] = {
+                    "error": b.get("error_message", "error")}
+                continue
+            # "BM_X/real_time" (UseRealTime) and "BM_X" name the same benchmark here.
+            name = b.get("run_name", b["name"]).removesuffix("/real_time")
+            median = b.get("run_type") == "aggregate" and b.get("aggregate_name") == "median"
+            single = b.get("run_type", "iteration") == "iteration"
+            if not (median or (single and name not in runs)):
+                continue
+            scale = UNIT_NS[b.get("time_unit", "ns")]
+            runs[name] = {"cpu_time": b["cpu_time"] * scale, "real_time": b["real_time"] * scale,
+                          "repetitions": b.get("repetitions", 1)}
+        out[path.stem] = {"context": data.get("context", {}), "runs": runs}
+    return out
+
+
+def median_of(gb, program, bench, field):
+    run = gb.get(program, {}).get("runs", {}).get(bench)
+    if not run or "error" in run:
+        return None
+    return run[field]
+
+
+def stages_of(gb):
+    stages = []
+    for name, program, bench, field, note, peers in STAGES:
+        ours = median_of(gb, program, bench, field)
+        peer_rows = []
+        for label, peer_program, peer_bench in peers:
+            peer = median_of(gb, peer_program, peer_bench, field)
+            peer_rows.append({"name": label, "benchmark": f"{peer_program}/{peer_bench}", "median_ns": peer,
+                              "ratio": ours / peer if ours and peer else None})
+        first = peer_rows[0] if peer_rows else {}
+        stages.append({"name": name, "benchmark": f"{program}/{bench}", "time": field, "note": note,
+                       "median_ns": ours, "p99_ns": None, "peer": first.get("name"),
+                       "peer_median_ns": first.get("median_ns"), "ratio": first.get("ratio"), "peers": peer_rows})
+    return stages
+
+
+def scaling_of(gb):
+    tables = []
+    for title, program, ours, peer_label, peer in SCALING:
+        rows = []
+        runs = gb.get(program, {}).get("runs", {})
+        for n in (8, 16, 24, 32):
+            o = median_of(gb, program, f"{ours}/{n}", "cpu_time")
+            p = median_of(gb, program, f"{peer}/{n}", "cpu_time") if peer else None
+            if o is None and not runs:
+                continue
+            rows.append({"n": n, "median_ns": o, "peer_median_ns": p, "ratio": o / p if o and p else None})
+        tables.append({"name": title, "benchmark": f"{program}/{ours}", "peer": peer_label, "rows": rows})
+    return tables
+
+
+def latency_of(raw):
+    """The latency tool's reports, one stage per mode."""
+    stages = []
+    for mode in ("same-process", "two-process"):
+        path = raw / f"e2e_latency_{mode}.json"
+        if not path.exists():
+            continue
+        try:
+            data = json.loads(path.read_text())
+        except json.JSONDecodeError as e:
+            print(f"summarize.py: {path}: {e}", file=sys.stderr)
+            continue
+        r, b = data["paths"]["rsms"], data["paths"]["fastdds_bare"]
+        stages.append({
+            "name": f"End-to-end host latency, {mode} (pty bytes in -> DDS subscriber)",
+            "benchmark": f"rsms_e2e_latency --mode {mode}", "time": "latency", "mode": mode,
+            "note": f"{data['samples']} samples at {data['rate_hz']:g} Hz, {data['transport']}",
+            "median_ns": r["p50_ns"], "p90_ns": r["p90_ns"], "p99_ns": r["p99_ns"], "max_ns": r["max_ns"],
+            "received": r["received"], "measured": r["measured"],
+            "peer": "Fast DDS bare one-way, same message and profile", "peer_median_ns": b["p50_ns"],
+            "peer_p90_ns": b["p90_ns"], "peer_p99_ns": b["p99_ns"], "peer_max_ns": b["max_ns"],
+            "peer_received": b["received"], "ratio": data["ratio_p99"], "ratio_p50": data["ratio_p50"],
+            "ratio_kind": "p99 / p99",
+            "split_at_link": {k: r.get(k) for k in ("link_p50_ns", "link_p99_ns", "read_to_reader_p50_ns",
+                                                    "read_to_reader_p99_ns")},
+        })
+    return stages
+
+
+def throughput_of(raw):
+    path = raw / "acquisition_throughput.txt"
+    if not path.exists():
+        return None
+    text = path.read_text()
+
+    def grab(pattern, cast=float):
+        m = re.search(pattern, text)
+        return cast(m.group(1)) if m else None
+
+    return {
+        "name": "Acquisition throughput: ptys -> paired StereoCentroids, one thread",
+        "benchmark": "rsms_acquisition_throughput",
+        "requested_per_s": grab(r"requested (\d+) stereo frames/s"),
+        "achieved_per_s": grab(r"-> (\d+) paired stereo frames/s"),
+        "cpu_us_per_frame": grab(r"\(([0-9.]+) us per stereo frame\)"),
+        "cpu_share_percent": grab(r"= (\d+) % of one core"),
+        "latency_p50_ns": (grab(r"p50 ([0-9.]+)") or 0) * 1e3 or None,
+        "latency_p99_ns": (grab(r"p99 ([0-9.]+)") or 0) * 1e3 or None,
+        "latency_max_ns": (grab(r"max ([0-9.]+)") or 0) * 1e3 or None,
+        "passed": "PASSED" in text,
+        "last_line": text.strip().splitlines()[-1] if text.strip() else "",
+    }
+
+
+def run(cmd, cwd=None):
+    try:
+        return subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, check=False).stdout.strip()
+    except OSError:
+        return ""
+
+
+def machine_of(root, build_dir):
+    cpu = ""
+    try:
+        for line in pathlib.Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                cpu = line.split(":", 1)[1].strip()
+                break
+    except OSError:
+        pass
+    compiler = ""
+    cache = build_dir / "CMakeCache.txt"
+    build_type = ""
+    if cache.exists():
+        text = cache.read_text()
+        m = re.search(r"^CMAKE_CXX_COMPILER:\w+=(.*)$", text, re.M)
+        if m:
+            compiler = run([m.group(1), "--version"]).splitlines()[0] if run([m.group(1), "--version"]) else m.group(1)
+        m = re.search(r"^CMAKE_BUILD_TYPE:\w+=(.*)$", text, re.M)
+        build_type = m.group(1) if m else ""
+    revision = run(["git", "rev-parse", "HEAD"], cwd=root)
+    dirty = run(["git", "status", "--porcelain", "--untracked-files=no"], cwd=root)
+    try:
+        load = " ".join(f"{x:.2f}" for x in os.getloadavg())
+    except OSError:
+        load = ""
+    return {
+        "cpu": cpu, "cores": os.cpu_count(), "kernel": platform.release(), "os": platform.platform(),
+        "compiler": compiler, "build_type": build_type,
+        "date": datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ"),
+        "git_revision": revision, "git_tree_modified": bool(dirty), "load_average_at_summary": load,
+    }
+
+
+def find(stages, benchmark):
+    return next((s for s in stages if s["benchmark"] == benchmark), None)
+
+
+def targets_of(stages, latency):
+    """The numbers of issue 9 with pass or short."""
+    out = []
+
+    def add(text, measured, ok, how):
+        out.append({"target": text, "measured": measured, "status": None if ok is None else ("pass" if ok else "short"),
+                    "from": how})
+
+    est = find(stages, "rsms_sample_estimation_bench/BM_SampleEstimate_Rsms")
+    v = est["median_ns"] if est else None
+    add("Estimation per stereo sample <= 5 us median", f"{v / 1e3:.2f} us" if v else "not measured",
+        v <= 5000 if v else None, "BM_SampleEstimate_Rsms")
+    blob = find(stages, "rsms_blob_extraction_bench/BM_Ours_Extract")
+    v = blob["median_ns"] if blob else None
+    add("Blob extraction <= 50 us per 640 x 480 image", f"{v / 1e3:.1f} us" if v else "not measured",
+        v <= 50000 if v else None, "BM_Ours_Extract")
+    if blob and v:
+        paths = [p for p in blob["peers"] if not p["name"].startswith("cv::threshold alone")]
+        slowest_ratio = max((p["ratio"] for p in paths if p["ratio"]), default=None)
+        add("Blob extraction faster than every OpenCV path",
+            ", ".join(f"{p['name']}: {p['median_ns'] / 1e3:.1f} us" for p in paths if p["median_ns"]),
+            slowest_ratio < 1.0 if slowest_ratio else None, "BM_Ours_Extract vs BM_OpenCv_*")
+    dec = find(stages, "rsms_acquisition_bench/BM_DecodeFrames")
+    v = dec["median_ns"] if dec else None
+    rate = 1000.0 / (v * 1e-9) if v else None
+    add("Frame decoding >= 5 M frames/s", f"{rate / 1e6:.1f} M frames/s" if rate else "not measured",
+        rate >= 5e6 if rate else None, "BM_DecodeFrames (1000 frames per iteration)")
+    two = next((s for s in latency if s["mode"] == "two-process"), None)
+    if two:
+        complete = two["received"] == two["measured"] and two["peer_received"] == two["measured"]
+        add("End-to-end host latency p99 <= 0.3 ms across processes", f"{two['p99_ns'] / 1e3:.0f} us",
+            two["p99_ns"] <= 300000 and complete, "rsms_e2e_latency --mode two-process")
+        add("... within 3x of Fast DDS's bare one-way p99 for the same message",
+            f"{two['ratio']:.2f} x (bare p99 {two['peer_p99_ns'] / 1e3:.0f} us)", two["ratio"] <= 3.0 and complete,
+            "rsms_e2e_latency --mode two-process")
+    else:
+        add("End-to-end host latency p99 <= 0.3 ms across processes", "not measured", None, "rsms_e2e_latency")
+    return out
+
+
+def us(ns, digits=2):
+    if ns is None:
+        return "—"
+    v = ns / 1e3
+    if v >= 1000:
+        return f"{v:,.0f}"
+    return f"{v:.{digits}f}" if v < 100 else f"{v:.0f}"
+
+
+def faster(ratio):
+    if not ratio:
+        return "—"
+    return f"{1 / ratio:.1f}x faster" if ratio < 1 else f"{ratio:.1f}x slower"
+
+
+def markdown(results, quick, wall_s):
+    m = results["machine"]
+    lines = [
+        "# RSMS benchmarks",
+        "",
+        "Written by `bench/run" + (" --quick" if quick else "") + "` (`bench/summarize.py`); the raw numbers are in "
+        "`build/bench/results.json` and `build/bench/raw/`. Do not edit by hand: run `bench/run` again.",
+        "",
+        f"Machine: {m['cpu']}, {m['cores']} cores, Linux {m['kernel']}; {m['compiler']} ({m['build_type']}); "
+        f"{m['date']}; git {m['git_revision'][:12]}{' (modified tree)' if m['git_tree_modified'] else ''}; "
+        f"load average at the end {m['load_average_at_summary']}; the run took {wall_s} s"
+        + (" (--quick: 3 repetitions of at least 0.05 s, short tool runs)" if quick else " (5 repetitions)") + ".",
+        "",
+        "Times are medians over the repetitions of CPU time per iteration (the machine is shared: CPU time is what "
+        "the code costs), real time where marked. Ratio = ours / peer. Only ratios carry over between machines.",
+        "",
+        "## Targets (issue 9)",
+        "",
+        "| target | measured | status | from |",
+        "| --- | --- | --- | --- |",
+    ]
+    for t in results["targets"]:
+        lines.append(f"| {t['target']} | {t['measured']} | {t['status'] or 'not measured'} | `{t['from']}` |")
+    lines += ["", "## Stages and their peers", "",
+              "| stage | ours (us) | peer | peer (us) | ours / peer | note |", "| --- | ---: | --- | ---: | ---: | --- |"]
+    for s in (s for s in results["stages"] if s["time"] != "latency"):
+        note = s["note"] + (" (real time)" if s["time"] == "real_time" else "")
+        if not s["peers"]:
+            lines.append(f"| {s['name']} | {us(s['median_ns'])} | — | — | — | {note} |")
+        for i, p in enumerate(s["peers"]):
+            name = s["name"] if i == 0 else "″"
+            ours = us(s["median_ns"]) if i == 0 else ""
+            lines.append(f"| {name} | {ours} | {p['name']} | {us(p['median_ns'])} | "
+                         f"{p['ratio']:.2f} ({faster(p['ratio'])}) | {note if i == 0 else ''} |" if p["ratio"] else
+                         f"| {name} | {ours} | {p['name']} | {us(p['median_ns'])} | — | {note if i == 0 else ''} |")
+    lines += ["", "## End-to-end host latency (bytes in -> subscriber) beside Fast DDS", "",
+              "RSMS host path: encoded camera-link frames written into two pseudo-terminals -> AcquisitionComponent "
+              "-> StereoCentroids on the project's DDS writer -> a DDS reader. Peer: the same StereoCentroids written "
+              "by a DDS writer straight to the reader. Same topic, QoS and participant profile (UDPv4 on 127.0.0.1 "
+              "only); latency on CLOCK_MONOTONIC from just before the last byte is handed over to the reader's "
+              "handler.", "",
+              "| mode | path | received | p50 (us) | p90 (us) | p99 (us) | max (us) |",
+              "| --- | --- | ---: | ---: | ---: | ---: | ---: |"]
+    latency = [s for s in results["stages"] if s["time"] == "latency"]
+    for s in latency:
+        lines.append(f"| {s['mode']} | RSMS host path | {s['received']}/{s['measured']} | {us(s['median_ns'], 1)} | "
+                     f"{us(s['p90_ns'], 1)} | {us(s['p99_ns'], 1)} | {us(s['max_ns'], 1)} |")
+        lines.append(f"| {s['mode']} | Fast DDS bare one-way | {s['peer_received']}/{s['measured']} | "
+                     f"{us(s['peer_median_ns'], 1)} | {us(s['peer_p90_ns'], 1)} | {us(s['peer_p99_ns'], 1)} | "
+                     f"{us(s['peer_max_ns'], 1)} |")
+        lines.append(f"| {s['mode']} | ratio RSMS / bare | | {s['ratio_p50']:.2f} | | {s['ratio']:.2f} | |")
+    if latency:
+        lines += ["", f"({latency[0]['note']}.) Where the RSMS time goes, split at the link by the sample's own "
+                  "`frame_bytes_time_ns` (when the acquisition read the last byte):", "",
+                  "| mode | bytes handed to the pty -> read by the acquisition, p50 / p99 (us) | "
+                  "read -> subscriber, p50 / p99 (us) |", "| --- | ---: | ---: |"]
+        for s in latency:
+            k = s["split_at_link"]
+            lines.append(f"| {s['mode']} | {us(k['link_p50_ns'], 1)} / {us(k['link_p99_ns'], 1)} | "
+                         f"{us(k['read_to_reader_p50_ns'], 1)} / {us(k['read_to_reader_p99_ns'], 1)} |")
+    tp = results.get("throughput")
+    if tp:
+        lines += ["", "## Acquisition throughput", "",
+                  f"`rsms_acquisition_throughput`: requested {tp['requested_per_s']:.0f} stereo frames/s through two real "
+                  f"ptys, achieved {tp['achieved_per_s'] or 0:.0f}/s on one acquisition thread using "
+                  f"{tp['cpu_share_percent'] or 0:.0f} % of a core ({tp['cpu_us_per_frame'] or 0:.1f} us CPU per stereo "
+                  f"frame); latency last byte read -> sink p50 {us(tp['latency_p50_ns'], 1)} us, p99 "
+                  f"{us(tp['latency_p99_ns'], 1)} us. Verdict: `{tp['last_line']}`."]
+    for table in results["scaling"]:
+        lines += ["", f"## Scaling: {table['name']}", ""]
+        if table["peer"]:
+            lines += [f"| blobs | ours (us) | {table['peer']} (us) | ours / peer |", "| ---: | ---: | ---: | ---: |"]
+            for r in table["rows"]:
+                ratio = f"{r['ratio']:.2f}" if r["ratio"] else "—"
+                lines.append(f"| {r['n']} | {us(r['median_ns'])} | {us(r['peer_median_ns'])} | {ratio} |")
+        else:
+            lines += ["| blobs | ours (us) | per frame (ns) |", "| ---: | ---: | ---: |"]
+            for r in table["rows"]:
+                per = f"{r['median_ns'] / 1000:.1f}" if r["median_ns"] else "—"
+                lines.append(f"| {r['n']} | {us(r['median_ns'])} | {per} |")
+    lines += ["", "## Reproduce", "", "```sh",
+              "bench/run            # full run: 5 repetitions, long tool runs",
+              "bench/run --quick    # within 5 minutes on a 2-core machine once built",
+              "bench/run --build-dir build-bench   # another build directory (results in build-bench/bench/)",
+              "build/bench/rsms_e2e_latency --help",
+              "```", "",
+              "Each Google Benchmark program can be run alone (`build/bench/rsms_geometry_bench "
+              "--benchmark_repetitions=5 --benchmark_report_aggregates_only=true`). On a shared machine the spread "
+              "between runs is several tens of percent for the sub-microsecond stages and more for the latency tails; "
+              "compare ratios, and run again on a quiet machine before reading a single number. "
+              "What each benchmark measures: the header comment of its source in `bench/`; "
+              "requirements in `bench/docs/README.md`.", ""]
+    return "\n".join(lines)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--root", type=pathlib.Path, required=True)
+    ap.add_argument("--build-dir", type=pathlib.Path, required=True)
+    ap.add_argument("--raw", type=pathlib.Path, required=True)
+    ap.add_argument("--results", type=pathlib.Path, required=True)
+    ap.add_argument("--markdown", type=pathlib.Path, required=True)
+    ap.add_argument("--quick", type=int, default=0)
+    ap.add_argument("--wall-s", type=int, default=0)
+    args = ap.parse_args()
+
+    gb = load_gbench(args.raw)
+    stages = stages_of(gb)
+    latency = latency_of(args.raw)
+    results = {
+        "machine": machine_of(args.root, args.build_dir),
+        "run": {"quick": bool(args.quick), "wall_s": args.wall_s},
+        "definitions": {
+            "median_ns": "median over the repetitions of the time per iteration (CPU time unless time = real_time); "
+                         "for latency stages the p50",
+            "p99_ns": "latency stages only: the 99th percentile over the measured samples",
+            "ratio": "ours / peer (below 1: ours is faster); latency stages: RSMS p99 / bare Fast DDS p99",
+        },
+        "stages": stages + latency,
+        "throughput": throughput_of(args.raw),
+        "scaling": scaling_of(gb),
+    }
+    results["targets"] = targets_of(stages, latency)
+    args.results.parent.mkdir(parents=True, exist_ok=True)
+    args.results.write_text(json.dumps(results, indent=1) + "\n")
+    args.markdown.write_text(markdown(results, args.quick, args.wall_s))
+    for t in results["targets"]:
+        print(f"  {t['status'] or 'not measured':>12}  {t['target']}: {t['measured']}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
