@@ -9,3 +9,8 @@ rsms_add_test(rsms_accuracy_cli_tests SOURCES accuracy_cli_test.cpp DEPS rsms_si
 add_dependencies(rsms_accuracy_cli_tests rsms)
 target_compile_definitions(rsms_accuracy_cli_tests PRIVATE RSMS_CLI_PATH="$<TARGET_FILE:rsms>")
 add_subdirectory(run)
+
+# rsms_render_cli_tests: rsms render as a process (LLR-CLI-101).
+rsms_add_test(rsms_render_cli_tests SOURCES render_cli_test.cpp DEPS opencv_imgcodecs opencv_core)
+add_dependencies(rsms_render_cli_tests rsms)
+target_compile_definitions(rsms_render_cli_tests PRIVATE RSMS_CLI_PATH="$<TARGET_FILE:rsms>")

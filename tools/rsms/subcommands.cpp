@@ -13,6 +13,7 @@ int run_acquisition(const std::vector<std::string>& args);  // cmd_acquisition.c
 int run_estimation(const std::vector<std::string>& args);   // cmd_estimation.cpp
 int run_run(const std::vector<std::string>& args);          // cmd_run.cpp
 int run_calibrate(const std::vector<std::string>& args);    // cmd_calibrate.cpp
+int run_render(const std::vector<std::string>& args);       // cmd_render.cpp
 
 std::span<const Subcommand> subcommands() {
   static const Subcommand table[] = {
@@ -26,6 +27,7 @@ std::span<const Subcommand> subcommands() {
       {"estimate", "estimate lag, flap and pitch of frames given as centroid lists (CSV)", run_estimate},
       {"calibrate", "Zhang stereo calibration from chessboard images, then hub registration from fixture views",
        run_calibrate},
+      {"render", "a rendered stereo pair of the target at a blade pose (PNG), with light, noise and sun", run_render},
       {"record", "record every RSMS topic from DDS into a SQLite file (WAL, batched commits)", run_record},
       {"replay", "republish a recording on DDS with its timing, or --reprocess it through estimation", run_replay},
       {"export", "export a recording as one CSV file per topic: rsms export FILE --csv DIR", run_export},
