@@ -268,6 +268,11 @@ def targets_of(stages, latency):
         add("Blob extraction faster than every OpenCV path",
             ", ".join(f"{p['name']}: {p['median_ns'] / 1e3:.1f} us" for p in paths if p["median_ns"]),
             slowest_ratio < 1.0 if slowest_ratio else None, "BM_Ours_Extract vs BM_OpenCv_*")
+    for bench, what in (("BM_Recovery_Spurious", "spurious"), ("BM_Recovery_Missing", "missing")):
+        rec = find(stages, f"rsms_sample_estimation_bench/{bench}")
+        v = rec["median_ns"] if rec else None
+        add(f"7-of-8 recovery, one {what} disk, <= 50 us median (issue 3 budget)",
+            f"{v / 1e3:.1f} us" if v else "not measured", v <= 50000 if v else None, bench)
     dec = find(stages, "rsms_acquisition_bench/BM_DecodeFrames")
     v = dec["median_ns"] if dec else None
     rate = 1000.0 / (v * 1e-9) if v else None
@@ -301,13 +306,14 @@ def faster(ratio):
     return f"{1 / ratio:.1f}x faster" if ratio < 1 else f"{ratio:.1f}x slower"
 
 
-def markdown(results, quick, wall_s):
+def markdown(results, quick, wall_s, results_path):
     m = results["machine"]
     lines = [
         "# RSMS benchmarks",
         "",
-        "Written by `bench/run" + (" --quick" if quick else "") + "` (`bench/summarize.py`); the raw numbers are in "
-        "`build/bench/results.json` and `build/bench/raw/`. Do not edit by hand: run `bench/run` again.",
+        "Written by `bench/run" + (" --quick" if quick else "") + "` (`bench/summarize.py`); the numbers are in "
+        f"`{results_path}` and the programs' own outputs in `{results_path.parent / 'raw'}/`. Do not edit by hand: "
+        "run `bench/run` again.",
         "",
         f"Machine: {m['cpu']}, {m['cores']} cores, Linux {m['kernel']}; {m['compiler']} ({m['build_type']}); "
         f"{m['date']}; git {m['git_revision'][:12]}{' (modified tree)' if m['git_tree_modified'] else ''}; "
@@ -361,6 +367,11 @@ def markdown(results, quick, wall_s):
             k = s["split_at_link"]
             lines.append(f"| {s['mode']} | {us(k['link_p50_ns'], 1)} / {us(k['link_p99_ns'], 1)} | "
                          f"{us(k['read_to_reader_p50_ns'], 1)} / {us(k['read_to_reader_p99_ns'], 1)} |")
+        lines += ["", "A pseudo-terminal hands written bytes to its reader through a kernel worker thread, so the RSMS "
+                  "path needs two thread wake-ups more than bare DDS (that worker and the acquisition's io thread); on a "
+                  "loaded machine each can wait a scheduler slice, which is what the pty column's tail shows. The "
+                  "acquisition's own work (decode, pair, publish) is in the second column with the bus. More in "
+                  "`bench/docs/README.md`."]
     tp = results.get("throughput")
     if tp:
         lines += ["", "## Acquisition throughput", "",
@@ -426,7 +437,11 @@ def main():
     results["targets"] = targets_of(stages, latency)
     args.results.parent.mkdir(parents=True, exist_ok=True)
     args.results.write_text(json.dumps(results, indent=1) + "\n")
-    args.markdown.write_text(markdown(results, args.quick, args.wall_s))
+    try:
+        shown = args.results.resolve().relative_to(args.root.resolve())
+    except ValueError:
+        shown = args.results
+    args.markdown.write_text(markdown(results, args.quick, args.wall_s, shown))
     for t in results["targets"]:
         print(f"  {t['status'] or 'not measured':>12}  {t['target']}: {t['measured']}")
     return 0
