@@ -24,3 +24,7 @@ target_compile_definitions(rsms_image_renderer PRIVATE
 
 # What the estimation receives from a smart camera for an image (firmware model + camera link quantisation).
 rsms_add_library(rsms_camera_blobs SOURCES camera_blobs.cpp DEPS rsms_smart_camera rsms_estimation opencv_core)
+
+# The image-level accuracy campaign: Table 3 rendered, through the smart cameras, estimated (issue 4 item 5).
+rsms_add_library(rsms_image_campaign SOURCES image_campaign.cpp
+  DEPS rsms_image_renderer rsms_camera_blobs rsms_simulation rsms_estimation)

@@ -340,47 +340,71 @@ RecoveryResult recover_sample(const StereoModel& model, const TargetModel& targe
   }
 
   // Stage B: monocular prediction from a clean image, and removal of the extra blobs.
-  for (int side = 0; side < 2; ++side) {
-    const bool from_left = side == 0;
-    const auto& labels = from_left ? labels_left : labels_right;
-    if (!labels) continue;
-    const auto uv_this = from_left ? uv_left : uv_right;
+  // this_index maps the blobs of uv_this to the image's own blob numbers (identity for the whole image).
+  auto predict_and_add = [&](bool from_left, std::span<const Eigen::Vector2d> uv_this, const DiskLabels& labels,
+                             const std::vector<int>* this_index) {
     const auto uv_other = from_left ? uv_right : uv_left;
-    if (surely_inconsistent(from_left ? model.left : model.right, target, uv_this, *labels, params.prediction_gate_px))
-      continue;  // predict_other_image would reject it; skipping it changes nothing
+    if (surely_inconsistent(from_left ? model.left : model.right, target, uv_this, labels, params.prediction_gate_px))
+      return false;  // predict_other_image would reject it; skipping it changes nothing
     std::array<Eigen::Vector2d, kN> predicted;
-    if (!predict_other_image(model, target, from_left, uv_this, *labels, params.prediction_gate_px, predicted))
-      continue;
+    if (!predict_other_image(model, target, from_left, uv_this, labels, params.prediction_gate_px, predicted))
+      return false;
     const auto other = label_by_prediction(uv_other, predicted, params.prediction_gate_px);
     DiskAssignment a;
     for (std::size_t i = 0; i < kN; ++i) {
-      (from_left ? a.left : a.right)[i] = other[i] >= 0 ? (*labels)[i] : -1;
+      const int own = this_index ? (*this_index)[static_cast<std::size_t>(labels[i])] : labels[i];
+      (from_left ? a.left : a.right)[i] = other[i] >= 0 ? own : -1;
       (from_left ? a.right : a.left)[i] = other[i];
     }
     add(a);
-
-    // The other image holds extra blobs: every way of keeping eight of them, matched as usual.
-    const std::size_t n_other = uv_other.size();
-    if (n_other <= kN) continue;
+    return true;
+  };
+  // Calls visit(kept, index) for every way of keeping eight of the blobs of uv (more than eight).
+  auto for_each_eight = [](std::span<const Eigen::Vector2d> uv, const auto& visit) {
+    const std::size_t n = uv.size();
     std::vector<Eigen::Vector2d> kept(kN);
     std::vector<int> index(kN);
-    std::vector<bool> keep(n_other, false);
+    std::vector<bool> keep(n, false);
     std::fill(keep.begin(), keep.begin() + static_cast<std::ptrdiff_t>(kN), true);
-    std::sort(keep.begin(), keep.end());  // prev/next_permutation over the kept-mask
+    std::sort(keep.begin(), keep.end());  // next_permutation over the kept-mask
     do {
       std::size_t k = 0;
-      for (std::size_t b = 0; b < n_other; ++b) {
-        if (keep[b]) kept[k] = uv_other[b], index[k++] = static_cast<int>(b);
+      for (std::size_t b = 0; b < n; ++b) {
+        if (keep[b]) kept[k] = uv[b], index[k++] = static_cast<int>(b);
       }
+      visit(kept, index);
+    } while (std::next_permutation(keep.begin(), keep.end()));
+  };
+  for (int side = 0; side < 2; ++side) {
+    const bool from_left = side == 0;
+    const auto& labels = from_left ? labels_left : labels_right;
+    const auto uv_this = from_left ? uv_left : uv_right;
+    const auto uv_other = from_left ? uv_right : uv_left;
+    if (!labels) {
+      // No clean image on this side: when it holds extra blobs (sunlight can add one to both images), each
+      // eight-blob subset that matches and fits a monocular pose predicts the other image.
+      if (uv_this.size() > kN) {
+        for_each_eight(uv_this, [&](const std::vector<Eigen::Vector2d>& kept, const std::vector<int>& index) {
+          const auto sub = match_disks(kept, from_left ? layout.left : layout.right, params.matching);
+          if (sub) predict_and_add(from_left, kept, *sub, &index);
+        });
+      }
+      continue;
+    }
+    if (!predict_and_add(from_left, uv_this, *labels, nullptr)) continue;
+
+    // The other image holds extra blobs: every way of keeping eight of them, matched as usual.
+    if (uv_other.size() <= kN) continue;
+    for_each_eight(uv_other, [&](const std::vector<Eigen::Vector2d>& kept, const std::vector<int>& index) {
       const auto sub = match_disks(kept, from_left ? layout.right : layout.left, params.matching);
-      if (!sub) continue;
+      if (!sub) return;
       DiskAssignment s;
       for (std::size_t i = 0; i < kN; ++i) {
         (from_left ? s.left : s.right)[i] = (*labels)[i];
         (from_left ? s.right : s.left)[i] = index[static_cast<std::size_t>((*sub)[i])];
       }
       add(s);
-    } while (std::next_permutation(keep.begin(), keep.end()));
+    });
   }
   finish(decide(hyps, params));
   return result;

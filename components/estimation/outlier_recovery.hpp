@@ -11,7 +11,9 @@
 //      self-consistent (cv::solvePnP reprojection RMS within the gate), predict where every disk must appear
 //      in the other image and label its blobs by nearest prediction (a blob farther than the gate from every
 //      prediction is spurious; a prediction without a blob is the missing disk); plus, when the other image
-//      holds 9 or 10 blobs, every way of removing the extra blobs and matching the remaining 8.
+//      holds 9 or 10 blobs, every way of removing the extra blobs and matching the remaining 8. An image that
+//      holds 9 or 10 blobs itself predicts from each of its 8-blob subsets that matches and passes the same
+//      PnP gate (sunlight can add a blob to both images at once: no image is clean then).
 // Acceptance criterion (never a confident wrong answer): the lowest-residual hypothesis W is accepted only if
 //   (1) its residual is within max_residual_mm, (2) its angles are plausible (|angle| <= max_abs_angle_deg),
 //   (3) it uses at least min_disks disks, and (4) every hypothesis whose pose differs from W's (by more than

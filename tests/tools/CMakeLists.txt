@@ -14,3 +14,8 @@ add_subdirectory(run)
 rsms_add_test(rsms_render_cli_tests SOURCES render_cli_test.cpp DEPS opencv_imgcodecs opencv_core)
 add_dependencies(rsms_render_cli_tests rsms)
 target_compile_definitions(rsms_render_cli_tests PRIVATE RSMS_CLI_PATH="$<TARGET_FILE:rsms>")
+
+# rsms_accuracy_images_cli_tests: rsms accuracy --mode images as a process (LLR-CLI-015..017, LLR-CAL-005).
+rsms_add_test(rsms_accuracy_images_cli_tests SOURCES accuracy_images_cli_test.cpp DEPS rsms_simulation rsms_estimation)
+add_dependencies(rsms_accuracy_images_cli_tests rsms)
+target_compile_definitions(rsms_accuracy_images_cli_tests PRIVATE RSMS_CLI_PATH="$<TARGET_FILE:rsms>")

@@ -122,11 +122,20 @@ TEST(RsmsAccuracy, CentroidsPatternCWritesTheSummaryJson) {
   EXPECT_EQ(n, 40u);
 }
 
-TEST(RsmsAccuracy, ImagesModeAndBadPatternAreUsageErrors) {
+TEST(RsmsAccuracy, BadModePatternOrMixedOptionsAreUsageErrors) {
   RSMS_VERIFIES("LLR-CLI-011");
-  const auto images = run_process(RSMS_CLI_PATH, {"accuracy", "--mode", "images"});
-  EXPECT_EQ(images.exit_code, 2) << images.output;
-  EXPECT_NE(images.output.find("--mode images is not available"), std::string::npos) << images.output;
+  const auto mode = run_process(RSMS_CLI_PATH, {"accuracy", "--mode", "pictures"});
+  EXPECT_EQ(mode.exit_code, 2) << mode.output;
+  EXPECT_NE(mode.output.find("--mode must be 'centroids' or 'images', not 'pictures'"), std::string::npos)
+      << mode.output;
+  const auto mixed = run_process(RSMS_CLI_PATH, {"accuracy", "--mode", "images", "--noise-px", "0.1"});
+  EXPECT_EQ(mixed.exit_code, 2) << mixed.output;
+  EXPECT_NE(mixed.output.find("--noise-px and --fault belong to --mode centroids"), std::string::npos) << mixed.output;
+  const auto sun = run_process(RSMS_CLI_PATH, {"accuracy", "--mode", "centroids", "--sun", "upper"});
+  EXPECT_EQ(sun.exit_code, 2) << sun.output;
+  const auto noon = run_process(RSMS_CLI_PATH, {"accuracy", "--mode", "images", "--sun", "noon"});
+  EXPECT_EQ(noon.exit_code, 2) << noon.output;
+  EXPECT_NE(noon.output.find("noon"), std::string::npos) << noon.output;
   const auto pattern = run_process(RSMS_CLI_PATH, {"accuracy", "--mode", "centroids", "--pattern", "D"});
   EXPECT_EQ(pattern.exit_code, 2) << pattern.output;
   EXPECT_NE(pattern.output.find("--pattern"), std::string::npos) << pattern.output;

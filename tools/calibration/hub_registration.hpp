@@ -52,10 +52,11 @@ struct HubRegistrationResult {
 };
 
 // `calibrated`: the stereo calibration (its hub_T_left is ignored). `nominal_hub_T_left`: the installation
-// drawing's value, only used to tell which blob is which disk (the matching layout); a few degrees and
+// drawing's value, only used to tell which blob is which disk (predicted at the fixture pose); a few degrees and
 // millimetres off is fine. Views without exactly eight blobs within the area bounds in each image, or whose
-// disks cannot be matched or triangulated, are rejected with the reason. Throws std::runtime_error when no
-// view is usable or when the residual exceeds the bound (naming the value, the bound and the worst view).
+// blobs do not fit the disks predicted at the fixture pose, or cannot be triangulated, are rejected with the reason.
+// Throws std::runtime_error when no view is usable or when the residual exceeds the bound (naming the value, the bound
+// and the worst view).
 HubRegistrationResult register_hub(const estimation::StereoModel& calibrated,
                                    const Eigen::Isometry3d& nominal_hub_T_left, const estimation::TargetModel& target,
                                    std::span<const FixtureView> views, const RegistrationParameters& params = {});

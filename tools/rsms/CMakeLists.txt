@@ -21,5 +21,7 @@ target_sources(rsms PRIVATE cmd_acquisition.cpp)  # acquisition --simulate
 target_link_libraries(rsms PRIVATE rsms_acquisition_component rsms_simulated_cameras rsms_run)  # acquisition
 target_sources(rsms PRIVATE cmd_calibrate.cpp)  # calibrate: Zhang stereo calibration + hub registration
 target_link_libraries(rsms PRIVATE rsms_calibration)
+target_sources(rsms PRIVATE cmd_accuracy_images.cpp error_plot.cpp)  # accuracy --mode images, --plot
+target_link_libraries(rsms PRIVATE rsms_virtual_calibration rsms_image_campaign rsms_camera_blobs opencv_imgcodecs)
 target_sources(rsms PRIVATE cmd_render.cpp)  # render: a stereo pair of target images
 target_link_libraries(rsms PRIVATE rsms_image_renderer opencv_imgcodecs)

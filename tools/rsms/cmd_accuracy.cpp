@@ -3,10 +3,13 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <sstream>
 #include <string>
 
 #include "simulation/accuracy_campaign.hpp"
+#include "tools/rsms/accuracy_images.hpp"
 #include "tools/rsms/command_line.hpp"
+#include "tools/rsms/error_plot.hpp"
 #include "tools/rsms/json_writer.hpp"
 
 namespace po = boost::program_options;
@@ -27,33 +30,78 @@ std::string summary_json(const simulation::CampaignSummary& s) {
 
 int run_accuracy(const std::vector<std::string>& args) {
   po::options_description options("Options");
-  options.add_options()("mode", po::value<std::string>()->required(), "centroids (images: a later issue)")(
-      "pattern", po::value<std::string>()->default_value("C"), "target pattern A, B or C")(
+  options.add_options()("mode", po::value<std::string>()->required(),
+                        "centroids (the camera model's centroids) or images (rendered images)")(
+      "pattern", po::value<std::string>()->default_value("C"),
+      "target pattern A, B or C (images: also a list, e.g. A,B,C, compared as in the paper's Table 4)")(
       "noise-px", po::value<double>()->default_value(simulation::kDefaultCentroidNoisePx),
       "1-sigma Gaussian centroid noise per image axis, px (default: the repeatability of a thresholded\n"
       "disk centroid; it gives this rig 0.013/0.013/0.030 deg lag/flap/pitch, the order of the paper's type-A\n"
       "scatter 0.02/0.03/0.08 deg; see simulation/docs/README.md)")(
       "fault", po::value<std::string>()->default_value("none"), "none, spurious or missing (one per frame)")(
       "seed", po::value<std::uint64_t>()->default_value(1), "seed of the noise and the faults")(
-      "json", po::value<std::string>(), "also write the per-case errors and the summary to this JSON file");
+      "json", po::value<std::string>(), "also write the per-case errors and the summary to this JSON file")(
+      "plot", po::value<std::string>(), "also plot the error per case (as the paper's Figure 14), FILE.svg or .png")(
+      "sun", po::value<std::string>()->default_value("none"), "images: sunlight none, upper, middle or lower")(
+      "calib", po::value<std::string>(),
+      "images: measure with this calibration file (default: the virtual rig\n"
+      "calibrates itself from rendered chessboard and fixture views)")(
+      "true-calibration", po::bool_switch(), "images: measure with the rig's true model (comparison only)");
   const auto parsed = parse_options(
       "accuracy",
-      "--mode centroids --pattern A|B|C [--noise-px S] [--fault none|spurious|missing] [--seed N] [--json FILE]",
+      "--mode centroids|images --pattern A|B|C [--noise-px S] [--fault none|spurious|missing] [--sun "
+      "none|upper|middle|lower] [--calib FILE | --true-calibration] [--seed N] [--json FILE] [--plot FILE.png|svg]",
       "Runs the 40 poses of the paper's Table 3 through the virtual rig's camera model with Gaussian centroid\n"
       "noise, estimates each sample with the full pipeline (matching, triangulation, SVD fit, 7-of-8 recovery)\n"
       "and with the ideal pipeline (true labels, linear triangulation, SVD fit) on the same centroids, and prints\n"
-      "the error per case and a summary. 'wrong' counts outputs not marked INVALID that are off by > 0.5 deg.",
+      "the error per case and a summary. 'wrong' counts outputs not marked INVALID that are off by > 0.5 deg.\n"
+      "--mode images renders the target at each pose instead (the strobe's non-uniform light, noise, vibration\n"
+      "jitter, --sun), runs each image through the smart-camera model and the camera link, and measures with the\n"
+      "calibration the rig estimated from its own rendered chessboard and fixture views; the summary is the\n"
+      "paper's Table 4 (max, min, mean error per angle; cases with wrongly detected blobs before and after\n"
+      "recovery). --noise-px and --fault belong to --mode centroids.",
       options, args);
   if (parsed.exit_now) return *parsed.exit_now;
   const auto& vm = parsed.values;
   simulation::CampaignOptions opt;
   const std::string mode = vm["mode"].as<std::string>();
   if (mode == "images") {
-    return report_usage_error("accuracy",
-                              "--mode images is not available yet (rendered images come with the image "
-                              "pipeline); use --mode centroids");
+    AccuracyImagesOptions io;
+    try {
+      std::stringstream list(vm["pattern"].as<std::string>());
+      for (std::string p; std::getline(list, p, ',');) io.patterns.push_back(estimation::parse_pattern(p));
+      io.sun = simulation::parse_sun_position(vm["sun"].as<std::string>());
+    } catch (const std::invalid_argument& e) {
+      return report_usage_error("accuracy", std::string("--pattern or --sun: ") + e.what());
+    }
+    if (io.patterns.empty()) return report_usage_error("accuracy", "--pattern is empty");
+    if (!vm["noise-px"].defaulted() || !vm["fault"].defaulted()) {
+      return report_usage_error("accuracy",
+                                "--noise-px and --fault belong to --mode centroids (images have the "
+                                "renderer's noise and real blob faults)");
+    }
+    io.seed = vm["seed"].as<std::uint64_t>();
+    io.true_calibration = vm["true-calibration"].as<bool>();
+    if (vm.count("calib")) {
+      io.calib_path = vm["calib"].as<std::string>();
+      if (io.true_calibration)
+        return report_usage_error("accuracy", "--calib and --true-calibration exclude each other");
+      try {
+        require_readable_file("--calib", io.calib_path);
+      } catch (const UsageError& e) {
+        return report_usage_error("accuracy", e.message);
+      }
+    }
+    if (vm.count("json")) io.json_path = vm["json"].as<std::string>();
+    if (vm.count("plot")) io.plot_path = vm["plot"].as<std::string>();
+    return run_accuracy_images(io);
   }
-  if (mode != "centroids") return report_usage_error("accuracy", "--mode must be 'centroids', not '" + mode + "'");
+  if (mode != "centroids") {
+    return report_usage_error("accuracy", "--mode must be 'centroids' or 'images', not '" + mode + "'");
+  }
+  if (!vm["sun"].defaulted() || vm.count("calib") || vm["true-calibration"].as<bool>()) {
+    return report_usage_error("accuracy", "--sun, --calib and --true-calibration belong to --mode images");
+  }
   try {
     opt.pattern = estimation::parse_pattern(vm["pattern"].as<std::string>());
   } catch (const std::invalid_argument& e) {
@@ -124,6 +172,22 @@ int run_accuracy(const std::vector<std::string>& args) {
   std::printf("requirement (paper Table 1): 0.5 deg mandatory %s, 0.1 deg desired %s\n",
               worst <= 0.5 ? "met" : "NOT met", worst <= 0.1 ? "met" : "NOT met");
 
+  if (vm.count("plot") != 0) {
+    std::vector<PlottedCase> cases;
+    for (const auto& c : run.cases) {
+      cases.push_back({c.pose.case_number, c.error_deg, c.estimate.status == estimation::SampleStatus::kInvalid,
+                       c.estimate.status == estimation::SampleStatus::kRecovered});
+    }
+    try {
+      write_error_plot(vm["plot"].as<std::string>(),
+                       std::string("Table 3, centroid model, pattern ") + estimation::pattern_letter(opt.pattern) +
+                           ": error per case (deg)",
+                       cases);
+    } catch (const std::exception& e) {
+      std::cerr << "rsms accuracy: " << e.what() << "\n";
+      return kExitFailure;
+    }
+  }
   if (vm.count("json") != 0) {
     const std::string path = vm["json"].as<std::string>();
     std::ofstream out(path);

@@ -3,6 +3,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <opencv2/imgcodecs.hpp>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -11,6 +12,7 @@
 #include "components/estimation/calibration_file.hpp"
 #include "components/estimation/sample_estimator.hpp"
 #include "components/estimation/target_file.hpp"
+#include "simulation/camera_blobs.hpp"
 #include "tools/rsms/command_line.hpp"
 #include "tools/rsms/json_writer.hpp"
 
@@ -61,22 +63,40 @@ int run_estimate(const std::vector<std::string>& args) {
   po::options_description options("Options");
   options.add_options()("calib", po::value<std::string>()->required(), "stereo calibration file (YAML)")(
       "target", po::value<std::string>()->required(), "target file (YAML)")(
-      "centroids", po::value<std::string>()->required(), "CSV: frame,camera,x,y,area (camera L or R)")(
+      "centroids", po::value<std::string>(), "CSV: frame,camera,x,y,area (camera L or R)")(
+      "left", po::value<std::string>(), "left image (PNG, JPEG, ...; 8-bit gray), with --right instead of --centroids")(
+      "right", po::value<std::string>(), "right image, taken at the same trigger")(
+      "threshold", po::value<int>()->default_value(smart_camera::BlobExtractorConfig{}.threshold),
+      "images: the smart cameras' binarisation threshold, 1..255")(
       "json", "one JSON object per frame and line (the default; kept for symmetry with other commands)");
   const auto parsed = parse_options(
-      "estimate", "--calib FILE --target FILE --centroids FILE.csv [--json]",
+      "estimate", "--calib FILE --target FILE (--centroids FILE.csv | --left IMG --right IMG [--threshold T]) [--json]",
       "Estimates lag, flap and pitch of each frame of a centroid list: blobs in distorted pixels (origin at the\n"
       "top-left pixel centre, x right, y down), area in pixels, frames in increasing order. Prints one JSON\n"
-      "object per frame and line. Malformed rows are reported on stderr with their line number and skipped.",
+      "object per frame and line. Malformed rows are reported on stderr with their line number and skipped.\n"
+      "With --left and --right, one stereo pair of images instead: each image goes through the smart-camera\n"
+      "model (fixed threshold, connected components, area selection, centroids in the camera link's 1/64 px),\n"
+      "and one JSON line (frame 0) is printed, with the blobs each camera found.",
       options, args);
   if (parsed.exit_now) return *parsed.exit_now;
   const auto& vm = parsed.values;
-  const std::string calib = vm["calib"].as<std::string>(), target_path = vm["target"].as<std::string>(),
-                    csv = vm["centroids"].as<std::string>();
+  const std::string calib = vm["calib"].as<std::string>(), target_path = vm["target"].as<std::string>();
+  const bool images = vm.count("left") || vm.count("right");
   try {
     require_readable_file("--calib", calib);
     require_readable_file("--target", target_path);
-    require_readable_file("--centroids", csv);
+    if (images == (vm.count("centroids") != 0)) {
+      throw UsageError{"give either --centroids FILE.csv or --left IMG and --right IMG"};
+    }
+    if (images) {
+      if (!vm.count("left") || !vm.count("right")) throw UsageError{"--left and --right go together"};
+      require_readable_file("--left", vm["left"].as<std::string>());
+      require_readable_file("--right", vm["right"].as<std::string>());
+      const int t = vm["threshold"].as<int>();
+      if (t < 1 || t > 255) throw UsageError{"--threshold " + std::to_string(t) + " is outside 1..255"};
+    } else {
+      require_readable_file("--centroids", vm["centroids"].as<std::string>());
+    }
   } catch (const UsageError& e) {
     return report_usage_error("estimate", e.message);
   }
@@ -88,6 +108,34 @@ int run_estimate(const std::vector<std::string>& args) {
     return kExitFailure;
   }
 
+  if (images) {
+    smart_camera::BlobExtractorConfig camera;
+    camera.threshold = vm["threshold"].as<int>();
+    try {
+      smart_camera::BlobExtractor extractor(camera);
+      std::array<simulation::SmartCameraOutput, 2> seen;
+      for (int side = 0; side < 2; ++side) {
+        const std::string path = vm[side == 0 ? "left" : "right"].as<std::string>();
+        const cv::Mat image = cv::imread(path, cv::IMREAD_GRAYSCALE);
+        if (image.empty()) throw std::runtime_error(path + ": cannot read the image");
+        if (image.cols > camera.max_width_px || image.rows > camera.max_height_px) {
+          throw std::runtime_error(path + ": image is " + std::to_string(image.cols) + "x" +
+                                   std::to_string(image.rows) + ", the smart camera takes at most " +
+                                   std::to_string(camera.max_width_px) + "x" + std::to_string(camera.max_height_px));
+        }
+        seen[static_cast<std::size_t>(side)] = simulation::camera_blobs(image, extractor);
+      }
+      std::string line = estimate_json(0, estimator->estimate(seen[0].blobs, seen[1].blobs));
+      line.pop_back();  // the closing brace: the blobs follow
+      std::cout << line << ", \"blobs\": [" << seen[0].blobs.size() << ", " << seen[1].blobs.size()
+                << "], \"frame_flags\": [" << int{seen[0].flags} << ", " << int{seen[1].flags} << "]}\n";
+      return kExitOk;
+    } catch (const std::exception& e) {
+      std::cerr << "rsms estimate: " << e.what() << "\n";
+      return kExitFailure;
+    }
+  }
+  const std::string csv = vm["centroids"].as<std::string>();
   std::ifstream in(csv);
   std::string line;
   int line_number = 0, bad_rows = 0;

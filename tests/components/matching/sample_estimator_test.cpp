@@ -235,6 +235,39 @@ TEST(OutlierRecovery, SpuriousAndMissingDisksAreRecoveredNeverWrong) {
   }
 }
 
+// Sunlight can add a blob to both images at once (the virtual rig's lower sun position: a silhouette in front
+// of the sun). No image is clean then; recovery predicts from each eight-blob subset that matches and fits a
+// monocular pose. Before, every such sample was INVALID ("no disk set of at least 7 disks could be formed").
+TEST(OutlierRecovery, OneExtraBlobInBothImagesIsRejected) {
+  RSMS_VERIFIES("LLR-EST-073", "HLR-REC-001");
+  const auto rig = simulation::default_virtual_installation();
+  const auto target = simulation::target_for(rig, estimation::Pattern::C);
+  const simulation::CentroidProjector projector(rig.stereo, target);
+  const estimation::SampleEstimator est(rig.stereo, target);
+  int recovered = 0;
+  for (const auto& p : simulation::table3_poses()) {
+    simulation::ProjectionOptions o;
+    o.noise_sigma_px = 0.05;
+    o.seed = static_cast<std::uint64_t>(p.case_number);
+    auto s =
+        projector.project(simulation::blade_rotation(p.lag_deg, p.flap_deg, p.pitch_deg), Eigen::Vector3d::Zero(), o);
+    // An extra blob near the target in each image, where no disk is (35 px below the lowest disk).
+    for (auto* cam : {&s.left, &s.right}) {
+      Eigen::Vector2d low = cam->blobs[0].uv;
+      for (const auto& b : cam->blobs) low = b.uv.y() > low.y() ? b.uv : low;
+      cam->blobs.insert(cam->blobs.begin() + 3, estimation::Blob{low + Eigen::Vector2d(6.0, 35.0), 400.0});
+    }
+    const auto e = est.estimate(s.left.blobs, s.right.blobs);
+    ASSERT_NE(e.status, estimation::SampleStatus::kInvalid) << p.case_number << ": " << e.reason;
+    EXPECT_EQ(e.disks_used, 8) << p.case_number;
+    EXPECT_NEAR(e.angles.lag_deg, p.lag_deg, 0.1) << p.case_number;
+    EXPECT_NEAR(e.angles.flap_deg, p.flap_deg, 0.1) << p.case_number;
+    EXPECT_NEAR(e.angles.pitch_deg, p.pitch_deg, 0.2) << p.case_number;
+    recovered += e.status == estimation::SampleStatus::kRecovered ? 1 : 0;
+  }
+  EXPECT_EQ(recovered, simulation::kTable3CaseCount);
+}
+
 TEST(SampleEstimator, TooFewBlobsIsInvalidWithAReason) {
   RSMS_VERIFIES("LLR-EST-072");
   const auto rig = simulation::default_virtual_installation();
