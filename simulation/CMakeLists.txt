@@ -28,3 +28,7 @@ rsms_add_library(rsms_camera_blobs SOURCES camera_blobs.cpp DEPS rsms_smart_came
 # The image-level accuracy campaign: Table 3 rendered, through the smart cameras, estimated (issue 4 item 5).
 rsms_add_library(rsms_image_campaign SOURCES image_campaign.cpp
   DEPS rsms_image_renderer rsms_camera_blobs rsms_simulation rsms_estimation)
+
+# Simulated smart cameras fed from rendered images (issue 5 item 5): renders once, the firmware model per image.
+rsms_add_library(rsms_rendered_cameras SOURCES rendered_blob_source.cpp
+  DEPS rsms_image_renderer rsms_smart_camera rsms_rotor_model rsms_acquisition rsms_simulation)

@@ -7,3 +7,4 @@ rsms_add_test(rsms_simulated_camera_tests SOURCES simulated_camera_test.cpp DEPS
 rsms_add_test(rsms_image_renderer_tests
   SOURCES chessboard_renderer_test.cpp image_renderer_test.cpp
   DEPS rsms_image_renderer opencv_calib3d opencv_imgproc)
+rsms_add_test(rsms_rendered_blob_source_tests SOURCES rendered_blob_source_test.cpp DEPS rsms_rendered_cameras rsms_simulation)

@@ -14,6 +14,7 @@
 
 #include "components/acquisition/acquisition_component.hpp"
 #include "platform/runtime/runtime.hpp"
+#include "simulation/rendered_blob_source.hpp"
 #include "tools/recording/recorded_blob_source.hpp"
 #include "tools/rsms/command_line.hpp"
 #include "tools/rsms/json_writer.hpp"
@@ -50,8 +51,9 @@ struct Options {
   std::uint64_t seed = 1;
   double processing_delay_ms = 20.0;
   double noise_px = 0.05;
-  int blade = 0;               // the blade this stereo system looks at, 0..4
-  std::string from_recording;  // feed the cameras with this recording's blobs instead of projected ones
+  int blade = 0;                      // the blade this stereo system looks at, 0..4
+  std::string cameras = "projected";  // what the cameras see: projected centroids or rendered images
+  std::string from_recording;         // feed the cameras with this recording's blobs instead of projected ones
 };
 
 // A memory growth allowance for the flat-memory check (heap noise of the allocator and Asio's handler
@@ -130,6 +132,17 @@ class SimulatedAcquisitionRun {
     r.seed = o.seed;
     r.processing_delay_ms = o.processing_delay_ms;
     r.blade_id = static_cast<std::uint16_t>(o.blade);
+    if (o.cameras == "images") {
+      std::printf("rendering the target at the 7 nominal azimuths (4 noise draws each) for the cameras ...\n");
+      std::fflush(stdout);
+      simulation::RenderedBlobSourceOptions ro;
+      ro.render.seed = o.seed;
+      auto rendered = std::make_shared<simulation::RenderedBlobSource>(simulation::default_virtual_installation(), ro);
+      std::printf("cameras see %d rendered images through the smart-camera firmware model\n", rendered->images());
+      r.blob_source = [rendered](const acquisition::Trigger& t, std::uint8_t id, acquisition::CameraFrame& f) {
+        (*rendered)(t, id, f);
+      };
+    }
     if (!o.from_recording.empty()) {
       auto recorded = std::make_shared<recording::RecordedBlobSource>(o.from_recording, r.blade_id);
       std::printf("cameras fed from %s: %zu recorded triggers, cyclically\n", o.from_recording.c_str(),
@@ -285,13 +298,16 @@ int run_acquisition(const std::vector<std::string>& args) {
       "processing-delay-ms", po::value<double>(&o.processing_delay_ms)->default_value(20.0),
       "camera processing time from trigger to frame, ms")("blade", po::value<int>(&o.blade)->default_value(0),
                                                           "blade id of the samples, 0..4")(
+      "cameras", po::value<std::string>(&o.cameras)->default_value("projected"),
+      "what the cameras see: projected (centroids of the camera model at each trigger's true azimuth) or\n"
+      "images (the target rendered at each k's nominal azimuth, through the smart-camera firmware model)")(
       "from-recording", po::value<std::string>(&o.from_recording),
       "the cameras send the blobs of this recording (rsms record) instead of projected ones")(
       "summary-json", po::value<std::string>(), "also write the summary to this JSON file");
   const auto parsed = parse_options(
       "acquisition",
-      "--simulate [--duration S] [--rpm R] [--byte-error-rate X] [--drop-rate Y] [--seed N] [--from-recording "
-      "FILE [--blade B]] [--summary-json FILE]",
+      "--simulate [--duration S] [--rpm R] [--byte-error-rate X] [--drop-rate Y] [--seed N] [--cameras "
+      "projected|images | --from-recording FILE [--blade B]] [--summary-json FILE]",
       "Runs two simulated smart cameras writing real camera-link frames into pseudo-terminals, and the acquisition\n"
       "reading them like RS-422 devices (1/rev pulses from the virtual rotor, N = 7 triggers per revolution).\n"
       "The cameras see the target projected at the blade pose of the trigger's true azimuth, or, with\n"
@@ -316,6 +332,12 @@ int run_acquisition(const std::vector<std::string>& args) {
   }
   if (!(o.drop_rate >= 0.0 && o.drop_rate <= 1.0)) {
     return report_usage_error("acquisition", "--drop-rate must be in [0, 1]");
+  }
+  if (o.cameras != "projected" && o.cameras != "images") {
+    return report_usage_error("acquisition", "--cameras must be projected or images, not '" + o.cameras + "'");
+  }
+  if (o.cameras == "images" && !o.from_recording.empty()) {
+    return report_usage_error("acquisition", "--cameras images and --from-recording exclude each other");
   }
   if (o.blade < 0 || o.blade > 4) return report_usage_error("acquisition", "--blade must be in 0..4");
   if (!(o.processing_delay_ms >= 0.0 && o.processing_delay_ms <= 1000.0)) {

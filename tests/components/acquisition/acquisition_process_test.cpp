@@ -67,4 +67,19 @@ TEST(AcquisitionProcess, RefusesToRunWithoutSimulateOrWithABadRate) {
   EXPECT_NE(r.output.find("--byte-error-rate must be in [0, 1]"), std::string::npos) << r.output;
 }
 
+// The cameras fed from rendered images: the firmware model's frames go through the ptys and every trigger is
+// accounted for; an unknown --cameras value is refused naming it.
+TEST(AcquisitionProcess, CamerasFedFromRenderedImagesPassTheChecks) {
+  RSMS_VERIFIES("LLR-SIM-024", "LLR-ACQ-024");
+  auto r =
+      rsms::test::run_process(RSMS_CLI_PATH, {"acquisition", "--simulate", "--duration", "4", "--cameras", "images"});
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("cameras see 56 rendered images through the smart-camera firmware model"), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("PASSED"), std::string::npos) << r.output;
+  r = rsms::test::run_process(RSMS_CLI_PATH, {"acquisition", "--simulate", "--cameras", "photos"});
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("--cameras must be projected or images, not 'photos'"), std::string::npos) << r.output;
+}
+
 }  // namespace
