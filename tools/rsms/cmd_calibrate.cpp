@@ -14,6 +14,7 @@
 #include "tools/calibration/fixture_file.hpp"
 #include "tools/calibration/hub_registration.hpp"
 #include "tools/calibration/stereo_calibration.hpp"
+#include "tools/calibration/virtual_rig_calibration.hpp"
 #include "tools/rsms/command_line.hpp"
 #include "tools/rsms/json_writer.hpp"
 
@@ -65,15 +66,62 @@ std::string result_json(const calibration::StereoCalibrationResult& s,
   return o.str();
 }
 
+int write_json(const std::string& path, const std::string& text) {
+  if (path.empty()) return kExitOk;
+  std::ofstream j(path);
+  if (!(j << text)) {
+    std::cerr << "rsms calibrate: cannot write '" << path << "'\n";
+    return kExitFailure;
+  }
+  return kExitOk;
+}
+
+int calibrate_virtual(const std::string& out, const std::string& save_dir, std::uint64_t seed,
+                      const std::string& json) {
+  try {
+    calibration::VirtualCalibrationOptions o;
+    o.seed = seed;
+    o.save_images_dir = save_dir;
+    std::printf("rendering %d chessboard views and %zu x %d fixture views of the virtual rig ...\n", o.board_views,
+                calibration::default_fixture_poses().size(), o.frames_per_fixture_pose);
+    std::fflush(stdout);
+    const auto r = calibration::calibrate_virtual_rig(simulation::default_virtual_installation(), o);
+    print_stereo(r.stereo);
+    print_registration(r.hub);
+    std::printf(
+        "against the rig's truth: baseline %+.4f %%, focal lengths within %.4f %%, hub_T_left %.4f deg and "
+        "%.4f mm\n",
+        r.baseline_error_percent, r.focal_error_percent_max, r.hub_rotation_error_deg, r.hub_translation_error_mm);
+    estimation::save_calibration(out, r.estimated);
+    std::printf("wrote %s\n", out.c_str());
+    if (!save_dir.empty()) {
+      std::printf(
+          "images, target.yaml and fixture.yaml in %s: rsms calibrate --left '%s/board-*-left.png' --right "
+          "'%s/board-*-right.png' --board %dx%d --square %g --fixture %s/fixture.yaml --out FILE redoes it\n",
+          save_dir.c_str(), save_dir.c_str(), save_dir.c_str(), o.board.cols, o.board.rows, o.board.square_mm,
+          save_dir.c_str());
+    }
+    return write_json(json, result_json(r.stereo, r.hub, out));
+  } catch (const std::exception& e) {
+    std::cerr << "rsms calibrate: " << e.what() << "\n";
+    return kExitFailure;
+  }
+}
+
 }  // namespace
 
 int run_calibrate(const std::vector<std::string>& args) {
   po::options_description options("Options");
   double square_mm = 0.0;
-  options.add_options()("left", po::value<std::string>()->required(), "glob of the left chessboard images")(
-      "right", po::value<std::string>()->required(), "glob of the right chessboard images (paired in name order)")(
-      "board", po::value<std::string>()->required(), "inner corners COLSxROWS, e.g. 9x6")(
-      "square", po::value<double>(&square_mm)->required(), "side of one square, mm")(
+  options.add_options()("left", po::value<std::string>(), "glob of the left chessboard images")(
+      "right", po::value<std::string>(), "glob of the right chessboard images (paired in name order)")(
+      "board", po::value<std::string>(), "inner corners COLSxROWS, e.g. 9x6")("square", po::value<double>(&square_mm),
+                                                                              "side of one square, mm")(
+      "virtual", po::bool_switch(), "calibrate the virtual rig from its own rendered chessboard and fixture views")(
+      "save-images", po::value<std::string>(),
+      "--virtual: also write every rendered image, target.yaml and\n"
+      "fixture.yaml into this folder (to redo the calibration from files)")(
+      "seed", po::value<std::uint64_t>()->default_value(1), "--virtual: seed of the rendered noise")(
       "out", po::value<std::string>()->required(), "calibration file to write (YAML)")(
       "fixture", po::value<std::string>(), "fixture file: target views at known poses, for hub_T_left")(
       "unregistered", po::bool_switch(), "write the file without hub registration (hub_T_left = identity)")(
@@ -82,18 +130,35 @@ int run_calibrate(const std::vector<std::string>& args) {
   const auto parsed = parse_options(
       "calibrate",
       "--left GLOB --right GLOB --board COLSxROWS --square MM --out FILE (--fixture FILE | --unregistered) "
-      "[--json FILE] [--force]",
+      "[--json FILE] [--force]\n       rsms calibrate --virtual --out FILE [--save-images DIR] [--seed N] [--json "
+      "FILE] "
+      "[--force]",
       "Zhang calibration of each camera and of the pair with OpenCV (5-term distortion k1 k2 p1 p2 k3) from\n"
       "chessboard images on disk (PNG, JPEG, ...; quote the globs), then the registration of the pair in the hub\n"
       "frame (hub_T_left) from views of the target at known fixture poses (--fixture; format in\n"
       "tools/docs/calibration.md). Prints the per-camera and stereo RMS reprojection errors, the views used and\n"
       "each view rejected with the reason, and writes the calibration file of the measurement core. Without a\n"
       "fixture the file can only be written with --unregistered: its hub_T_left is then the identity and its\n"
-      "angles are meaningless until registered.",
+      "angles are meaningless until registered. --virtual renders 20 chessboard views and 27 fixture views of\n"
+      "the virtual rig, calibrates from them the same way, and also prints the errors against the rig's truth.",
       options, args);
   if (parsed.exit_now) return *parsed.exit_now;
   const auto& vm = parsed.values;
   const std::string out = vm["out"].as<std::string>();
+  if (vm["virtual"].as<bool>()) {
+    for (const char* o : {"left", "right", "board", "square", "fixture"}) {
+      if (vm.count(o)) return report_usage_error("calibrate", std::string("--") + o + " does not go with --virtual");
+    }
+    if (std::filesystem::exists(out) && !vm["force"].as<bool>()) {
+      return report_usage_error("calibrate", "--out " + out + " exists (use --force to overwrite)");
+    }
+    return calibrate_virtual(out, vm.count("save-images") ? vm["save-images"].as<std::string>() : std::string(),
+                             vm["seed"].as<std::uint64_t>(),
+                             vm.count("json") ? vm["json"].as<std::string>() : std::string());
+  }
+  for (const char* o : {"left", "right", "board", "square"}) {
+    if (!vm.count(o)) return report_usage_error("calibrate", std::string("--") + o + " is required (or --virtual)");
+  }
   const bool unregistered = vm["unregistered"].as<bool>();
   const std::optional<std::string> fixture =
       vm.count("fixture") ? std::optional(vm["fixture"].as<std::string>()) : std::nullopt;
@@ -135,14 +200,7 @@ int run_calibrate(const std::vector<std::string>& args) {
     }
     estimation::save_calibration(out, model);
     std::printf("wrote %s\n", out.c_str());
-    if (vm.count("json")) {
-      std::ofstream j(vm["json"].as<std::string>());
-      if (!(j << result_json(stereo, hub, out))) {
-        std::cerr << "rsms calibrate: cannot write '" << vm["json"].as<std::string>() << "'\n";
-        return kExitFailure;
-      }
-    }
-    return kExitOk;
+    return write_json(vm.count("json") ? vm["json"].as<std::string>() : std::string(), result_json(stereo, hub, out));
   } catch (const std::exception& e) {
     std::cerr << "rsms calibrate: " << e.what() << "\n";
     return kExitFailure;

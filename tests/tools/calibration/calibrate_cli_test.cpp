@@ -51,8 +51,8 @@ TEST(CalibrateCommand, WritesACalibrationFileFromRealPhotographsAndReportsRmsAnd
 TEST(CalibrateCommand, RefusesBadArgumentsNamingThem) {
   RSMS_VERIFIES("LLR-CAL-002", "LLR-CAL-004");
   const std::string out = temp("bad.yaml");
-  const std::vector<std::string> base = {"calibrate", "--left",  kSamples + "/left0*.jpg", "--right",
-                                         kSamples + "/right0*.jpg", "--out", out};
+  const std::vector<std::string> base = {
+      "calibrate", "--left", kSamples + "/left0*.jpg", "--right", kSamples + "/right0*.jpg", "--out", out};
   auto with = [&](std::vector<std::string> extra) {
     std::vector<std::string> a = base;
     a.insert(a.end(), extra.begin(), extra.end());
@@ -74,6 +74,40 @@ TEST(CalibrateCommand, RefusesBadArgumentsNamingThem) {
   r = with({"--board", "9x6", "--square", "25", "--fixture", temp("no-such-fixture.yaml")});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("no-such-fixture.yaml"), std::string::npos) << r.output;
+}
+
+// render -> calibrate -> measure with files only: `rsms calibrate --virtual --save-images DIR` writes the
+// rendered chessboard and fixture views with fixture.yaml and target.yaml; `rsms calibrate` from those files
+// gives the same calibration; `rsms accuracy --mode images --calib FILE` measures Table 3 with it.
+TEST(CalibrateCommand, TheVirtualRigsRenderedViewsCalibrateFromFilesAndMeasure) {
+  RSMS_VERIFIES("LLR-CAL-005", "LLR-CAL-004", "LLR-CLI-015");
+  const std::string dir = temp("views"), first = temp("virtual.yaml"), again = temp("from-files.yaml");
+  std::filesystem::remove_all(dir);
+  auto r = rsms::test::run_process(RSMS_CLI_PATH,
+                                   {"calibrate", "--virtual", "--out", first, "--save-images", dir, "--force"});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("stereo calibration: 20 view(s) used"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("hub registration: 27 fixture view(s) used"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("against the rig's truth: baseline"), std::string::npos) << r.output;
+  r = rsms::test::run_process(RSMS_CLI_PATH, {"calibrate", "--left", dir + "/board-*-left.png", "--right",
+                                              dir + "/board-*-right.png", "--board", "9x6", "--square", "8",
+                                              "--fixture", dir + "/fixture.yaml", "--out", again, "--force"});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto a = rsms::estimation::load_calibration(first);
+  const auto b = rsms::estimation::load_calibration(again);
+  EXPECT_LT((a.hub_T_left.matrix() - b.hub_T_left.matrix()).cwiseAbs().maxCoeff(), 1e-9);  // PNG is lossless
+  EXPECT_LT((a.left.K - b.left.K).cwiseAbs().maxCoeff(), 1e-9);
+  r = rsms::test::run_process(RSMS_CLI_PATH, {"accuracy", "--mode", "images", "--pattern", "C", "--calib", again});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("calibration file " + again), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("pattern C: 0.5 deg mandatory met, 0.1 deg desired met; 0 INVALID, 0 wrong"),
+            std::string::npos)
+      << r.output;
+  r = rsms::test::run_process(RSMS_CLI_PATH, {"calibrate", "--virtual", "--out", again, "--board", "9x6"});
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("--board does not go with --virtual"), std::string::npos) << r.output;
+  std::filesystem::remove_all(dir);
+  for (const auto& f : {first, again}) std::filesystem::remove(f);
 }
 
 }  // namespace
