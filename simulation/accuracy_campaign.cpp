@@ -34,6 +34,16 @@ std::array<double, 3> ideal_error(const estimation::StereoModel& model, const es
 
 }  // namespace
 
+ScoredEstimate score_estimate(const estimation::SampleEstimate& e, const BladePose& pose) {
+  ScoredEstimate s;
+  s.output = e.status != estimation::SampleStatus::kInvalid;
+  if (!s.output) return s;
+  s.error_deg = {e.angles.lag_deg - pose.lag_deg, e.angles.flap_deg - pose.flap_deg,
+                 e.angles.pitch_deg - pose.pitch_deg};
+  for (double v : s.error_deg) s.wrong = s.wrong || std::abs(v) > kWrongThresholdDeg;
+  return s;
+}
+
 CampaignResult run_centroid_campaign(const VirtualInstallation& rig, const CampaignOptions& options,
                                      const estimation::EstimatorParameters& params) {
   const estimation::TargetModel target = target_for(rig, options.pattern);
@@ -59,16 +69,16 @@ CampaignResult run_centroid_campaign(const VirtualInstallation& rig, const Campa
           std::max(sum.ideal_max_abs_error_deg[static_cast<std::size_t>(k)],
                    std::abs(c.ideal_error_deg[static_cast<std::size_t>(k)]));
     }
-    if (c.estimate.status == estimation::SampleStatus::kInvalid) {
+    const ScoredEstimate scored = score_estimate(c.estimate, pose);
+    c.error_deg = scored.error_deg;
+    c.wrong = scored.wrong;
+    if (!scored.output) {
       ++sum.invalid;
     } else {
       (c.estimate.status == estimation::SampleStatus::kRecovered ? sum.recovered : sum.valid) += 1;
-      c.error_deg = {c.estimate.angles.lag_deg - pose.lag_deg, c.estimate.angles.flap_deg - pose.flap_deg,
-                     c.estimate.angles.pitch_deg - pose.pitch_deg};
       for (std::size_t k = 0; k < 3; ++k) {
         sum.max_abs_error_deg[k] = std::max(sum.max_abs_error_deg[k], std::abs(c.error_deg[k]));
         sum.mean_error_deg[k] += c.error_deg[k];
-        c.wrong = c.wrong || std::abs(c.error_deg[k]) > kWrongThresholdDeg;
       }
       sum.wrong += c.wrong ? 1 : 0;
     }

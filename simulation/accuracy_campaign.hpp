@@ -26,6 +26,15 @@ struct CampaignOptions {
   std::uint64_t seed = 1;  // case i uses seed * 1000 + i
 };
 
+// An estimate against the pose it should have found: the error of each angle (estimate - truth; zero when
+// INVALID) and whether it is `wrong` (an output not marked INVALID off by more than kWrongThresholdDeg).
+struct ScoredEstimate {
+  bool output = false;  // not INVALID
+  std::array<double, 3> error_deg{};
+  bool wrong = false;
+};
+ScoredEstimate score_estimate(const estimation::SampleEstimate& estimate, const BladePose& pose);
+
 struct CaseResult {
   BladePose pose;
   estimation::SampleEstimate estimate;

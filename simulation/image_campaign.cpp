@@ -114,17 +114,17 @@ ImageCampaignResult run_image_campaign(const VirtualInstallation& rig, const est
     }
     c.estimate = estimator.estimate(left.blobs, right.blobs);
     ++sum.cases;
-    if (c.estimate.status == estimation::SampleStatus::kInvalid) {
+    const ScoredEstimate scored = score_estimate(c.estimate, pose);
+    c.error_deg = scored.error_deg;
+    c.wrong = scored.wrong;
+    if (!scored.output) {
       ++sum.invalid;
     } else {
       (c.estimate.status == estimation::SampleStatus::kRecovered ? sum.recovered : sum.valid) += 1;
-      c.error_deg = {c.estimate.angles.lag_deg - pose.lag_deg, c.estimate.angles.flap_deg - pose.flap_deg,
-                     c.estimate.angles.pitch_deg - pose.pitch_deg};
       for (std::size_t k = 0; k < 3; ++k) {
         sum.max_abs_error_deg[k] = std::max(sum.max_abs_error_deg[k], std::abs(c.error_deg[k]));
         sum.min_abs_error_deg[k] = std::min(sum.min_abs_error_deg[k], std::abs(c.error_deg[k]));
         sum.mean_error_deg[k] += c.error_deg[k];
-        c.wrong = c.wrong || std::abs(c.error_deg[k]) > kWrongThresholdDeg;
       }
       sum.wrong += c.wrong ? 1 : 0;
     }

@@ -8,6 +8,7 @@
 
 #include "simulation/accuracy_campaign.hpp"
 #include "tools/rsms/accuracy_images.hpp"
+#include "tools/rsms/campaign_json.hpp"
 #include "tools/rsms/command_line.hpp"
 #include "tools/rsms/error_plot.hpp"
 #include "tools/rsms/json_writer.hpp"
@@ -202,14 +203,9 @@ int run_accuracy(const std::vector<std::string>& args) {
     for (std::size_t i = 0; i < run.cases.size(); ++i) {
       const auto& c = run.cases[i];
       const auto& e = c.estimate;
-      out << "  {\"case\": " << c.pose.case_number
-          << ", \"pose_deg\": " << json::angles(c.pose.lag_deg, c.pose.flap_deg, c.pose.pitch_deg)
-          << ", \"status\": " << json::string(estimation::to_string(e.status)) << ", \"disks_used\": " << e.disks_used
-          << ", \"dropped\": " << json::string(e.dropped ? std::string(1, e.dropped) : "")
-          << ", \"residual_mm\": " << json::number(e.residual_mm)
-          << ", \"error_deg\": " << json::angles(c.error_deg[0], c.error_deg[1], c.error_deg[2])
-          << ", \"ideal_error_deg\": " << json::angles(c.ideal_error_deg[0], c.ideal_error_deg[1], c.ideal_error_deg[2])
-          << ", \"sigma_deg\": " << json::angles(e.sigma.lag_deg, e.sigma.flap_deg, e.sigma.pitch_deg)
+      out << "  {"
+          << case_fields(c.pose, e, c.error_deg,
+                         json::angles(c.ideal_error_deg[0], c.ideal_error_deg[1], c.ideal_error_deg[2]))
           << ", \"wrong\": " << (c.wrong ? "true" : "false") << ", \"fault\": " << json::string(c.fault)
           << ", \"reason\": " << json::string(e.reason) << "}" << (i + 1 < run.cases.size() ? ",\n" : "\n");
     }

@@ -14,6 +14,7 @@
 #include "simulation/image_campaign.hpp"
 #include "tools/calibration/virtual_rig_calibration.hpp"
 #include "tools/rsms/accuracy_images.hpp"
+#include "tools/rsms/campaign_json.hpp"
 #include "tools/rsms/error_plot.hpp"
 #include "tools/rsms/json_writer.hpp"
 
@@ -191,14 +192,7 @@ int run_accuracy_images(const AccuracyImagesOptions& o) {
       for (std::size_t i = 0; i < run.cases.size(); ++i) {
         const auto& c = run.cases[i];
         const auto& e = c.estimate;
-        j << "  {\"case\": " << c.pose.case_number
-          << ", \"pose_deg\": " << json::angles(c.pose.lag_deg, c.pose.flap_deg, c.pose.pitch_deg)
-          << ", \"status\": " << json::string(estimation::to_string(e.status)) << ", \"disks_used\": " << e.disks_used
-          << ", \"dropped\": " << json::string(e.dropped ? std::string(1, e.dropped) : "")
-          << ", \"residual_mm\": " << json::number(e.residual_mm)
-          << ", \"error_deg\": " << json::angles(c.error_deg[0], c.error_deg[1], c.error_deg[2])
-          << ", \"ideal_error_deg\": " << angles_or_null(c.ideal_error_deg)
-          << ", \"sigma_deg\": " << json::angles(e.sigma.lag_deg, e.sigma.flap_deg, e.sigma.pitch_deg)
+        j << "  {" << case_fields(c.pose, e, c.error_deg, angles_or_null(c.ideal_error_deg))
           << ", \"wrong\": " << (c.wrong ? "true" : "false") << ", \"blobs\": [" << c.blobs[0] << ", " << c.blobs[1]
           << "], \"flags\": [" << int{c.flags[0]} << ", " << int{c.flags[1]}
           << "], \"raw_blobs_wrong\": " << (c.raw_blobs_wrong ? "true" : "false")
