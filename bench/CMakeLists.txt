@@ -19,6 +19,7 @@ target_link_libraries(rsms_acquisition_throughput PRIVATE rsms_acquisition_compo
 add_executable(rsms_blob_extraction_bench blob_extraction_bench.cpp)
 target_link_libraries(rsms_blob_extraction_bench PRIVATE rsms_smart_camera opencv_imgproc opencv_features2d
   benchmark::benchmark rsms_project_options)
-# rsms_e2e_latency: pty bytes -> acquisition -> DDS reader vs Fast DDS bare one-way, same or two processes (LLR-BENCH-001).
+# rsms_e2e_latency: pty bytes -> acquisition [-> estimation] -> DDS reader vs Fast DDS bare one-way, same or two processes (LLR-BENCH-001).
 add_executable(rsms_e2e_latency e2e_latency.cpp)
-target_link_libraries(rsms_e2e_latency PRIVATE rsms_acquisition_component rsms_platform_dds util rsms_project_options)
+target_link_libraries(rsms_e2e_latency PRIVATE rsms_acquisition_component rsms_estimation_component rsms_estimation_stage
+  rsms_simulated_cameras rsms_platform_dds util rsms_project_options)

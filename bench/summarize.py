@@ -173,6 +173,10 @@ def latency_of(raw):
             "ratio_kind": "p99 / p99",
             "split_at_link": {k: r.get(k) for k in ("link_p50_ns", "link_p99_ns", "read_to_reader_p50_ns",
                                                     "read_to_reader_p99_ns")},
+            # Issue 6's metric (frame bytes read -> BladeState in the subscriber) and its paths, when measured.
+            "issue6": data.get("issue6"),
+            "blade_state": data["paths"].get("rsms_blade_state"),
+            "bare_blade_state": data["paths"].get("fastdds_bare_blade_state"),
         })
     return stages
 
@@ -279,9 +283,18 @@ def targets_of(stages, latency):
     add("Frame decoding >= 5 M frames/s", f"{rate / 1e6:.1f} M frames/s" if rate else "not measured",
         rate >= 5e6 if rate else None, "BM_DecodeFrames (1000 frames per iteration)")
     two = next((s for s in latency if s["mode"] == "two-process"), None)
+    if two and two.get("issue6") and two.get("blade_state") and two.get("bare_blade_state"):
+        i6, bl, bb = two["issue6"], two["blade_state"], two["bare_blade_state"]
+        complete = bl["received"] == bl["measured"] and bb["received"] == bb["measured"]
+        add("End-to-end host latency p99 <= 0.3 ms across processes (frame bytes read -> BladeState)",
+            f"{i6['p99_ns'] / 1e3:.0f} us (p50 {i6['p50_ns'] / 1e3:.0f} us)", i6["p99_ns"] <= 300000 and complete,
+            "rsms_e2e_latency --mode two-process")
+        add("... within 3x of Fast DDS's bare one-way p99 for the same message (BladeState)",
+            f"{i6['ratio_p99']:.2f} x (bare p99 {i6['bare_p99_ns'] / 1e3:.0f} us)",
+            i6["ratio_p99"] <= 3.0 and complete, "rsms_e2e_latency --mode two-process")
     if two:
         complete = two["received"] == two["measured"] and two["peer_received"] == two["measured"]
-        add("End-to-end host latency p99 <= 0.3 ms across processes", f"{two['p99_ns'] / 1e3:.0f} us",
+        add("Pty bytes written -> StereoCentroids p99 <= 0.3 ms across processes", f"{two['p99_ns'] / 1e3:.0f} us",
             two["p99_ns"] <= 300000 and complete, "rsms_e2e_latency --mode two-process")
         add("... within 3x of Fast DDS's bare one-way p99 for the same message",
             f"{two['ratio']:.2f} x (bare p99 {two['peer_p99_ns'] / 1e3:.0f} us)", two["ratio"] <= 3.0 and complete,
@@ -372,6 +385,20 @@ def markdown(results, quick, wall_s, results_path):
                   "loaded machine each can wait a scheduler slice, which is what the pty column's tail shows. The "
                   "acquisition's own work (decode, pair, publish) is in the second column with the bus. More in "
                   "`bench/docs/README.md`."]
+    blade = [s for s in latency if s.get("issue6") and s.get("blade_state")]
+    if blade:
+        lines += ["", "With the estimation (issue 6's metric): the frames carry the virtual rig's disks, the acquisition "
+                  "hands each StereoCentroids to the EstimationComponent (as `rsms run` does) and the subscriber takes "
+                  "BladeState. Latency from the time the acquisition read the frame's last byte (kept by seq no in the "
+                  "publishing process: BladeState does not carry it) to the BladeState in the subscriber's handler; "
+                  "peer: a VALID BladeState written straight to a BladeState reader, same run.", "",
+                  "| mode | VALID | bytes read -> BladeState p50 / p99 (us) | bare BladeState p50 / p99 (us) | "
+                  "ratio p99 | pty bytes -> BladeState p50 / p99 (us) |", "| --- | ---: | ---: | ---: | ---: | ---: |"]
+        for s in blade:
+            i6, bl = s["issue6"], s["blade_state"]
+            lines.append(f"| {s['mode']} | {bl.get('valid', 0)}/{bl['measured']} | {us(i6['p50_ns'], 1)} / "
+                         f"{us(i6['p99_ns'], 1)} | {us(i6['bare_p50_ns'], 1)} / {us(i6['bare_p99_ns'], 1)} | "
+                         f"{i6['ratio_p99']:.2f} | {us(bl['p50_ns'], 1)} / {us(bl['p99_ns'], 1)} |")
     tp = results.get("throughput")
     if tp:
         lines += ["", "## Acquisition throughput", "",

@@ -46,7 +46,7 @@ void check_report(const std::string& mode) {
   const std::string json = read_file(json_path);
   std::filesystem::remove(json_path);
   EXPECT_NE(json.find("\"mode\": \"" + mode + "\""), std::string::npos) << json;
-  for (const char* name : {"rsms", "fastdds_bare"}) {
+  for (const char* name : {"rsms", "fastdds_bare", "rsms_blade_state", "fastdds_bare_blade_state"}) {
     SCOPED_TRACE(name);
     const std::string p = path_object(json, name);
     ASSERT_FALSE(p.empty()) << json;
@@ -63,6 +63,20 @@ void check_report(const std::string& mode) {
   }
   EXPECT_NE(json.find("\"ratio_p99\": "), std::string::npos) << json;
   EXPECT_NE(result.output.find("ratio RSMS / bare"), std::string::npos) << result.output;
+  // The estimation path: every BladeState of the virtual rig VALID, split at the link (bytes read -> reader).
+  const std::string blade = path_object(json, "rsms_blade_state");
+  EXPECT_EQ(field(blade, "valid"), 300) << blade;
+  EXPECT_GT(field(blade, "read_to_reader_p50_ns"), 0) << blade;
+  EXPECT_LE(field(blade, "read_to_reader_p50_ns"), field(blade, "read_to_reader_p99_ns")) << blade;
+  EXPECT_LE(field(blade, "read_to_reader_p99_ns"), field(blade, "max_ns")) << blade;
+  EXPECT_EQ(field(path_object(json, "rsms"), "valid"), -1) << "StereoCentroids has no status";
+  // Issue 6's metric: bytes read -> BladeState, beside the bare BladeState p99 of the same run.
+  const std::string issue = path_object(json, "issue6");
+  ASSERT_FALSE(issue.empty()) << json;
+  EXPECT_EQ(field(issue, "p99_ns"), field(blade, "read_to_reader_p99_ns")) << issue;
+  EXPECT_EQ(field(issue, "bare_p99_ns"), field(path_object(json, "fastdds_bare_blade_state"), "p99_ns")) << issue;
+  EXPECT_NE(issue.find("\"ratio_p99\": "), std::string::npos) << issue;
+  EXPECT_NE(result.output.find("issue 6: frame bytes read -> BladeState"), std::string::npos) << result.output;
 }
 
 TEST(E2eLatencyTool, SameProcessReportsBothPathsWithOrderedPercentiles) {
