@@ -1,11 +1,15 @@
 #include "platform/dds/participant.hpp"
 
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastrtps/utils/IPLocator.h>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 
 #include <cstdlib>
 #include <filesystem>
+#include <memory>
 #include <mutex>
 #include <set>
+#include <sstream>
 
 namespace fdds = eprosima::fastdds::dds;
 using eprosima::fastrtps::types::ReturnCode_t;
@@ -17,7 +21,74 @@ std::string default_profiles_file() {
   return RSMS_DDS_PROFILES_DEFAULT;
 }
 
+std::string selected_profile(const ParticipantOptions& options) {
+  std::string name = options.profile;
+  if (name.empty()) {
+    const char* env = std::getenv("RSMS_DDS_PROFILE");
+    name = env != nullptr && *env != '\0' ? env : kLoopbackProfile;
+  }
+  if (name == "loopback") return kLoopbackProfile;
+  if (name == "deployment") return kDeploymentProfile;
+  return name;
+}
+
+std::vector<std::string> split_list(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    const auto b = item.find_first_not_of(" \t");
+    const auto e = item.find_last_not_of(" \t");
+    if (b != std::string::npos) out.push_back(item.substr(b, e - b + 1));
+  }
+  return out;
+}
+
 namespace {
+
+std::vector<std::string> list_or_env(const std::vector<std::string>& given, const char* variable) {
+  if (!given.empty()) return given;
+  const char* env = std::getenv(variable);
+  return env != nullptr ? split_list(env) : std::vector<std::string>{};
+}
+
+// The interface list and peers a deployment names at run time, applied to the profile's QoS. Fast DDS 2.9
+// XML cannot take environment variables, so the transport is built here: UDPv4 only, whitelist = `interfaces`.
+// Unicast peers: the metatraffic unicast ports of participant ids 0..9 of the domain on each peer address
+// (what Fast DDS derives from a port-less initial peer in XML).
+void apply_network(fdds::DomainParticipantQos& qos, const std::string& profile, int domain,
+                   const std::vector<std::string>& interfaces, const std::vector<std::string>& peers) {
+  using eprosima::fastrtps::rtps::IPLocator;
+  using eprosima::fastrtps::rtps::Locator_t;
+  if (interfaces.empty() && peers.empty()) return;
+  if (profile == kLoopbackProfile) {
+    throw DdsError(
+        "DDS interfaces or peers were named (RSMS_DDS_INTERFACES / RSMS_DDS_PEERS) with the loopback "
+        "profile " +
+        profile + ": select a deployment profile (RSMS_DDS_PROFILE=deployment)");
+  }
+  for (const auto& list : {interfaces, peers}) {
+    for (const auto& address : list) {
+      if (!IPLocator::isIPv4(address)) throw DdsError("DDS interface or peer '" + address + "' is not an IPv4 address");
+    }
+  }
+  if (!interfaces.empty()) {
+    auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
+    udp->interfaceWhiteList = interfaces;
+    qos.transport().user_transports = {udp};
+    qos.transport().use_builtin_transports = false;
+  }
+  const auto& ports = qos.wire_protocol().port;
+  for (const auto& address : peers) {
+    for (std::uint32_t id = 0; id < 10; ++id) {
+      Locator_t peer;
+      IPLocator::setIPv4(peer, address);
+      peer.port = ports.portBase + ports.domainIDGain * static_cast<std::uint32_t>(domain) + ports.offsetd1 +
+                  ports.participantIDGain * id;
+      qos.wire_protocol().builtin.initialPeersList.push_back(peer);
+    }
+  }
+}
 
 // Loads each profiles file once per process (the factory keeps them for every later participant).
 void load_profiles_once(const std::string& file) {
@@ -34,7 +105,8 @@ void load_profiles_once(const std::string& file) {
 
 }  // namespace
 
-DdsParticipant::DdsParticipant(const ParticipantOptions& options) : domain_id_(options.domain_id) {
+DdsParticipant::DdsParticipant(const ParticipantOptions& options)
+    : domain_id_(options.domain_id), profile_(selected_profile(options)) {
   if (options.domain_id < 0 || options.domain_id > 232) {
     throw DdsError("DDS domain id " + std::to_string(options.domain_id) + " is outside 0..232");
   }
@@ -43,9 +115,11 @@ DdsParticipant::DdsParticipant(const ParticipantOptions& options) : domain_id_(o
 
   auto* factory = fdds::DomainParticipantFactory::get_instance();
   fdds::DomainParticipantQos qos;
-  if (factory->get_participant_qos_from_profile(options.profile, qos) != ReturnCode_t::RETCODE_OK) {
-    throw DdsError("no DDS participant profile '" + options.profile + "' in " + file);
+  if (factory->get_participant_qos_from_profile(profile_, qos) != ReturnCode_t::RETCODE_OK) {
+    throw DdsError("no DDS participant profile '" + profile_ + "' in " + file);
   }
+  apply_network(qos, profile_, options.domain_id, list_or_env(options.interfaces, "RSMS_DDS_INTERFACES"),
+                list_or_env(options.initial_peers, "RSMS_DDS_PEERS"));
   qos.name(options.name);
   participant_ = factory->create_participant(options.domain_id, qos);
   if (participant_ == nullptr)

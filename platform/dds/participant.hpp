@@ -13,6 +13,7 @@
 #include <map>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "platform/dds/topics.hpp"
 
@@ -23,16 +24,33 @@ struct DdsError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// The participant profiles of rsms_dds_profiles.xml, and their short names ("loopback", "deployment").
+inline constexpr const char* kLoopbackProfile = "rsms.participant.loopback";
+inline constexpr const char* kDeploymentProfile = "rsms.participant.deployment";
+
 struct ParticipantOptions {
-  int domain_id = 0;                                  // 0..232 (RTPS port mapping)
-  std::string profile = "rsms.participant.loopback";  // participant profile in the profiles file
-  std::string profiles_file;                          // empty: default_profiles_file()
-  std::string partition;                              // empty: the default partition; tests use a unique one
-  std::string name = "rsms";                          // participant name seen by discovery tools
+  int domain_id = 0;  // 0..232 (RTPS port mapping)
+  // Participant profile in the profiles file, or its short name; empty: $RSMS_DDS_PROFILE, else loopback.
+  std::string profile;
+  // A non-loopback profile only: the IPv4 addresses of the interfaces to use (they replace the profile's
+  // whitelist) and the unicast discovery peers (added to its initial peers). Empty: $RSMS_DDS_INTERFACES and
+  // $RSMS_DDS_PEERS (comma-separated), else the profile's own.
+  std::vector<std::string> interfaces;
+  std::vector<std::string> initial_peers;
+  std::string profiles_file;  // empty: default_profiles_file()
+  std::string partition;      // empty: the default partition; tests use a unique one
+  std::string name = "rsms";  // participant name seen by discovery tools
 };
 
 // The profiles file shipped with the project: $RSMS_DDS_PROFILES if set, else the one in the source tree.
 std::string default_profiles_file();
+
+// The participant profile `options` select: its full name ("loopback" -> rsms.participant.loopback), after
+// $RSMS_DDS_PROFILE when options.profile is empty.
+std::string selected_profile(const ParticipantOptions& options);
+
+// "a, b,c" -> {"a", "b", "c"}; empty items dropped.
+std::vector<std::string> split_list(const std::string& text);
 
 class DdsParticipant {
  public:
@@ -48,11 +66,13 @@ class DdsParticipant {
   eprosima::fastdds::dds::Publisher* publisher() { return publisher_; }
   eprosima::fastdds::dds::Subscriber* subscriber() { return subscriber_; }
   int domain_id() const { return domain_id_; }
+  const std::string& profile() const { return profile_; }  // the participant profile it was created from
 
  private:
   void teardown();
 
   int domain_id_;
+  std::string profile_;
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;

@@ -13,6 +13,17 @@
           <address>127.0.0.1</address>
         </interfaceWhiteList>
       </transport_descriptor>
+      <!-- A deployment: UDP on the flight-test network interfaces only (never every interface of the host).
+           The addresses below are the reference installation's (the RSMS host on the flight-test LAN); an
+           installation edits them, or names its own at run time (RSMS_DDS_INTERFACES, built in code: Fast DDS
+           2.9 XML takes no environment variables). -->
+      <transport_descriptor>
+        <transport_id>rsms.udp.deployment</transport_id>
+        <type>UDPv4</type>
+        <interfaceWhiteList>
+          <address>10.61.0.1</address>
+        </interfaceWhiteList>
+      </transport_descriptor>
     </transport_descriptors>
 
     <!-- Default: loopback, UDP only. UDP rather than shared memory: no /dev/shm files are left behind by a
@@ -26,6 +37,26 @@
         <builtin>
           <discovery_config>
             <!-- A dead participant is dropped after 3 s instead of the default 20 s. -->
+            <leaseDuration><sec>3</sec></leaseDuration>
+            <leaseAnnouncement><sec>1</sec></leaseAnnouncement>
+          </discovery_config>
+        </builtin>
+      </rtps>
+    </participant>
+
+    <!-- Deployment: across hosts on the flight-test network, UDP only (shared memory is same-host only).
+         Selected without recompiling: RSMS_DDS_PROFILE=deployment (RSMS_DDS_INTERFACES=addr[,addr] replaces the
+         whitelist; RSMS_DDS_PEERS=addr[,addr] adds unicast discovery peers where multicast does not pass; a
+         discovery server: ROS_DISCOVERY_SERVER, see platform/docs/README.md "Across hosts"). SPDP multicast
+         (239.255.0.1) stays on for networks that carry it. -->
+    <participant profile_name="rsms.participant.deployment">
+      <rtps>
+        <userTransports>
+          <transport_id>rsms.udp.deployment</transport_id>
+        </userTransports>
+        <useBuiltinTransports>false</useBuiltinTransports>
+        <builtin>
+          <discovery_config>
             <leaseDuration><sec>3</sec></leaseDuration>
             <leaseAnnouncement><sec>1</sec></leaseAnnouncement>
           </discovery_config>

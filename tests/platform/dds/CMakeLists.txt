@@ -1,1 +1,1 @@
-rsms_add_test(rsms_dds_tests SOURCES dds_bus_test.cpp DEPS rsms_platform_dds)
+rsms_add_test(rsms_dds_tests SOURCES dds_bus_test.cpp participant_profile_test.cpp DEPS rsms_platform_dds)
