@@ -25,3 +25,5 @@ target_sources(rsms PRIVATE cmd_accuracy_images.cpp error_plot.cpp)  # accuracy 
 target_link_libraries(rsms PRIVATE rsms_virtual_calibration rsms_image_campaign rsms_camera_blobs opencv_imgcodecs)
 target_sources(rsms PRIVATE cmd_render.cpp)  # render: a stereo pair of target images
 target_link_libraries(rsms PRIVATE rsms_image_renderer opencv_imgcodecs)
+target_sources(rsms PRIVATE cmd_health.cpp)  # health: the health component in its own process
+target_link_libraries(rsms PRIVATE rsms_health_component)  # health, run

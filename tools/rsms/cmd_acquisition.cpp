@@ -13,7 +13,10 @@
 #include <string>
 
 #include "components/acquisition/acquisition_component.hpp"
+#include "platform/dds/participant.hpp"
+#include "platform/dds/typed_writer.hpp"
 #include "platform/runtime/runtime.hpp"
+#include "rsms_idl/StereoCentroidsPubSubTypes.h"
 #include "simulation/rendered_blob_source.hpp"
 #include "tools/recording/recorded_blob_source.hpp"
 #include "tools/rsms/command_line.hpp"
@@ -54,7 +57,14 @@ struct Options {
   int blade = 0;                      // the blade this stereo system looks at, 0..4
   std::string cameras = "projected";  // what the cameras see: projected centroids or rendered images
   std::string from_recording;         // feed the cameras with this recording's blobs instead of projected ones
+  bool publish = false;               // also publish every StereoCentroids on DDS
+  int domain = 0;                     // DDS domain id, 0..232 (with publish)
+  std::string partition;              // DDS partition, empty: the default one (with publish)
 };
+
+// With --publish: how long discovery may settle before the first trigger, so that subscribers already on the bus
+// (estimation, health) have matched this new participant and miss no VOLATILE sample (as `rsms run` does).
+constexpr auto kDiscoverySettle = std::chrono::milliseconds(1500);
 
 // A memory growth allowance for the flat-memory check (heap noise of the allocator and Asio's handler
 // recycling); a per-trigger leak of even 100 bytes exceeds it within a 10-minute run.
@@ -66,10 +76,57 @@ class SimulatedAcquisitionRun {
  public:
   explicit SimulatedAcquisitionRun(const Options& o)
       : options_(o),
-        rig_(runtime_.context(), rig_options(o), {},
-             [](int, platform::LinkState, const std::string& detail) { std::printf("link: %s\n", detail.c_str()); }) {}
+        participant_(o.publish ? std::make_unique<dds::DdsParticipant>(participant_options(o)) : nullptr),
+        writer_(o.publish ? std::make_unique<dds::TypedWriter<StereoCentroidsPubSubType>>(*participant_,
+                                                                                          dds::kStereoCentroidsTopic)
+                          : nullptr),
+        rig_(
+            runtime_.context(), rig_options(o), [this](const StereoCentroids& s) { publish(s); },
+            [](int, platform::LinkState, const std::string& detail) { std::printf("link: %s\n", detail.c_str()); }) {}
 
   int run(const std::string& summary_json) {
+    runtime_.on_termination_signal([this](int) { finish(); });
+    if (options_.publish) {
+      std::printf("rsms acquisition: publishing StereoCentroids on DDS domain %d%s%s; discovery settles for %.1f s\n",
+                  options_.domain, options_.partition.empty() ? "" : ", partition ", options_.partition.c_str(),
+                  std::chrono::duration<double>(kDiscoverySettle).count());
+      std::fflush(stdout);
+      settle_.expires_after(kDiscoverySettle);
+      settle_.async_wait([this](const boost::system::error_code& ec) {
+        if (!ec && !finishing_) begin();
+      });
+    } else {
+      begin();
+    }
+    runtime_.run();
+    progress_.cancel();
+    end_.cancel();
+    memory_end_ = read_memory();
+    return report(summary_json);
+  }
+
+ private:
+  static dds::ParticipantOptions participant_options(const Options& o) {
+    dds::ParticipantOptions p;
+    p.domain_id = o.domain;
+    p.partition = o.partition;
+    p.name = "rsms-acquisition";
+    return p;
+  }
+
+  // Every record, MISSING ones included, on the acquisition's strand.
+  void publish(const StereoCentroids& s) {
+    if (!writer_) return;
+    if (writer_->write(s)) {
+      ++published_;
+      if (!s.complete()) ++published_missing_;
+    } else {
+      ++publish_failures_;
+    }
+  }
+
+  void begin() {
+    started_flag_ = true;
     rig_.start();
     memory_start_ = read_memory();
     started_ = std::chrono::steady_clock::now();
@@ -78,21 +135,13 @@ class SimulatedAcquisitionRun {
         rig_.device_paths()[0].c_str(), rig_.device_paths()[1].c_str(), options_.rpm, options_.duration_s,
         options_.byte_error_rate, options_.drop_rate);
     std::fflush(stdout);
-    boost::asio::steady_timer progress(runtime_.context());
-    boost::asio::steady_timer end(runtime_.context());
-    schedule_progress(progress, 1);
-    end.expires_after(std::chrono::milliseconds(static_cast<std::int64_t>(options_.duration_s * 1000.0)));
-    end.async_wait([this](const boost::system::error_code& ec) {
+    schedule_progress(progress_, 1);
+    end_.expires_after(std::chrono::milliseconds(static_cast<std::int64_t>(options_.duration_s * 1000.0)));
+    end_.async_wait([this](const boost::system::error_code& ec) {
       if (!ec) finish();
     });
-    runtime_.on_termination_signal([this](int) { finish(); });
-    runtime_.run();
-    progress.cancel();
-    memory_end_ = read_memory();
-    return report(summary_json);
   }
 
- private:
   void schedule_progress(boost::asio::steady_timer& timer, int n) {
     timer.expires_at(started_ + std::chrono::seconds(10 * n));
     timer.async_wait([this, &timer, n](const boost::system::error_code& ec) {
@@ -119,6 +168,11 @@ class SimulatedAcquisitionRun {
   void finish() {
     if (finishing_) return;
     finishing_ = true;
+    settle_.cancel();
+    if (!started_flag_) {  // stopped while discovery settled: no trigger was issued, nothing to account for
+      runtime_.stop();
+      return;
+    }
     elapsed_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
     rig_.finish([this] { runtime_.stop(); });
   }
@@ -171,7 +225,8 @@ class SimulatedAcquisitionRun {
     const bool memory_evaluated = options_.duration_s >= 60.0 && memory_warm_.peak_kb > 0;
     const long growth_kb = memory_warm_.peak_kb > 0 ? memory_end_.peak_kb - memory_warm_.peak_kb : 0;
     const bool memory_ok = !memory_evaluated || growth_kb <= kMemoryGrowthAllowanceKb;
-    const bool passed = records_ok && camera_ok[0] && camera_ok[1] && corruption_ok && memory_ok;
+    const bool published_ok = !options_.publish || (published_ == c.samples && publish_failures_ == 0);
+    const bool passed = records_ok && camera_ok[0] && camera_ok[1] && corruption_ok && memory_ok && published_ok;
 
     std::printf("summary after %.1f s:\n", elapsed_s_);
     std::printf(
@@ -206,11 +261,17 @@ class SimulatedAcquisitionRun {
         "kB at end\n",
         memory_start_.rss_kb, memory_warm_.rss_kb, memory_end_.rss_kb, memory_start_.peak_kb, memory_warm_.peak_kb,
         memory_end_.peak_kb);
+    if (options_.publish) {
+      std::printf("  published on DDS: %llu StereoCentroids (%llu MISSING records), %llu refused by DDS\n",
+                  static_cast<unsigned long long>(published_), static_cast<unsigned long long>(published_missing_),
+                  static_cast<unsigned long long>(publish_failures_));
+    }
     std::printf(
         "  checks: paired + missing = triggers: %s; left accepted + lost = triggers: %s; right: %s; "
-        "no corrupted frame accepted: %s; memory flat: %s\n",
+        "no corrupted frame accepted: %s; memory flat: %s%s%s\n",
         yes(records_ok), yes(camera_ok[0]), yes(camera_ok[1]), yes(corruption_ok),
-        memory_evaluated ? yes(memory_ok) : "not evaluated (< 60 s)");
+        memory_evaluated ? yes(memory_ok) : "not evaluated (< 60 s)",
+        options_.publish ? "; every record published: " : "", options_.publish ? yes(published_ok) : "");
     std::printf("%s\n", passed ? "PASSED" : "FAILED");
 
     if (!summary_json.empty()) {
@@ -219,13 +280,15 @@ class SimulatedAcquisitionRun {
         std::cerr << "rsms acquisition: cannot write '" << summary_json << "'\n";
         return kExitFailure;
       }
-      out << json_summary(records_ok, camera_ok, corruption_ok, memory_evaluated, memory_ok, growth_kb, passed);
+      out << json_summary(records_ok, camera_ok, corruption_ok, memory_evaluated, memory_ok, growth_kb, published_ok,
+                          passed);
     }
     return passed ? kExitOk : kExitFailure;
   }
 
   std::string json_summary(bool records_ok, const std::array<bool, 2>& camera_ok, bool corruption_ok,
-                           bool memory_evaluated, bool memory_ok, long growth_kb, bool passed) const {
+                           bool memory_evaluated, bool memory_ok, long growth_kb, bool published_ok,
+                           bool passed) const {
     const auto& c = rig_.final_counters();
     const auto& a = rig_.audit().counters();
     auto b = [](bool v) { return v ? "true" : "false"; };
@@ -235,7 +298,12 @@ class SimulatedAcquisitionRun {
       << ", \"byte_error_rate\": " << json::number(options_.byte_error_rate)
       << ", \"drop_rate\": " << json::number(options_.drop_rate) << ", \"seed\": " << options_.seed
       << ",\n \"triggers\": " << c.triggers << ", \"paired\": " << c.paired << ", \"missing\": " << c.missing
-      << ", \"samples\": " << c.samples << ",\n \"trigger_generator\": {\"pulses\": " << c.trigger_generator.pulses
+      << ", \"samples\": " << c.samples;
+    if (options_.publish) {
+      o << ",\n \"published\": " << published_ << ", \"published_missing\": " << published_missing_
+        << ", \"publish_failures\": " << publish_failures_ << ", \"domain\": " << options_.domain;
+    }
+    o << ",\n \"trigger_generator\": {\"pulses\": " << c.trigger_generator.pulses
       << ", \"pulses_late\": " << c.trigger_generator.pulses_late
       << ", \"pulses_missing\": " << c.trigger_generator.pulses_missing
       << ", \"pulses_spurious\": " << c.trigger_generator.pulses_spurious
@@ -269,14 +337,25 @@ class SimulatedAcquisitionRun {
       << "},\n \"checks\": {\"records_equal_triggers\": " << b(records_ok)
       << ", \"left_accounted\": " << b(camera_ok[0]) << ", \"right_accounted\": " << b(camera_ok[1])
       << ", \"no_corrupted_frame_accepted\": " << b(corruption_ok)
-      << ", \"memory_flat\": " << (memory_evaluated ? b(memory_ok) : "null") << "},\n \"passed\": " << b(passed)
-      << "}\n";
+      << ", \"memory_flat\": " << (memory_evaluated ? b(memory_ok) : "null")
+      << ", \"every_record_published\": " << (options_.publish ? b(published_ok) : "null")
+      << "},\n \"passed\": " << b(passed) << "}\n";
     return o.str();
   }
 
   Options options_;
   platform::Runtime runtime_{1};
+  // Declared before the rig (whose sink writes to them) and after the runtime: destroyed in the right order.
+  std::unique_ptr<dds::DdsParticipant> participant_;
+  std::unique_ptr<dds::TypedWriter<StereoCentroidsPubSubType>> writer_;
   tools::SimulatedAcquisition rig_;
+  boost::asio::steady_timer settle_{runtime_.context()};
+  boost::asio::steady_timer progress_{runtime_.context()};
+  boost::asio::steady_timer end_{runtime_.context()};
+  std::uint64_t published_ = 0;
+  std::uint64_t published_missing_ = 0;
+  std::uint64_t publish_failures_ = 0;
+  bool started_flag_ = false;
   std::chrono::steady_clock::time_point started_;
   Memory memory_start_, memory_warm_, memory_end_;
   double elapsed_s_ = 0.0;
@@ -303,11 +382,18 @@ int run_acquisition(const std::vector<std::string>& args) {
       "images (the target rendered at each k's nominal azimuth, through the smart-camera firmware model)")(
       "from-recording", po::value<std::string>(&o.from_recording),
       "the cameras send the blobs of this recording (rsms record) instead of projected ones")(
-      "summary-json", po::value<std::string>(), "also write the summary to this JSON file");
+      "publish", po::bool_switch(&o.publish),
+      "also publish every StereoCentroids (MISSING records included) on DDS, for `rsms estimation` and\n"
+      "`rsms health` in other processes (the first trigger after 1.5 s of discovery)")(
+      "domain", po::value<int>(&o.domain)->default_value(0), "DDS domain id, 0..232 (with --publish)")(
+      "partition", po::value<std::string>(&o.partition)->default_value(""),
+      "DDS partition (with --publish; empty: the default partition)")("summary-json", po::value<std::string>(),
+                                                                      "also write the summary to this JSON file");
   const auto parsed = parse_options(
       "acquisition",
       "--simulate [--duration S] [--rpm R] [--byte-error-rate X] [--drop-rate Y] [--seed N] [--cameras "
-      "projected|images | --from-recording FILE [--blade B]] [--summary-json FILE]",
+      "projected|images | --from-recording FILE] [--blade B] [--publish [--domain N] [--partition P]] [--summary-json "
+      "FILE]",
       "Runs two simulated smart cameras writing real camera-link frames into pseudo-terminals, and the acquisition\n"
       "reading them like RS-422 devices (1/rev pulses from the virtual rotor, N = 7 triggers per revolution).\n"
       "The cameras see the target projected at the blade pose of the trigger's true azimuth, or, with\n"
@@ -315,8 +401,9 @@ int run_acquisition(const std::vector<std::string>& args) {
       "Prints a progress line every 10 s and a summary: triggers, paired samples, MISSING records, and per camera\n"
       "frames accepted, lost = rejected + never arrived (trigger level), and link rejections by reason. Checks:\n"
       "paired + missing = triggers; per camera accepted + lost = triggers; no corrupted frame accepted (every\n"
-      "accepted frame is compared with what the camera sent); memory flat (runs of 60 s or more). Exit 1 if a\n"
-      "check fails.",
+      "accepted frame is compared with what the camera sent); memory flat (runs of 60 s or more); with --publish,\n"
+      "every record published (the summary gains \"published\"). Exit 1 if a check fails. SIGINT/SIGTERM end\n"
+      "the run early: what was triggered is drained, then the summary.",
       options, args);
   if (parsed.exit_now) return *parsed.exit_now;
   const auto& vm = parsed.values;
@@ -340,6 +427,10 @@ int run_acquisition(const std::vector<std::string>& args) {
     return report_usage_error("acquisition", "--cameras images and --from-recording exclude each other");
   }
   if (o.blade < 0 || o.blade > 4) return report_usage_error("acquisition", "--blade must be in 0..4");
+  if (o.domain < 0 || o.domain > 232) return report_usage_error("acquisition", "--domain must be in 0..232");
+  if (!o.publish && (!vm["domain"].defaulted() || !vm["partition"].defaulted())) {
+    return report_usage_error("acquisition", "--domain and --partition go with --publish");
+  }
   if (!(o.processing_delay_ms >= 0.0 && o.processing_delay_ms <= 1000.0)) {
     return report_usage_error("acquisition", "--processing-delay-ms must be in [0, 1000]");
   }

@@ -15,7 +15,7 @@
 #include "components/estimation/calibration_file.hpp"
 #include "components/estimation/estimation_component.hpp"
 #include "components/estimation/target_file.hpp"
-#include "health/window_health.hpp"
+#include "health/health_component.hpp"
 #include "platform/dds/participant.hpp"
 #include "platform/dds/typed_writer.hpp"
 #include "platform/runtime/runtime.hpp"
@@ -62,20 +62,6 @@ constexpr auto kDiscoverySettle = std::chrono::milliseconds(1500);
 std::int64_t now_ns() {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch())
       .count();
-}
-
-rsms::health_state::HealthState to_wire(health::HealthLevel level) {
-  switch (level) {
-    case health::HealthLevel::kOk:
-      return rsms::health_state::OK;
-    case health::HealthLevel::kDegraded:
-      return rsms::health_state::DEGRADED;
-    case health::HealthLevel::kFailed:
-      return rsms::health_state::FAILED;
-    case health::HealthLevel::kStale:
-      return rsms::health_state::STALE;
-  }
-  return rsms::health_state::STALE;
 }
 
 }  // namespace
@@ -152,11 +138,18 @@ int run_run(const std::vector<std::string>& args) {
     for (const auto& l : lines) std::cout << l << "\n";
     if (!lines.empty()) std::cout.flush();
   };
+  // Health, once a second (health/health_component.hpp): acquisition (MISSING records) and estimation (INVALID
+  // samples) over the window, from what the two components hand it; its own strand, as in `rsms health`.
+  health::HealthComponent health(runtime.make_strand(), participant, {},
+                                 [&](const HealthStatus& h) { print(display.on_health(h)); });
   estimation::EstimationComponent estimation(
       runtime.make_strand(), participant,
       estimation::EstimationStage(estimation::SampleEstimator(installation.stereo, target), 7),
       estimation::EstimationRole::kPrimary,
-      {[&](const BladeState& s) { display.on_blade_state(s); },
+      {[&](const BladeState& s) {
+         display.on_blade_state(s);
+         health.post(s);
+       },
        [&](const RotorHarmonics& h) { print(display.on_harmonics(h)); }});
 
   // Acquisition on the virtual rig: every StereoCentroids goes on the bus and straight to estimation.
@@ -165,47 +158,8 @@ int run_run(const std::vector<std::string>& args) {
   tools::SimulatedAcquisition rig(runtime.context(), config.rig, [&](const StereoCentroids& s) {
     if (centroids_writer.write(s)) ++centroids_published;
     estimation.post(s);
+    health.post(s);
   });
-
-  // Health, once a second: acquisition (MISSING records) and estimation (INVALID samples) over the window.
-  dds::TypedWriter<HealthStatusPubSubType> health_writer(participant, dds::kHealthStatusTopic);
-  estimation::SampleCounters previous{};
-  std::uint64_t health_seq = 0;
-  boost::asio::steady_timer health_timer(runtime.context());
-  std::function<void()> schedule_health = [&] {
-    health_timer.expires_after(1s);
-    health_timer.async_wait([&](const boost::system::error_code& ec) {
-      if (ec) return;
-      const auto c = estimation.counters();  // a snapshot: single-threaded runtime
-      const health::WindowCounts window{
-          c.triggers - previous.triggers,
-          (c.valid + c.recovered + c.degraded) - (previous.valid + previous.recovered + previous.degraded),
-          c.missing - previous.missing, c.invalid - previous.invalid};
-      for (const char* component : {"acquisition", "estimation"}) {
-        const bool is_acq = std::string(component) == "acquisition";
-        const health::WindowCounts w{window.triggers, window.usable, is_acq ? window.missing : 0,
-                                     is_acq ? 0 : window.invalid};
-        const auto assessment = health::assess_window(w);
-        HealthStatus h;
-        h.component_name(component);
-        h.unit_name("");
-        h.seq_no(health_seq++);
-        h.time_ns(now_ns());
-        h.state(to_wire(assessment.level));
-        h.reason(assessment.reason);
-        h.triggers(c.triggers);
-        h.valid(c.valid);
-        h.recovered(c.recovered);
-        h.degraded(c.degraded);
-        h.invalid(c.invalid);
-        h.missing(c.missing);
-        health_writer.write(h);
-        print(display.on_health(h));
-      }
-      previous = c;
-      schedule_health();
-    });
-  };
 
   std::cout << "rsms run: virtual rig, pattern "
             << (config.rig.pattern == estimation::Pattern::A   ? "A"
@@ -226,7 +180,7 @@ int run_run(const std::vector<std::string>& args) {
     if (finishing) return;
     finishing = true;
     settle.cancel();
-    health_timer.cancel();
+    health.stop();
     if (!started) {  // stopped while discovery settled: no trigger was issued, nothing to account for
       runtime.stop();
       return;
@@ -238,7 +192,7 @@ int run_run(const std::vector<std::string>& args) {
     if (ec || finishing) return;
     started = true;
     rig.start();
-    schedule_health();
+    health.start();
     if (duration_s > 0) {
       end.expires_after(std::chrono::milliseconds(static_cast<std::int64_t>(duration_s * 1000)));
       end.async_wait([&](const boost::system::error_code& e) {

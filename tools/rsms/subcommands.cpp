@@ -14,6 +14,7 @@ int run_estimation(const std::vector<std::string>& args);   // cmd_estimation.cp
 int run_run(const std::vector<std::string>& args);          // cmd_run.cpp
 int run_calibrate(const std::vector<std::string>& args);    // cmd_calibrate.cpp
 int run_render(const std::vector<std::string>& args);       // cmd_render.cpp
+int run_health(const std::vector<std::string>& args);       // cmd_health.cpp
 
 std::span<const Subcommand> subcommands() {
   static const Subcommand table[] = {
@@ -24,6 +25,7 @@ std::span<const Subcommand> subcommands() {
        run_estimation},
       {"pai", "the Pilot Acoustic Indicator stand-in: flap harmonics per revolution, live from DDS", run_pai},
       {"acquisition", "simulated cameras on ptys plus the acquisition alone: accounting checks", run_acquisition},
+      {"health", "the health component alone: StereoCentroids and BladeState in, HealthStatus out", run_health},
       {"estimate", "estimate lag, flap and pitch of frames given as centroid lists (CSV)", run_estimate},
       {"calibrate", "Zhang stereo calibration from chessboard images, then hub registration from fixture views",
        run_calibrate},

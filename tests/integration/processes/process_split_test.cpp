@@ -1,0 +1,195 @@
+// Every component in its own process: `rsms acquisition --simulate --publish`, `rsms estimation --role primary`,
+// `rsms health` and `rsms pai` as four real processes on one host, one unique DDS domain and partition. BladeState
+// flows (the PAI sees revolutions), health publishes HealthStatus for acquisition and estimation, every process
+// ends with exit 0 on SIGTERM, and no Fast DDS file is left in /dev/shm.
+#include <dirent.h>
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <fstream>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <string>
+#include <thread>
+
+#include "tests/support/requirement_tag.hpp"
+#include "tests/support/subprocess.hpp"
+
+using namespace std::chrono_literals;
+
+namespace {
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+long long json_number(const std::string& json, const std::string& key) {
+  const std::regex pattern("\"" + key + "\": (-?[0-9]+)");
+  std::smatch m;
+  if (!std::regex_search(json, m, pattern)) return -1;
+  return std::stoll(m[1]);
+}
+
+// The JSON object that follows "key": in `json` (flat enough for the summaries here: up to the matching brace).
+std::string json_object(const std::string& json, const std::string& key) {
+  const auto at = json.find("\"" + key + "\": {");
+  if (at == std::string::npos) return {};
+  const auto open = json.find('{', at);
+  int depth = 0;
+  for (auto i = open; i < json.size(); ++i) {
+    if (json[i] == '{') ++depth;
+    if (json[i] == '}' && --depth == 0) return json.substr(open, i - open + 1);
+  }
+  return {};
+}
+
+std::set<std::string> list_dir(const std::string& path) {
+  std::set<std::string> names;
+  if (DIR* d = opendir(path.c_str())) {
+    while (const dirent* e = readdir(d)) {
+      const std::string n = e->d_name;
+      if (n != "." && n != "..") names.insert(n);
+    }
+    closedir(d);
+  }
+  return names;
+}
+
+// /dev/shm files some live process still maps or holds open: other tests on this machine may be running their
+// own participants, and their files are not ours to count.
+std::set<std::string> shm_files_in_use() {
+  std::set<std::string> used;
+  for (const auto& pid : list_dir("/proc")) {
+    if (pid.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::ifstream maps("/proc/" + pid + "/maps");
+    std::string line;
+    while (std::getline(maps, line)) {
+      const auto at = line.find("/dev/shm/");
+      if (at != std::string::npos) used.insert(line.substr(at + 9));
+    }
+    for (const auto& fd : list_dir("/proc/" + pid + "/fd")) {
+      char target[512];
+      const auto n = readlink(("/proc/" + pid + "/fd/" + fd).c_str(), target, sizeof target - 1);
+      if (n <= 0) continue;
+      const std::string t(target, static_cast<std::size_t>(n));
+      if (t.rfind("/dev/shm/", 0) == 0) used.insert(t.substr(9));
+    }
+  }
+  return used;
+}
+
+// Waits (bounded, sleeping) until `child` has printed `text`.
+bool wait_for_output(const rsms::test::ChildProcess& child, const std::string& text, std::chrono::seconds limit) {
+  const auto deadline = std::chrono::steady_clock::now() + limit;
+  while (std::chrono::steady_clock::now() < deadline) {
+    if (child.output_so_far().find(text) != std::string::npos) return true;
+    std::this_thread::sleep_for(50ms);
+  }
+  return false;
+}
+
+}  // namespace
+
+TEST(ProcessSplit, AcquisitionEstimationHealthAndPaiRunAsFourProcessesAndStopCleanly) {
+  RSMS_VERIFIES("LLR-PRC-001", "LLR-PRC-002", "LLR-PRC-003", "HLR-PUB-001", "HLR-ACT-001");
+  const std::string id = std::to_string(getpid());
+  const std::string domain = std::to_string(60 + (getpid() + 71) % 150);
+  const std::string partition = "rsms-process-split-" + id;
+  const std::string acq_json = "/tmp/rsms-split-acq-" + id + ".json";
+  const std::string health_json = "/tmp/rsms-split-health-" + id + ".json";
+  const std::string est_json = "/tmp/rsms-split-est-" + id + ".json";
+  const std::string pai_json = "/tmp/rsms-split-pai-" + id + ".json";
+  const std::set<std::string> shm_before = list_dir("/dev/shm");
+  const std::vector<std::string> bus{"--domain", domain, "--partition", partition};
+  auto with_bus = [&](std::vector<std::string> a) {
+    a.insert(a.end(), bus.begin(), bus.end());
+    return a;
+  };
+
+  // The subscribers first; acquisition lets discovery settle for 1.5 s before its first trigger. Safety
+  // durations bound every process should a signal go astray; the test ends them with SIGTERM well before.
+  rsms::test::ChildProcess estimation(
+      RSMS_CLI_PATH, with_bus({"estimation", "--role", "primary", "--duration", "40", "--summary-json", est_json}));
+  rsms::test::ChildProcess health(RSMS_CLI_PATH,
+                                  with_bus({"health", "--duration", "40", "--summary-json", health_json}));
+  rsms::test::ChildProcess pai(RSMS_CLI_PATH, with_bus({"pai", "--duration", "40", "--summary-json", pai_json}));
+  ASSERT_TRUE(wait_for_output(estimation, "rsms estimation: primary on DDS domain", 10s)) << estimation.output_so_far();
+  ASSERT_TRUE(wait_for_output(health, "rsms health: on DDS domain", 10s)) << health.output_so_far();
+  ASSERT_TRUE(wait_for_output(pai, "rsms pai: listening", 10s)) << pai.output_so_far();
+  rsms::test::ChildProcess acquisition(RSMS_CLI_PATH, with_bus({"acquisition", "--simulate", "--publish", "--duration",
+                                                                "40", "--summary-json", acq_json}));
+
+  // 1.5 s of discovery, then about 6 s of triggers (about 205 at 293 rpm and 7 per revolution).
+  ASSERT_TRUE(wait_for_output(acquisition, "rsms acquisition: simulated cameras on", 10s))
+      << acquisition.output_so_far();
+  std::this_thread::sleep_for(6s);
+  acquisition.signal(SIGTERM);
+  const auto acq = acquisition.wait(15);
+  // One more health window after the last record, so the last records are judged and published.
+  std::this_thread::sleep_for(1500ms);
+  estimation.signal(SIGTERM);
+  health.signal(SIGTERM);
+  pai.signal(SIGTERM);
+  const auto est = estimation.wait(15);
+  const auto hlt = health.wait(15);
+  const auto pai_result = pai.wait(15);
+
+  EXPECT_EQ(acq.exit_code, 0) << acq.output;
+  EXPECT_EQ(est.exit_code, 0) << est.output;
+  EXPECT_EQ(hlt.exit_code, 0) << hlt.output;
+  EXPECT_EQ(pai_result.exit_code, 0) << pai_result.output;
+
+  // Acquisition: every record (MISSING ones too) went on the bus.
+  const std::string acq_summary = read_file(acq_json);
+  const long long triggers = json_number(acq_summary, "triggers");
+  EXPECT_GT(triggers, 150) << acq_summary;
+  EXPECT_EQ(json_number(acq_summary, "published"), json_number(acq_summary, "samples")) << acq_summary;
+  EXPECT_EQ(json_number(acq_summary, "publish_failures"), 0) << acq_summary;
+  EXPECT_NE(acq.output.find("every record published: yes"), std::string::npos) << acq.output;
+
+  // Estimation took them from the bus (reliable, matched before the first trigger: all of them).
+  const std::string est_summary = read_file(est_json);
+  EXPECT_EQ(json_number(est_summary, "samples"), triggers) << est_summary;
+  EXPECT_GE(json_number(est_summary, "valid"), triggers * 9 / 10) << est_summary;
+
+  // BladeState flowed to the PAI: revolutions and samples.
+  const std::string pai_summary = read_file(pai_json);
+  EXPECT_GE(json_number(pai_summary, "samples_seen"), triggers * 9 / 10) << pai_summary;
+  EXPECT_GE(json_number(pai_summary, "revolutions_seen"), triggers / 7 - 3) << pai_summary;
+  EXPECT_NE(pai_result.output.find("flap mean"), std::string::npos) << pai_result.output;
+
+  // Health saw both streams, judged them OK while they flowed, and published HealthStatus for both components
+  // (the PAI heard them on the bus).
+  const std::string health_summary = read_file(health_json);
+  const std::string acq_health = json_object(health_summary, "acquisition");
+  const std::string est_health = json_object(health_summary, "estimation");
+  EXPECT_EQ(json_number(acq_health, "records"), triggers) << health_summary;
+  EXPECT_EQ(json_number(est_health, "records"), triggers) << health_summary;
+  EXPECT_GE(json_number(json_object(acq_health, "states"), "ok"), 4) << health_summary;
+  EXPECT_GE(json_number(json_object(est_health, "states"), "ok"), 4) << health_summary;
+  EXPECT_GT(json_number(health_summary, "health_published"), 8) << health_summary;
+  EXPECT_NE(hlt.output.find("acquisition OK"), std::string::npos) << hlt.output;
+  EXPECT_NE(pai_result.output.find("health acquisition: OK"), std::string::npos) << pai_result.output;
+  EXPECT_NE(pai_result.output.find("health estimation: OK"), std::string::npos) << pai_result.output;
+
+  // Clean shutdown: nothing of ours left in /dev/shm (files another test's live process maps are not ours).
+  const auto in_use = shm_files_in_use();
+  std::string left;
+  for (const auto& name : list_dir("/dev/shm")) {
+    if (shm_before.count(name) == 0 && in_use.count(name) == 0) left += name + " ";
+  }
+  EXPECT_EQ(left, "") << "left in /dev/shm by the four processes";
+  std::printf(
+      "process split: %lld triggers; estimation %lld samples; pai %lld samples, %lld revolutions; health %lld "
+      "HealthStatus\n",
+      triggers, json_number(est_summary, "samples"), json_number(pai_summary, "samples_seen"),
+      json_number(pai_summary, "revolutions_seen"), json_number(health_summary, "health_published"));
+  for (const auto& path : {acq_json, health_json, est_json, pai_json}) std::remove(path.c_str());
+}

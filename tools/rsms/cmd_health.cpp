@@ -1,0 +1,158 @@
+// rsms health: the health component in its own process. It takes StereoCentroids and BladeState from the bus
+// (reader callbacks post to its strand), judges acquisition and estimation once per window with the interim
+// window assessment, publishes HealthStatus per component (TRANSIENT_LOCAL) and prints a line per window.
+#include <boost/asio/steady_timer.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <string>
+
+#include "health/health_component.hpp"
+#include "platform/dds/wire_names.hpp"
+#include "platform/runtime/runtime.hpp"
+#include "tools/rsms/command_line.hpp"
+
+namespace po = boost::program_options;
+
+namespace rsms::cli {
+
+namespace {
+
+std::uint64_t counter(const rsms::HealthStatus& h, const std::string& name) {
+  for (const auto& c : h.counters()) {
+    if (c.name() == name) return c.value();
+  }
+  return 0;
+}
+
+// Per component: how many HealthStatus were published, and in which state.
+struct StateCounts {
+  std::uint64_t published = 0, ok = 0, degraded = 0, failed = 0, stale = 0;
+  void add(rsms::health_state::HealthState s) {
+    ++published;
+    switch (s) {
+      case rsms::health_state::OK:
+        ++ok;
+        break;
+      case rsms::health_state::DEGRADED:
+        ++degraded;
+        break;
+      case rsms::health_state::FAILED:
+        ++failed;
+        break;
+      case rsms::health_state::STALE:
+        ++stale;
+        break;
+    }
+  }
+  std::string json() const {
+    return "{\"published\": " + std::to_string(published) + ", \"ok\": " + std::to_string(ok) +
+           ", \"degraded\": " + std::to_string(degraded) + ", \"failed\": " + std::to_string(failed) +
+           ", \"stale\": " + std::to_string(stale) + "}";
+  }
+};
+
+}  // namespace
+
+int run_health(const std::vector<std::string>& args) {
+  po::options_description options("Options");
+  options.add_options()("domain", po::value<int>()->default_value(0), "DDS domain id (0..232)")(
+      "partition", po::value<std::string>()->default_value(""), "DDS partition (empty: the default partition)")(
+      "window", po::value<double>()->default_value(1.0), "assessment window, seconds (0.1..60)")(
+      "duration", po::value<double>()->default_value(0.0), "stop after S seconds (0: run until Ctrl-C)")(
+      "summary-json", po::value<std::string>(), "write the summary (records seen, HealthStatus by state) to FILE")(
+      "quiet", "no line per window (the summary only)");
+  const auto parsed = parse_options(
+      "health", "[--domain N] [--partition P] [--window S] [--duration S] [--summary-json FILE]",
+      "The health component in its own process: subscribes to StereoCentroids (acquisition) and BladeState\n"
+      "(estimation) and, once per window, judges each with the interim window assessment: OK, DEGRADED when more\n"
+      "than 1 % of the window's records are MISSING (acquisition) or INVALID (estimation), FAILED above 50 %, STALE\n"
+      "when none arrived. Publishes one HealthStatus per component per window (TRANSIENT_LOCAL) and prints a line\n"
+      "per window and a summary. SIGINT/SIGTERM stop it cleanly (exit 0).",
+      options, args);
+  if (parsed.exit_now) return *parsed.exit_now;
+  const auto& vm = parsed.values;
+  const double duration_s = vm["duration"].as<double>();
+  if (duration_s < 0) throw UsageError{"--duration must be >= 0"};
+  const double window_s = vm["window"].as<double>();
+  if (!(window_s >= 0.1 && window_s <= 60.0)) throw UsageError{"--window must be in [0.1, 60] s"};
+  const bool quiet = vm.count("quiet") != 0;
+
+  platform::Runtime runtime(1);
+  dds::ParticipantOptions dds_options;
+  dds_options.domain_id = vm["domain"].as<int>();
+  dds_options.partition = vm["partition"].as<std::string>();
+  dds_options.name = "rsms-health";
+  dds::DdsParticipant participant(dds_options);
+
+  health::HealthComponentOptions health_options;
+  health_options.window = std::chrono::milliseconds(static_cast<std::int64_t>(window_s * 1000.0));
+  StateCounts acquisition_states, estimation_states;
+  const auto started = std::chrono::steady_clock::now();
+  std::string line;
+  auto on_status = [&](const rsms::HealthStatus& h) {  // on the health strand
+    const bool is_acq = h.component_name() == "acquisition";
+    (is_acq ? acquisition_states : estimation_states).add(h.state());
+    char part[320];
+    if (is_acq) {
+      std::snprintf(part, sizeof part, "acquisition %-8s %3llu records (missing %llu total)", dds::to_string(h.state()),
+                    static_cast<unsigned long long>(counter(h, "window_records")),
+                    static_cast<unsigned long long>(h.missing()));
+      const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+      char head[32];
+      std::snprintf(head, sizeof head, "t = %6.1f s  ", t);
+      line = std::string(head) + part;
+    } else {
+      std::snprintf(part, sizeof part, " | estimation %-8s %3llu samples (invalid %llu total)",
+                    dds::to_string(h.state()), static_cast<unsigned long long>(counter(h, "window_records")),
+                    static_cast<unsigned long long>(h.invalid()));
+      line += part;
+      if (!quiet) std::cout << line << "\n" << std::flush;
+    }
+  };
+  health::HealthComponent component(runtime.make_strand(), participant, health_options, on_status);
+  component.subscribe(participant);
+  std::cout << "rsms health: on DDS domain " << dds_options.domain_id << ", window " << window_s << " s"
+            << (duration_s > 0 ? ", " + std::to_string(duration_s) + " s" : std::string(" (Ctrl-C to stop)")) << "\n"
+            << std::flush;
+  component.start();
+
+  auto finish = [&] { component.stop([&] { runtime.stop(); }); };
+  runtime.on_termination_signal([&](int) { finish(); });
+  boost::asio::steady_timer end(runtime.context());
+  if (duration_s > 0) {
+    end.expires_after(std::chrono::milliseconds(static_cast<std::int64_t>(duration_s * 1000.0)));
+    end.async_wait([&](const boost::system::error_code& ec) {
+      if (!ec) finish();
+    });
+  }
+  runtime.run();
+  end.cancel();
+
+  const auto& a = component.acquisition();
+  const auto& e = component.estimation();
+  std::cout << "rsms health: " << component.windows() << " windows, " << component.published()
+            << " HealthStatus published; acquisition " << a.records << " records (paired " << a.paired << ", missing "
+            << a.missing << "), estimation " << e.records << " samples (valid " << e.valid << ", recovered "
+            << e.recovered << ", degraded " << e.degraded << ", invalid " << e.invalid << ", missing " << e.missing
+            << ")\n";
+  if (vm.count("summary-json") != 0) {
+    const std::string path = vm["summary-json"].as<std::string>();
+    std::ofstream out(path);
+    out << "{\"windows\": " << component.windows() << ", \"health_published\": " << component.published()
+        << ", \"acquisition\": {\"records\": " << a.records << ", \"paired\": " << a.paired
+        << ", \"missing\": " << a.missing << ", \"states\": " << acquisition_states.json()
+        << "}, \"estimation\": {\"records\": " << e.records << ", \"valid\": " << e.valid
+        << ", \"recovered\": " << e.recovered << ", \"degraded\": " << e.degraded << ", \"invalid\": " << e.invalid
+        << ", \"missing\": " << e.missing << ", \"states\": " << estimation_states.json() << "}}\n";
+    if (!out) {
+      std::cerr << "rsms health: cannot write " << path << "\n";
+      return kExitFailure;
+    }
+  }
+  return kExitOk;
+}
+
+}  // namespace rsms::cli
