@@ -16,9 +16,10 @@ function(rsms_add_test name)
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} rsms_test_support GTest::gmock GTest::gtest_main
                         rsms_project_options)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
-    PROPERTIES TIMEOUT 600 FIXTURES_REQUIRED rsms_results
-               ENVIRONMENT "GTEST_OUTPUT=xml:${RSMS_TEST_RESULTS_DIR}/")
+  # One XML file per test case (XML_OUTPUT_DIR): with GTEST_OUTPUT=xml:DIR/ parallel cases of one binary raced
+  # for the same numbered file name and one overwrote the other's XML with a shorter one (junk after the end).
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 XML_OUTPUT_DIR ${RSMS_TEST_RESULTS_DIR}
+    PROPERTIES TIMEOUT 600 FIXTURES_REQUIRED rsms_results)
 endfunction()
 
 # The requirement checker: on the sources and data (a test of its own), and on the XML of this run (last).
