@@ -11,22 +11,8 @@
 #include <vector>
 
 #include "components/acquisition/crc16.hpp"
+#include "tests/support/allocation_counter.hpp"
 #include "tests/support/requirement_tag.hpp"
-
-// Counts heap allocations so that the hot path can be shown not to allocate (LLR-ACQ-005).
-namespace {
-std::atomic<std::size_t> g_allocations{0};
-}
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-void* operator new(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-#pragma GCC diagnostic pop
 
 namespace {
 
@@ -353,13 +339,13 @@ TEST(FrameDecoder, ArbitraryInputNeverCrashesAndDecodingDoesNotAllocate) {
   for (std::uint32_t i = 0; i < 1000; ++i) append(frames, encode(make_frame(i)));
   std::size_t count = 0;
   FrameDecoder decoder([&count](const CameraFrame&) { ++count; });
-  const std::size_t before = g_allocations.load();
+  const std::size_t before = rsms::test::allocation_count();
   decoder.feed({});
   decoder.feed(noise);
   decoder.feed(frames);
   for (std::size_t i = 0; i < frames.size(); i += 13)
     decoder.feed({frames.data() + i, std::min<std::size_t>(13, frames.size() - i)});
-  const std::size_t after = g_allocations.load();
+  const std::size_t after = rsms::test::allocation_count();
   EXPECT_EQ(after - before, 0u) << "heap allocations on the decode path";
   EXPECT_EQ(count, 2000u);
   EXPECT_LT(decoder.buffered(), kMaxFrameBytes);

@@ -21,22 +21,8 @@
 #include <vector>
 
 #include "components/acquisition/frame_codec.hpp"
+#include "tests/support/allocation_counter.hpp"
 #include "tests/support/requirement_tag.hpp"
-
-// Counts heap allocations so that extract() can be shown not to allocate (LLR-CAM-006).
-namespace {
-std::atomic<std::size_t> g_allocations{0};
-}
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-void* operator new(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-#pragma GCC diagnostic pop
 
 namespace {
 
@@ -534,7 +520,7 @@ TEST(BlobExtractor, ExtractAndFrameAllocateNothingPerImage) {
   BlobExtractor four(keep_all(4, 640));
   BlobExtractor eight(keep_all(8, 640));
   std::size_t blobs = 0;
-  const std::size_t before = g_allocations.load();
+  const std::size_t before = rsms::test::allocation_count();
   for (int repeat = 0; repeat < 3; ++repeat) {
     for (const cv::Mat& img : images) {
       for (BlobExtractor* extractor : {&four, &eight}) {
@@ -543,7 +529,7 @@ TEST(BlobExtractor, ExtractAndFrameAllocateNothingPerImage) {
       }
     }
   }
-  EXPECT_EQ(g_allocations.load(), before);
+  EXPECT_EQ(rsms::test::allocation_count(), before);
   EXPECT_GT(blobs, 0U);
   // The checkerboard is 640 * 480 / 2 single-pixel components with 4-connectivity.
   EXPECT_EQ(run(four, checker).components, static_cast<std::size_t>(kWidth * kHeight / 2));

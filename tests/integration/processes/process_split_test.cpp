@@ -18,24 +18,14 @@
 
 #include "tests/support/requirement_tag.hpp"
 #include "tests/support/subprocess.hpp"
+#include "tests/support/text_files.hpp"
 
 using namespace std::chrono_literals;
 
 namespace {
 
-std::string read_file(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-long long json_number(const std::string& json, const std::string& key) {
-  const std::regex pattern("\"" + key + "\": (-?[0-9]+)");
-  std::smatch m;
-  if (!std::regex_search(json, m, pattern)) return -1;
-  return std::stoll(m[1]);
-}
+using rsms::test::json_integer;
+using rsms::test::read_text_file;
 
 // The JSON object that follows "key": in `json` (flat enough for the summaries here: up to the matching brace).
 std::string json_object(const std::string& json, const std::string& key) {
@@ -147,34 +137,34 @@ TEST(ProcessSplit, AcquisitionEstimationHealthAndPaiRunAsFourProcessesAndStopCle
   EXPECT_EQ(pai_result.exit_code, 0) << pai_result.output;
 
   // Acquisition: every record (MISSING ones too) went on the bus.
-  const std::string acq_summary = read_file(acq_json);
-  const long long triggers = json_number(acq_summary, "triggers");
+  const std::string acq_summary = read_text_file(acq_json);
+  const long long triggers = json_integer(acq_summary, "triggers");
   EXPECT_GT(triggers, 150) << acq_summary;
-  EXPECT_EQ(json_number(acq_summary, "published"), json_number(acq_summary, "samples")) << acq_summary;
-  EXPECT_EQ(json_number(acq_summary, "publish_failures"), 0) << acq_summary;
+  EXPECT_EQ(json_integer(acq_summary, "published"), json_integer(acq_summary, "samples")) << acq_summary;
+  EXPECT_EQ(json_integer(acq_summary, "publish_failures"), 0) << acq_summary;
   EXPECT_NE(acq.output.find("every record published: yes"), std::string::npos) << acq.output;
 
   // Estimation took them from the bus (reliable, matched before the first trigger: all of them).
-  const std::string est_summary = read_file(est_json);
-  EXPECT_EQ(json_number(est_summary, "samples"), triggers) << est_summary;
-  EXPECT_GE(json_number(est_summary, "valid"), triggers * 9 / 10) << est_summary;
+  const std::string est_summary = read_text_file(est_json);
+  EXPECT_EQ(json_integer(est_summary, "samples"), triggers) << est_summary;
+  EXPECT_GE(json_integer(est_summary, "valid"), triggers * 9 / 10) << est_summary;
 
   // BladeState flowed to the PAI: revolutions and samples.
-  const std::string pai_summary = read_file(pai_json);
-  EXPECT_GE(json_number(pai_summary, "samples_seen"), triggers * 9 / 10) << pai_summary;
-  EXPECT_GE(json_number(pai_summary, "revolutions_seen"), triggers / 7 - 3) << pai_summary;
+  const std::string pai_summary = read_text_file(pai_json);
+  EXPECT_GE(json_integer(pai_summary, "samples_seen"), triggers * 9 / 10) << pai_summary;
+  EXPECT_GE(json_integer(pai_summary, "revolutions_seen"), triggers / 7 - 3) << pai_summary;
   EXPECT_NE(pai_result.output.find("flap mean"), std::string::npos) << pai_result.output;
 
   // Health saw both streams, judged them OK while they flowed, and published HealthStatus for both components
   // (the PAI heard them on the bus).
-  const std::string health_summary = read_file(health_json);
+  const std::string health_summary = read_text_file(health_json);
   const std::string acq_health = json_object(health_summary, "acquisition");
   const std::string est_health = json_object(health_summary, "estimation");
-  EXPECT_EQ(json_number(acq_health, "records"), triggers) << health_summary;
-  EXPECT_EQ(json_number(est_health, "records"), triggers) << health_summary;
-  EXPECT_GE(json_number(json_object(acq_health, "states"), "ok"), 4) << health_summary;
-  EXPECT_GE(json_number(json_object(est_health, "states"), "ok"), 4) << health_summary;
-  EXPECT_GT(json_number(health_summary, "health_published"), 8) << health_summary;
+  EXPECT_EQ(json_integer(acq_health, "records"), triggers) << health_summary;
+  EXPECT_EQ(json_integer(est_health, "records"), triggers) << health_summary;
+  EXPECT_GE(json_integer(json_object(acq_health, "states"), "ok"), 4) << health_summary;
+  EXPECT_GE(json_integer(json_object(est_health, "states"), "ok"), 4) << health_summary;
+  EXPECT_GT(json_integer(health_summary, "health_published"), 8) << health_summary;
   EXPECT_NE(hlt.output.find("acquisition OK"), std::string::npos) << hlt.output;
   EXPECT_NE(pai_result.output.find("health acquisition: OK"), std::string::npos) << pai_result.output;
   EXPECT_NE(pai_result.output.find("health estimation: OK"), std::string::npos) << pai_result.output;
@@ -189,7 +179,7 @@ TEST(ProcessSplit, AcquisitionEstimationHealthAndPaiRunAsFourProcessesAndStopCle
   std::printf(
       "process split: %lld triggers; estimation %lld samples; pai %lld samples, %lld revolutions; health %lld "
       "HealthStatus\n",
-      triggers, json_number(est_summary, "samples"), json_number(pai_summary, "samples_seen"),
-      json_number(pai_summary, "revolutions_seen"), json_number(health_summary, "health_published"));
+      triggers, json_integer(est_summary, "samples"), json_integer(pai_summary, "samples_seen"),
+      json_integer(pai_summary, "revolutions_seen"), json_integer(health_summary, "health_published"));
   for (const auto& path : {acq_json, health_json, est_json, pai_json}) std::remove(path.c_str());
 }

@@ -9,22 +9,12 @@
 
 #include "tests/support/requirement_tag.hpp"
 #include "tests/support/subprocess.hpp"
+#include "tests/support/text_files.hpp"
 
 namespace {
 
-std::string read_file(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-long long json_number(const std::string& json, const std::string& key) {
-  const std::regex pattern("\"" + key + "\": (-?[0-9]+)");
-  std::smatch m;
-  if (!std::regex_search(json, m, pattern)) return -1;
-  return std::stoll(m[1]);
-}
+using rsms::test::json_integer;
+using rsms::test::read_text_file;
 
 }  // namespace
 
@@ -44,23 +34,23 @@ TEST(RunProcess, TheWholeChainRunsAndThePaiSeesItsRevolutions) {
   EXPECT_NE(run.output.find("rev "), std::string::npos) << run.output;
   EXPECT_NE(run.output.find("counters add up: yes"), std::string::npos) << run.output;
 
-  const std::string summary = read_file(run_json);
-  const long long triggers = json_number(summary, "triggers");
+  const std::string summary = read_text_file(run_json);
+  const long long triggers = json_integer(summary, "triggers");
   EXPECT_GT(triggers, 150) << summary;  // 6 s at 293 rpm and 7 per revolution: about 205
-  const long long counted = json_number(summary, "valid") + json_number(summary, "recovered") +
-                            json_number(summary, "degraded") + json_number(summary, "invalid") +
-                            json_number(summary, "missing");
+  const long long counted = json_integer(summary, "valid") + json_integer(summary, "recovered") +
+                            json_integer(summary, "degraded") + json_integer(summary, "invalid") +
+                            json_integer(summary, "missing");
   EXPECT_EQ(counted, triggers) << summary;
-  EXPECT_EQ(json_number(summary, "samples_published"), triggers) << summary;
-  EXPECT_EQ(json_number(summary, "corrupted_frames_accepted"), 0) << summary;
+  EXPECT_EQ(json_integer(summary, "samples_published"), triggers) << summary;
+  EXPECT_EQ(json_integer(summary, "corrupted_frames_accepted"), 0) << summary;
   EXPECT_NE(summary.find("\"counters_add_up\": true"), std::string::npos) << summary;
-  EXPECT_GE(json_number(summary, "valid"), triggers * 9 / 10) << summary;
+  EXPECT_GE(json_integer(summary, "valid"), triggers * 9 / 10) << summary;
 
   ASSERT_EQ(pai_result.exit_code, 0) << pai_result.output;
-  const std::string pai_summary = read_file(pai_json);
+  const std::string pai_summary = read_text_file(pai_json);
   // The PAI joined before the run started: it sees (nearly) every sample and every revolution.
-  EXPECT_GE(json_number(pai_summary, "samples_seen"), triggers * 9 / 10) << pai_summary;
-  EXPECT_GE(json_number(pai_summary, "revolutions_seen"), json_number(summary, "revolutions") - 2) << pai_summary;
+  EXPECT_GE(json_integer(pai_summary, "samples_seen"), triggers * 9 / 10) << pai_summary;
+  EXPECT_GE(json_integer(pai_summary, "revolutions_seen"), json_integer(summary, "revolutions") - 2) << pai_summary;
   EXPECT_NE(pai_result.output.find("flap mean"), std::string::npos) << pai_result.output;
   std::remove(run_json.c_str());
   std::remove(pai_json.c_str());
