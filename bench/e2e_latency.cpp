@@ -789,7 +789,8 @@ std::optional<Options> parse(int argc, char** argv, std::string& error) {
     const double x = std::strtod(v.c_str(), &end);
     const bool numeric = end != v.c_str() && *end == '\0' && std::isfinite(x);
     auto bad = [&](const char* bound) {
-      error = a + " " + v + ": must be " + bound;
+      error = a;
+      error.append(" ").append(v).append(": must be ").append(bound);
       return std::nullopt;
     };
     if (a == "--samples") {

@@ -32,7 +32,9 @@ std::array<double, 3> parse_pose(const std::string& text) {
       if (used != field.size() || !std::isfinite(v) || std::abs(v) > 90.0) throw std::invalid_argument(field);
       out[n++] = v;
     } catch (const std::exception&) {
-      throw UsageError{"--pose '" + text + "': '" + field + "' is not an angle in degrees within [-90, 90]"};
+      std::string why = "--pose '" + text;
+      why.append("': '").append(field).append("' is not an angle in degrees within [-90, 90]");
+      throw UsageError{why};
     }
   }
   if (n != 3 || (!text.empty() && text.back() == ',')) {
