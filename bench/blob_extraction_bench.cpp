@@ -11,6 +11,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <opencv2/core.hpp>
 #include <opencv2/features2d.hpp>
 #include <opencv2/imgproc.hpp>
@@ -32,28 +33,33 @@ struct Point {
   double x, y;
 };
 
-// The bench image: background 200..230 (gradient), 8 anti-aliased disks of radius 11.5..12.9 px at sub-pixel
-// positions, intensity ~30, Gaussian noise sigma 3.
+// A 640x480 bench image: background 200..230 (gradient), n anti-aliased disks of intensity ~30 at the
+// sub-pixel centre and radius disk(i) gives (x, y, r in px), Gaussian noise sigma 3.
+cv::Mat bench_image(int n, const std::function<std::array<double, 3>(int)>& disk) {
+  cv::Mat m(480, 640, CV_8UC1);
+  for (int y = 0; y < m.rows; ++y) {
+    for (int x = 0; x < m.cols; ++x) {
+      m.at<std::uint8_t>(y, x) = cv::saturate_cast<std::uint8_t>(200.0 + 20.0 * x / m.cols + 10.0 * y / m.rows);
+    }
+  }
+  for (int i = 0; i < n; ++i) {
+    const auto [x, y, r] = disk(i);
+    cv::circle(m, cv::Point(static_cast<int>(std::lround(x * 16)), static_cast<int>(std::lround(y * 16))),
+               static_cast<int>(std::lround(r * 16)), cv::Scalar(30), cv::FILLED, cv::LINE_AA, kShift);
+  }
+  cv::Mat noise(m.size(), CV_16SC1), wide;
+  cv::RNG(1).fill(noise, cv::RNG::NORMAL, 0.0, 3.0);
+  m.convertTo(wide, CV_16SC1);
+  wide += noise;
+  wide.convertTo(m, CV_8UC1);
+  return m;
+}
+
+// The bench image: 8 disks of radius 11.5..12.9 px on a 4 x 2 grid.
 const cv::Mat& target_image() {
-  static const cv::Mat img = [] {
-    cv::Mat m(480, 640, CV_8UC1);
-    for (int y = 0; y < m.rows; ++y) {
-      for (int x = 0; x < m.cols; ++x) {
-        m.at<std::uint8_t>(y, x) = cv::saturate_cast<std::uint8_t>(200.0 + 20.0 * x / m.cols + 10.0 * y / m.rows);
-      }
-    }
-    for (int i = 0; i < 8; ++i) {
-      const double x = 170.0 + 95.0 * (i % 4) + 0.31 * i, y = 190.0 + 100.0 * (i / 4) + 0.57 * i;
-      cv::circle(m, cv::Point(static_cast<int>(std::lround(x * 16)), static_cast<int>(std::lround(y * 16))),
-                 static_cast<int>(std::lround((11.5 + 0.2 * i) * 16)), cv::Scalar(30), cv::FILLED, cv::LINE_AA, kShift);
-    }
-    cv::Mat noise(m.size(), CV_16SC1), wide;
-    cv::RNG(1).fill(noise, cv::RNG::NORMAL, 0.0, 3.0);
-    m.convertTo(wide, CV_16SC1);
-    wide += noise;
-    wide.convertTo(m, CV_8UC1);
-    return m;
-  }();
+  static const cv::Mat img = bench_image(8, [](int i) {
+    return std::array<double, 3>{170.0 + 95.0 * (i % 4) + 0.31 * i, 190.0 + 100.0 * (i / 4) + 0.57 * i, 11.5 + 0.2 * i};
+  });
   return img;
 }
 
@@ -61,23 +67,12 @@ const cv::Mat& target_image() {
 const cv::Mat& grid_image(int n) {
   static std::array<cv::Mat, 33> images;
   cv::Mat& m = images[static_cast<std::size_t>(n)];
-  if (!m.empty()) return m;
-  m.create(480, 640, CV_8UC1);
-  for (int y = 0; y < m.rows; ++y) {
-    for (int x = 0; x < m.cols; ++x) {
-      m.at<std::uint8_t>(y, x) = cv::saturate_cast<std::uint8_t>(200.0 + 20.0 * x / m.cols + 10.0 * y / m.rows);
-    }
+  if (m.empty()) {
+    m = bench_image(n, [](int i) {
+      return std::array<double, 3>{45.0 + 78.0 * (i % 8) + 0.31 * i, 70.0 + 110.0 * (i / 8) + 0.57 * i,
+                                   11.5 + 0.05 * i};
+    });
   }
-  for (int i = 0; i < n; ++i) {
-    const double x = 45.0 + 78.0 * (i % 8) + 0.31 * i, y = 70.0 + 110.0 * (i / 8) + 0.57 * i;
-    cv::circle(m, cv::Point(static_cast<int>(std::lround(x * 16)), static_cast<int>(std::lround(y * 16))),
-               static_cast<int>(std::lround((11.5 + 0.05 * i) * 16)), cv::Scalar(30), cv::FILLED, cv::LINE_AA, kShift);
-  }
-  cv::Mat noise(m.size(), CV_16SC1), wide;
-  cv::RNG(1).fill(noise, cv::RNG::NORMAL, 0.0, 3.0);
-  m.convertTo(wide, CV_16SC1);
-  wide += noise;
-  wide.convertTo(m, CV_8UC1);
   return m;
 }
 
