@@ -11,6 +11,16 @@ if(RSMS_SANITIZE)
   target_link_options(rsms_project_options INTERFACE -fsanitize=address,undefined)
 endif()
 
+# Structural coverage (certification/docs/README.md, "Structural coverage"): gcov instrumentation at -O0 so that
+# every statement and branch of the source maps onto the object code; NDEBUG stays as in the delivered build
+# (RelWithDebInfo), so the measured branches are the delivered ones. Generated code (idl/) does not link this
+# target and is not instrumented. Used by the `certification` target in its own build folder.
+option(RSMS_COVERAGE "Instrument project code for gcov/gcovr structural coverage (--coverage -O0)" OFF)
+if(RSMS_COVERAGE)
+  target_compile_options(rsms_project_options INTERFACE --coverage -O0 -fprofile-abs-path)
+  target_link_options(rsms_project_options INTERFACE --coverage)
+endif()
+
 # clang-tidy on project code only: generated code (idl/) sets CXX_CLANG_TIDY off for itself.
 if(RSMS_CLANG_TIDY)
   find_program(CLANG_TIDY_PROGRAM clang-tidy REQUIRED)

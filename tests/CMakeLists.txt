@@ -30,6 +30,13 @@ add_test(NAME requirements.sources_and_data COMMAND ${Python3_EXECUTABLE} ${chec
 add_test(NAME requirements.recorded_in_results
          COMMAND ${Python3_EXECUTABLE} ${checker} --root ${PROJECT_SOURCE_DIR} --results ${RSMS_TEST_RESULTS_DIR} --quiet)
 set_tests_properties(requirements.recorded_in_results PROPERTIES FIXTURES_CLEANUP rsms_results)
+# The trace tool on the same results, strict: a requirement without a test, a test without a requirement or a
+# failing test fails the run (certification/docs/README.md). Its report of this run: build/test-results-trace/.
+add_test(NAME requirements.traced_to_results
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/certification/tools/trace_matrix.py --strict
+                 --root ${PROJECT_SOURCE_DIR} --results ${RSMS_TEST_RESULTS_DIR} --build ${CMAKE_BINARY_DIR}
+                 --out ${CMAKE_BINARY_DIR}/test-results-trace)
+set_tests_properties(requirements.traced_to_results PROPERTIES FIXTURES_CLEANUP rsms_results)
 
 add_subdirectory(idl)
 add_subdirectory(tools)

@@ -122,9 +122,10 @@ def check_id(rid, where, test_name, requirements, report):
         report.error(where, f"test {test_name} names unknown requirement {rid}")
 
 
-def scan_results(folder, requirements, report):
-    """Checks the requirements recorded in gtest XML files; returns the number of test cases read."""
-    cases = 0
+def read_result_cases(folder, report):
+    """Returns one dict per gtest test case in folder's XML files (the trace tool reads them too):
+    name (Suite.Test), ids (the recorded requirements), verdict (passed, failed, skipped), message, file, time."""
+    cases = []
     for path in sorted(folder.glob("*.xml")):
         try:
             root = ET.parse(path).getroot()
@@ -132,18 +133,33 @@ def scan_results(folder, requirements, report):
             report.error(path, f"unreadable gtest XML: {e}")
             continue
         for case in root.iter("testcase"):
-            if case.get("result", "completed") != "completed" or case.get("status") == "notrun":
-                continue
-            cases += 1
-            name = f"{case.get('classname')}.{case.get('name')}"
             values = [p.get("value", "") for p in case.iter("property") if p.get("name") == "requirements"]
             if case.get("requirements"):
                 values.append(case.get("requirements"))
-            ids = " ".join(values).split()
-            if not ids:
-                report.error(path, f"test {name} recorded no requirements")
-            for rid in ids:
-                check_id(rid, path, name, requirements, report)
+            failures = [f.get("message", "") or (f.text or "") for f in case if f.tag in ("failure", "error")]
+            if failures:
+                verdict = "failed"
+            elif case.get("result", "completed") != "completed" or case.get("status") == "notrun":
+                verdict = "skipped"
+            else:
+                verdict = "passed"
+            cases.append({"name": f"{case.get('classname')}.{case.get('name')}", "ids": " ".join(values).split(),
+                          "verdict": verdict, "message": "\n".join(failures).strip(), "file": str(path),
+                          "time": float(case.get("time", "0") or 0)})
+    return cases
+
+
+def scan_results(folder, requirements, report):
+    """Checks the requirements recorded in gtest XML files; returns the number of test cases read."""
+    cases = 0
+    for case in read_result_cases(folder, report):
+        if case["verdict"] == "skipped":
+            continue
+        cases += 1
+        if not case["ids"]:
+            report.error(case["file"], f"test {case['name']} recorded no requirements")
+        for rid in case["ids"]:
+            check_id(rid, case["file"], case["name"], requirements, report)
     return cases
 
 

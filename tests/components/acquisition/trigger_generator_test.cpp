@@ -144,7 +144,7 @@ TriggerGenerator make(PeriodPredictor p, int max_extrapolated = 2) {
 const char* name(PeriodPredictor p) { return p == PeriodPredictor::kTrend ? "trend" : "one-period-behind"; }
 
 TEST(TriggerGenerator, ConstantRpmFrom50To150PercentHitsNominalAzimuths) {
-  RSMS_VERIFIES("LLR-ACQ-006", "LLR-ACQ-010");
+  RSMS_VERIFIES("HLR-TRG-001", "LLR-ACQ-006", "LLR-ACQ-010");
   for (PeriodPredictor p : {PeriodPredictor::kOnePeriodBehind, PeriodPredictor::kTrend}) {
     for (double fraction : {0.5, 0.75, 1.0, 1.25, 1.5}) {
       TriggerGenerator gen = make(p);
@@ -176,7 +176,7 @@ TEST(TriggerGenerator, ConstantRpmFrom50To150PercentHitsNominalAzimuths) {
 }
 
 TEST(TriggerGenerator, NonDefaultNAndPsi0) {
-  RSMS_VERIFIES("LLR-ACQ-006");
+  RSMS_VERIFIES("HLR-TRG-001", "LLR-ACQ-006");
   TriggerGeneratorConfig c;
   c.triggers_per_rev = 4;
   c.psi0_deg = 30.0;

@@ -1,0 +1,110 @@
+"""The accuracy and fault campaigns in the report: our figures beside the paper's, and the requirements they verify.
+
+Inputs are the JSON files the campaigns write: `rsms accuracy --mode centroids|images --pattern P --json F`
+(one object with cases and summary; images with several patterns: {"patterns": [...]}) and, when it exists,
+the fault campaign's report (issue 7: samples, wrong, counters_add_up, faults[]).
+"""
+
+import json
+import pathlib
+
+ANGLES = ("lag", "flap", "pitch")
+
+# The paper's Table 4 (Zappa et al., §6.2.1): signed error per angle over the 40 poses of Table 3, deg, and
+# the number of poses with wrongly detected blobs. "Med" in the paper is the mean.
+PAPER_TABLE4 = {
+    "A": {"max": (0.00, 0.22, 0.25), "min": (-0.22, -0.45, -0.03), "mean": (-0.16, -0.06, 0.07), "wrong_blobs": 12},
+    "B": {"max": (0.02, 0.15, 0.16), "min": (-0.24, -0.32, -0.04), "mean": (-0.16, -0.05, 0.05), "wrong_blobs": 8},
+    "C": {"max": (0.00, 0.13, 0.19), "min": (-0.28, -0.36, -0.01), "mean": (-0.21, -0.08, 0.08), "wrong_blobs": 3},
+}
+PAPER_NOTE = ("Paper Table 4 (§6.2.1): robot-arm tests of the real system, 40 poses of Table 3; pattern C's "
+              "|error| below 0.36 deg without the wrongly detected cases (§6.2.1); the paper's 7-of-8 recovery "
+              "came after these tests.")
+MANDATORY_DEG, DESIRED_DEG = 0.5, 0.1
+
+
+def runs_of(document):
+    """The per-pattern runs of one campaign JSON document."""
+    if "patterns" in document:
+        return [dict(run, mode=run.get("mode", document.get("mode"))) for run in document["patterns"]]
+    return [document]
+
+
+def row_of(run, source):
+    """One accuracy table row: counts and signed max/min/mean error per angle over the cases not INVALID."""
+    measured = [c for c in run.get("cases", []) if c.get("status") != "INVALID" and c.get("error_deg")]
+    signed = {a: [c["error_deg"][a] for c in measured if c["error_deg"].get(a) is not None] for a in ANGLES}
+    s = run.get("summary", {})
+    condition = run.get("fault", "none") if run.get("mode") == "centroids" else f"sun {run.get('sun', 'none')}"
+    return {
+        "source": source, "mode": run.get("mode", "?"), "pattern": run.get("pattern", "?"), "condition": condition,
+        "cases": s.get("cases", len(run.get("cases", []))), "valid": s.get("valid"), "recovered": s.get("recovered"),
+        "invalid": s.get("invalid"), "wrong": s.get("wrong"),
+        "max": tuple(max(v) if v else None for v in signed.values()),
+        "min": tuple(min(v) if v else None for v in signed.values()),
+        "mean": tuple(sum(v) / len(v) if v else None for v in signed.values()),
+        "max_abs": tuple(s.get("max_abs_error_deg", {}).get(a) for a in ANGLES),
+        "raw_blobs_wrong": s.get("raw_blobs_wrong"),
+    }
+
+
+def load_accuracy(paths, report):
+    rows = []
+    for path in paths:
+        try:
+            document = json.loads(pathlib.Path(path).read_text(encoding="utf-8"))
+            rows += [row_of(run, pathlib.Path(path).name) for run in runs_of(document)]
+        except (OSError, ValueError, KeyError, TypeError, AttributeError) as e:
+            report.error(path, f"unreadable campaign JSON: {e}")
+    return rows
+
+
+def load_fault_campaign(path, report):
+    """The fault campaign's report, or None when it was not run (issue 7 delivers it)."""
+    if not path:
+        return None
+    try:
+        document = json.loads(pathlib.Path(path).read_text(encoding="utf-8"))
+        return {"source": pathlib.Path(path).name, "samples": document.get("samples"),
+                "wrong": document.get("wrong"), "counters_add_up": document.get("counters_add_up"),
+                "faults": document.get("faults", [])}
+    except (OSError, ValueError, AttributeError) as e:
+        report.error(path, f"unreadable fault campaign JSON: {e}")
+        return None
+
+
+def worst(values):
+    present = [v for v in values if v is not None]
+    return max(present) if present else None
+
+
+def requirement_evidence(rows, fault):
+    """{requirement id: [(what, passed)]} from the campaigns: the system-level figures they verify."""
+    evidence = {}
+    clean = [r for r in rows if r["condition"] in ("none", "sun none")]
+
+    def add(rid, what, passed):
+        evidence.setdefault(rid, []).append((what, passed))
+
+    for r in rows:
+        label = f"{r['mode']} {r['pattern']} ({r['condition']})"
+        add("HLR-REC-002", f"{label}: {r['wrong']} wrong outputs (> 0.5 deg, not INVALID)", r["wrong"] == 0)
+    for r in clean:
+        label = f"{r['mode']} {r['pattern']}"
+        w = worst(r["max_abs"])
+        add("HLR-ACC-001", f"{label}: max |error| {fmt(w)} deg <= {MANDATORY_DEG}", w is not None and w <= MANDATORY_DEG)
+        add("HLR-RNG-001", f"{label}: {r['invalid']} of {r['cases']} Table 3 poses INVALID", r["invalid"] == 0)
+        if r["pattern"] == "C":  # the paper's chosen pattern (§6.2.1) and the delivered target
+            add("HLR-ACC-002", f"{label}: max |error| {fmt(w)} deg <= {DESIRED_DEG}", w is not None and w <= DESIRED_DEG)
+    for r in rows:
+        if r["condition"] in ("spurious", "missing"):
+            add("HLR-REC-001", f"{r['mode']} {r['pattern']} ({r['condition']} disk per frame): {r['invalid']} INVALID, "
+                f"{r['wrong']} wrong", r["invalid"] == 0 and r["wrong"] == 0)
+    if fault is not None:
+        add("HLR-FLT-001", f"fault campaign: {fault['wrong']} wrong, counters add up: {fault['counters_add_up']}",
+            fault["wrong"] == 0 and fault["counters_add_up"] is True)
+    return evidence
+
+
+def fmt(v, digits=3):
+    return "-" if v is None else f"{v:.{digits}f}"

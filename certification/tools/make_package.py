@@ -1,0 +1,130 @@
+#!/usr/bin/env python3
+"""Regenerates the whole certification package from a configured build (the CMake target `certification`).
+
+Steps, each timed (the times go into build/certification/package-steps.json and the report's log):
+  1. configure and build an instrumented build (-DRSMS_COVERAGE=ON) in --coverage-build (build/coverage);
+  2. clear its coverage counters and run its whole test suite (ctest, with the suite's own requirement checks);
+  3. gcovr over the airborne code: JSON for the trace tool, HTML for reading (build/certification/coverage/);
+  4. the accuracy campaigns with the configured build's rsms: centroids A, B, C (and C with one spurious or
+     missing disk per frame), images A,B,C with the per-case error plots; the fault campaign when
+     `rsms campaign` exists (issue 7), else it is shown as not yet run;
+  5. the trace tool, --strict --complete, into build/certification/.
+Exit status: the trace tool's (1 on any gap), or the failing step's.
+
+Usage: make_package.py --source DIR --build DIR --rsms FILE [--coverage-build DIR] [--out DIR] [--jobs N]
+"""
+
+import argparse
+import json
+import os
+import pathlib
+import shutil
+import subprocess
+import sys
+import time
+
+HERE = pathlib.Path(__file__).resolve().parent
+
+
+def step(log, name, args, cwd=None, check=True, env=None):
+    """Runs one step, printing its command; returns its exit code. Its output goes to the terminal."""
+    print(f"certification: {name}: {' '.join(str(a) for a in args)}", flush=True)
+    start = time.monotonic()
+    code = subprocess.run([str(a) for a in args], cwd=cwd, env=env).returncode
+    log.append({"step": name, "seconds": round(time.monotonic() - start, 1), "exit_code": code})
+    if check and code != 0:
+        raise SystemExit(f"certification: step '{name}' failed with exit code {code}")
+    return code
+
+
+def main(argv):
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--source", type=pathlib.Path, required=True)
+    parser.add_argument("--build", type=pathlib.Path, required=True, help="the configured build (its rsms)")
+    parser.add_argument("--rsms", type=pathlib.Path, required=True)
+    parser.add_argument("--coverage-build", type=pathlib.Path)
+    parser.add_argument("--out", type=pathlib.Path)
+    parser.add_argument("--jobs", type=int, default=os.cpu_count() or 2)
+    args = parser.parse_args(argv)
+    src, build = args.source.resolve(), args.build.resolve()
+    cov = (args.coverage_build or build / "coverage").resolve()
+    out = (args.out or build / "certification").resolve()
+    if out.exists():
+        shutil.rmtree(out)
+    (out / "coverage").mkdir(parents=True)
+    (out / "campaigns").mkdir()
+    log = []
+    started = time.monotonic()
+    python = sys.executable
+
+    # 1-2. The instrumented build and its whole test suite. ccache shares objects across folders and clones.
+    env = dict(os.environ, CCACHE_BASEDIR=str(src), CCACHE_NOHASHDIR="true")
+    step(log, "configure coverage build", ["cmake", "-S", src, "-B", cov, "-G", "Ninja",
+                                            "-DCMAKE_BUILD_TYPE=RelWithDebInfo", "-DRSMS_COVERAGE=ON"], env=env)
+    step(log, "build coverage build", ["cmake", "--build", cov, "-j", args.jobs], env=env)
+    for gcda in cov.rglob("*.gcda"):
+        gcda.unlink()
+    junit = out / "ctest-junit.xml"
+    tests_code = step(log, "test suite (coverage build)",
+                      ["ctest", "--test-dir", cov, "-j", args.jobs, "--output-on-failure", "--output-junit", junit],
+                      check=False)
+
+    # 3. Coverage of the airborne code. Exception-only branches (the compiler's landing pads) and branches gcov
+    #    marks unreachable are not decisions of the source; see certification/docs/README.md.
+    gcovr = ["gcovr", "--root", src, "--object-directory", cov, "--filter", f"{src}/components/",
+             "--filter", f"{src}/platform/", "--filter", f"{src}/health/", "--exclude-throw-branches",
+             "--exclude-unreachable-branches", "--gcov-ignore-parse-errors", "-j", args.jobs]
+    step(log, "gcovr json", gcovr + ["--json", out / "coverage" / "coverage.json", "--json-summary-pretty",
+                                     "--json-summary", out / "coverage" / "summary.json"])
+    step(log, "gcovr html", gcovr + ["--html-details", out / "coverage" / "index.html",
+                                     "--html-title", "RSMS airborne code: structural coverage"])
+
+    # 4. The campaigns, with the delivered (optimised) build's rsms.
+    camp = out / "campaigns"
+    campaigns, plots = [], []
+    for pattern in "ABC":
+        f = camp / f"accuracy-centroids-{pattern}.json"
+        step(log, f"accuracy centroids {pattern}", [args.rsms, "accuracy", "--mode", "centroids", "--pattern", pattern,
+                                                    "--json", f, "--plot", camp / f"accuracy-centroids-{pattern}.svg"])
+        campaigns.append(f)
+        plots.append(camp / f"accuracy-centroids-{pattern}.svg")
+    for fault in ("spurious", "missing"):
+        f = camp / f"accuracy-centroids-C-{fault}.json"
+        step(log, f"accuracy centroids C {fault}", [args.rsms, "accuracy", "--mode", "centroids", "--pattern", "C",
+                                                    "--fault", fault, "--json", f])
+        campaigns.append(f)
+    f = camp / "accuracy-images.json"
+    step(log, "accuracy images A,B,C", [args.rsms, "accuracy", "--mode", "images", "--pattern", "A,B,C",
+                                        "--json", f, "--plot", camp / "accuracy-images.svg"])
+    campaigns.append(f)
+    plots += [camp / f"accuracy-images.{p}.svg" for p in "ABC"]
+    fault_args = []
+    has_campaign = subprocess.run([args.rsms, "campaign", "--help"], capture_output=True).returncode == 0
+    if has_campaign:
+        f = camp / "fault-campaign.json"
+        step(log, "fault campaign", [args.rsms, "campaign", "--report", f], check=False)
+        if f.is_file():
+            fault_args = ["--fault-campaign", f]
+
+    # 5. The trace and the report.
+    log.append({"step": "total so far", "seconds": round(time.monotonic() - started, 1), "exit_code": 0})
+    (out / "package-steps.json").write_text(json.dumps(log, indent=1) + "\n", encoding="utf-8")
+    trace = [python, HERE / "trace_matrix.py", "--root", src, "--results", cov / "test-results", "--out", out,
+             "--build", cov, "--coverage-json", out / "coverage" / "coverage.json",
+             "--coverage-html", "coverage/index.html", "--strict", "--complete"]
+    for c in campaigns:
+        trace += ["--campaign", c]
+    for p in plots:
+        trace += ["--plot", p]
+    code = step(log, "trace tool", trace + fault_args, check=False)
+    log.append({"step": "total", "seconds": round(time.monotonic() - started, 1), "exit_code": code})
+    (out / "package-steps.json").write_text(json.dumps(log, indent=1) + "\n", encoding="utf-8")
+    for entry in log:
+        print(f"certification: {entry['step']}: {entry['seconds']} s (exit {entry['exit_code']})")
+    if tests_code != 0:
+        print(f"certification: the test suite failed (exit {tests_code}); the report lists the failing tests")
+    return code or tests_code
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))

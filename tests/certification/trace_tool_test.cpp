@@ -1,0 +1,232 @@
+// The trace tool (certification/tools/trace_matrix.py) on small project trees made here: it must trace a
+// consistent tree without a gap, count what it finds in trace-summary.json, and fail in strict mode on each
+// kind of gap (a tag removed, a failing test, a requirement without a test or record, coverage, campaigns).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "tests/support/requirement_tag.hpp"
+#include "tests/support/subprocess.hpp"
+#include "tests/support/text_files.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+void write(const fs::path& path, const std::string& text) {
+  fs::create_directories(path.parent_path());
+  std::ofstream(path) << text;
+}
+
+std::string testcase_xml(const std::string& suite, const std::string& name, const std::string& ids,
+                         const std::string& failure = "") {
+  return "<?xml version=\"1.0\"?><testsuites><testsuite name=\"" + suite + "\"><testcase name=\"" + name +
+         "\" classname=\"" + suite + "\" status=\"run\" result=\"completed\" time=\"0.01\"><properties>" +
+         "<property name=\"requirements\" value=\"" + ids + "\"/></properties>" +
+         (failure.empty() ? "" : "<failure message=\"" + failure + "\"/>") + "</testcase></testsuite></testsuites>";
+}
+
+// One HLR, two LLRs (one by test, one by review with its record), two tests and their passing results.
+class TraceTree : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    root_ = fs::temp_directory_path() /
+            ("rsms-trace-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "-" +
+             std::to_string(getpid()));
+    fs::remove_all(root_);
+    write(root_ / "certification/requirements/hlr.csv",
+          "id,component,parent,verification,text,rationale\n"
+          "HLR-ACC-001,system,,test,\"RSMS shall measure, within 0.5 deg.\",Paper Table 1.\n");
+    write(root_ / "certification/requirements/llr.csv",
+          "id,component,parent,verification,text,rationale\n"
+          "LLR-EST-001,components/estimation,HLR-ACC-001,test,The solver shall fit.,Why.\n"
+          "LLR-EST-002,components/estimation,HLR-ACC-001,review,The solver shall be pure.,Why.\n");
+    write(root_ / "docs/requirements.md", "| ID | text |\n| --- | --- |\n| HLR-ACC-001 | measure |\n");
+    write(root_ / "components/estimation/docs/README.md",
+          "# Estimation\n\n## Purity review\n\n| ID | text |\n| --- | --- |\n| LLR-EST-001 | fit |\n"
+          "| LLR-EST-002 | pure |\n");
+    write(root_ / "certification/reviews/records.csv",
+          "id,record,outcome,summary\n"
+          "LLR-EST-002,components/estimation/docs/README.md#Purity review,pass,No I/O in the solver.\n");
+    write_test("solver_test.cpp", "Solver", "Fits", "RSMS_VERIFIES(\"HLR-ACC-001\", \"LLR-EST-001\");");
+    write_test("solver_more_test.cpp", "Solver", "FitsAgain", "RSMS_VERIFIES(\"LLR-EST-001\");");
+    write_result("Solver", "Fits", "HLR-ACC-001 LLR-EST-001");
+    write_result("Solver", "FitsAgain", "LLR-EST-001");
+  }
+  void TearDown() override { fs::remove_all(root_); }
+
+  void write_test(const std::string& file, const std::string& suite, const std::string& name,
+                  const std::string& tag_line) {
+    write(root_ / "tests" / file, "TEST(" + suite + ", " + name + ") {\n  " + tag_line + "\n  EXPECT_TRUE(true);\n}\n");
+  }
+  void write_result(const std::string& suite, const std::string& name, const std::string& ids,
+                    const std::string& failure = "") {
+    write(root_ / "results" / (suite + "." + name + ".xml"), testcase_xml(suite, name, ids, failure));
+  }
+
+  rsms::test::ProcessResult trace(std::vector<std::string> extra = {}) {
+    std::vector<std::string> args{RSMS_TRACE_TOOL_PATH,         "--root", root_.string(),           "--results",
+                                  (root_ / "results").string(), "--out",  (root_ / "out").string(), "--strict"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    return rsms::test::run_process(RSMS_PYTHON, args);
+  }
+  std::string summary() const { return rsms::test::read_text_file((root_ / "out/trace-summary.json").string()); }
+
+  fs::path root_;
+};
+
+}  // namespace
+
+TEST_F(TraceTree, ConsistentTreeHasNoGapAndTheSummaryCountsIt) {
+  RSMS_VERIFIES("HLR-EVD-001", "LLR-CERT-003", "LLR-CERT-004");
+  const auto r = trace();
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string s = summary();
+  EXPECT_EQ(rsms::test::json_integer(s, "requirements"), 3) << s;
+  EXPECT_EQ(rsms::test::json_integer(s, "requirements_without_test"), 0) << s;
+  EXPECT_EQ(rsms::test::json_integer(s, "requirements_without_record"), 0) << s;
+  EXPECT_EQ(rsms::test::json_integer(s, "tests"), 2) << s;
+  EXPECT_EQ(rsms::test::json_integer(s, "test_cases_run"), 2) << s;
+  EXPECT_EQ(rsms::test::json_integer(s, "tests_without_requirement"), 0) << s;
+  EXPECT_EQ(rsms::test::json_integer(s, "failing_tests"), 0) << s;
+  EXPECT_EQ(rsms::test::json_integer(s, "gaps"), 0) << s;
+  for (const char* key : {"\"statement_coverage_pct\"", "\"branch_coverage_pct\"", "\"core\"", "\"airborne\""}) {
+    EXPECT_NE(s.find(key), std::string::npos) << key << " missing from " << s;
+  }
+  // The matrix links the HLR to its LLRs and each to its tests with their verdicts.
+  const std::string matrix = rsms::test::read_text_file((root_ / "out/trace-matrix.csv").string());
+  EXPECT_NE(matrix.find("HLR-ACC-001,LLR-EST-001,test,Solver.FitsAgain,passed,PASSED"), std::string::npos) << matrix;
+  EXPECT_NE(matrix.find("HLR-ACC-001,LLR-EST-002,review,-,-,PASSED"), std::string::npos) << matrix;
+  const std::string md = rsms::test::read_text_file((root_ / "out/report.md").string());
+  const std::string html = rsms::test::read_text_file((root_ / "out/report.html").string());
+  EXPECT_NE(md.find("PASSED: no gap"), std::string::npos) << md;
+  EXPECT_NE(html.find("<td class=\"PASSED\">PASSED</td>"), std::string::npos);
+  EXPECT_NE(md.find("## Configuration tested"), std::string::npos);
+}
+
+TEST_F(TraceTree, RemovingATestsTagFails) {
+  RSMS_VERIFIES("HLR-EVD-001", "LLR-CERT-004");
+  write_test("solver_more_test.cpp", "Solver", "FitsAgain", "// tag removed");
+  write_result("Solver", "FitsAgain", "");
+  const auto r = trace();
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("tests_without_requirement: Solver.FitsAgain"), std::string::npos) << r.output;
+  EXPECT_EQ(rsms::test::json_integer(summary(), "tests_without_requirement"), 1) << summary();
+}
+
+TEST_F(TraceTree, RemovingTheOnlyTagOfARequirementLeavesItWithoutATest) {
+  RSMS_VERIFIES("HLR-EVD-001", "LLR-CERT-004");
+  write_test("solver_test.cpp", "Solver", "Fits", "RSMS_VERIFIES(\"LLR-EST-001\");");
+  write_result("Solver", "Fits", "LLR-EST-001");
+  const auto r = trace();
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("requirements_without_test: HLR-ACC-001"), std::string::npos) << r.output;
+  EXPECT_EQ(rsms::test::json_integer(summary(), "requirements_without_test"), 1) << summary();
+  // Without --strict the report is written and the gap listed, but the exit status is 0.
+  std::vector<std::string> args{RSMS_TRACE_TOOL_PATH, "--root", root_.string(), "--out", (root_ / "out2").string()};
+  const auto lenient = rsms::test::run_process(RSMS_PYTHON, args);
+  EXPECT_EQ(lenient.exit_code, 0) << lenient.output;
+  EXPECT_NE(lenient.output.find("gaps: 1"), std::string::npos) << lenient.output;
+}
+
+TEST_F(TraceTree, AFailingTestInTheResultsFails) {
+  RSMS_VERIFIES("HLR-EVD-001", "LLR-CERT-004");
+  write_result("Solver", "FitsAgain", "LLR-EST-001", "Expected equality of these values");
+  const auto r = trace();
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("failing_tests: Solver.FitsAgain"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("failing_requirements: LLR-EST-001"), std::string::npos) << r.output;
+  EXPECT_EQ(rsms::test::json_integer(summary(), "failing_tests"), 1) << summary();
+  const std::string md = rsms::test::read_text_file((root_ / "out/report.md").string());
+  EXPECT_NE(md.find("Expected equality of these values"), std::string::npos) << md;
+}
+
+TEST_F(TraceTree, AReviewRequirementNeedsARecordThatPointsAtAnExistingSection) {
+  RSMS_VERIFIES("HLR-EVD-001", "LLR-CERT-004", "LLR-CERT-005");
+  write(root_ / "certification/reviews/records.csv",
+        "id,record,outcome,summary\nLLR-EST-002,components/estimation/docs/README.md#No such section,pass,x\n");
+  auto r = trace();
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("has no heading 'No such section'"), std::string::npos) << r.output;
+  write(root_ / "certification/reviews/records.csv", "id,record,outcome,summary\n");
+  r = trace();
+  EXPECT_EQ(r.exit_code, 0) << "a test run is not judged on records: " << r.output;
+  r = trace({"--complete"});
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("requirements_without_record: LLR-EST-002"), std::string::npos) << r.output;
+}
+
+TEST_F(TraceTree, CompletePackageNeedsEveryTestRunCoverageOnTargetAndTheCampaigns) {
+  RSMS_VERIFIES("HLR-EVD-001", "LLR-CERT-005", "LLR-CERT-006");
+  fs::remove(root_ / "results/Solver.FitsAgain.xml");
+  // The core: one file, 9 of 10 statements and 3 of 4 branches covered; its uncovered line is justified.
+  write(root_ / "certification/coverage/scope.txt", "airborne components/\ncore components/estimation/solver.cpp\n");
+  write(root_ / "certification/coverage/justifications.csv",
+        "file,match,reason\ncomponents/estimation/solver.cpp,defensive(),Unreachable by construction.\n");
+  std::string solver, lines;
+  for (int i = 1; i <= 10; ++i) {
+    solver += i == 10 ? "defensive();\n" : "x();\n";
+    lines += std::string(i > 1 ? ", " : "") + "{\"line_number\": " + std::to_string(i) +
+             ", \"count\": " + (i == 10 ? "0" : "1") + ", \"branches\": " +
+             (i == 1   ? "[{\"count\": 1}, {\"count\": 1}]"
+              : i == 2 ? "[{\"count\": 1}, {\"count\": 0}]"
+                       : "[]") +
+             "}";
+  }
+  write(root_ / "components/estimation/solver.cpp", solver);
+  write(root_ / "coverage.json", "{\"files\": [{\"file\": \"components/estimation/solver.cpp\", \"lines\": [" + lines +
+                                     "]}, {\"file\": \"components/acquisition/link.cpp\", \"lines\": "
+                                     "[{\"line_number\": 1, \"count\": 0, \"branches\": []}]}]}");
+  const auto r = trace({"--complete", "--coverage-json", (root_ / "coverage.json").string()});
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("tests_not_run: Solver.FitsAgain"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("core statement coverage"), std::string::npos) << "90.0 % meets the target: " << r.output;
+  EXPECT_NE(r.output.find("core branch coverage 75.0 % < 80.0 %"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("unjustified_regions: components/estimation/solver.cpp:2 (branches 1/2 taken)"),
+            std::string::npos)
+      << r.output;
+  EXPECT_EQ(r.output.find("solver.cpp:10"), std::string::npos) << "line 10 is justified: " << r.output;
+  EXPECT_NE(r.output.find("accuracy campaign images pattern C missing"), std::string::npos) << r.output;
+  const std::string s = summary();
+  EXPECT_NE(s.find("\"core\": 90.0"), std::string::npos) << s;
+  EXPECT_NE(s.find("\"airborne\": 81.8"), std::string::npos) << "9 of 11 airborne statements: " << s;
+  EXPECT_NE(s.find("\"components/acquisition\""), std::string::npos) << "per component: " << s;
+}
+
+TEST_F(TraceTree, CampaignsAreShownBesideThePaperAndAFailingOneFailsItsRequirement) {
+  RSMS_VERIFIES("HLR-EVD-001", "LLR-CERT-007");
+  write(root_ / "certification/requirements/hlr.csv",
+        "id,component,parent,verification,text,rationale\n"
+        "HLR-ACC-001,system,,test,\"RSMS shall measure, within 0.5 deg.\",Paper Table 1.\n"
+        "HLR-RNG-001,system,,test,RSMS shall measure every pose of Table 3.,Paper Table 3.\n");
+  write(root_ / "docs/requirements.md", "| ID |\n| --- |\n| HLR-ACC-001 |\n| HLR-RNG-001 |\n");
+  write_test("solver_test.cpp", "Solver", "Fits", "RSMS_VERIFIES(\"HLR-ACC-001\", \"HLR-RNG-001\", \"LLR-EST-001\");");
+  write_result("Solver", "Fits", "HLR-ACC-001 HLR-RNG-001 LLR-EST-001");
+  auto campaign = [&](const std::string& name, double pitch_error) {
+    write(root_ / name,
+          "{\"mode\": \"images\", \"pattern\": \"C\", \"sun\": \"none\", \"cases\": ["
+          "{\"case\": 1, \"status\": \"VALID\", \"error_deg\": {\"lag\": -0.02, \"flap\": 0.01, \"pitch\": " +
+              std::to_string(pitch_error) +
+              "}},"
+              "{\"case\": 2, \"status\": \"INVALID\", \"error_deg\": {\"lag\": 9, \"flap\": 9, \"pitch\": 9}}],"
+              "\"summary\": {\"cases\": 2, \"valid\": 1, \"recovered\": 0, \"invalid\": 1, \"wrong\": 0, "
+              "\"max_abs_error_deg\": {\"lag\": 0.02, \"flap\": 0.01, \"pitch\": " +
+              std::to_string(pitch_error) + "}, \"raw_blobs_wrong\": 0}}");
+  };
+  campaign("good.json", 0.05);
+  auto r = trace({"--complete", "--campaign", (root_ / "good.json").string()});
+  const std::string md = rsms::test::read_text_file((root_ / "out/report.md").string());
+  // Our signed max/min/mean over the cases not INVALID, the paper's Table 4 row for pattern C beside them.
+  EXPECT_NE(md.find("| images C | sun none | max | -0.020 / 0.010 / 0.050 | 0.00 / 0.13 / 0.19 |"), std::string::npos)
+      << md;
+  EXPECT_NE(md.find("Not yet run: the fault campaign"), std::string::npos) << md;
+  // One pose INVALID: the range requirement fails on it (every Table 3 pose must be measured).
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("failing_requirements: HLR-RNG-001"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("failing_requirements: HLR-ACC-001"), std::string::npos) << r.output;
+  campaign("bad.json", 0.7);
+  r = trace({"--complete", "--campaign", (root_ / "bad.json").string()});
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("failing_requirements: HLR-ACC-001"), std::string::npos) << r.output;
+}
