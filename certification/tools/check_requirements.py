@@ -45,6 +45,25 @@ class Report:
         self.errors.append(f"{where}: {message}")
 
 
+def read_csv_rows(path, columns, report):
+    """Yields each non-empty row of a CSV file whose header is `columns`, as a dict with "where" (file:line);
+    reports a wrong header or a row with the wrong number of fields (also used by the trace tool's readers)."""
+    with path.open(newline="", encoding="utf-8") as f:
+        reader = csv.reader(f)
+        header = next(reader, None)
+        if header != columns:
+            report.error(path, f"header must be {','.join(columns)}, found {header}")
+            return
+        for line_no, row in enumerate(reader, start=2):
+            where = f"{path}:{line_no}"
+            if not row or all(not cell.strip() for cell in row):
+                continue
+            if len(row) != len(columns):
+                report.error(where, f"{len(row)} fields, expected {len(columns)} (quote fields with commas)")
+                continue
+            yield dict(zip(columns, (cell.strip() for cell in row)), where=where)
+
+
 def load_requirements(folder, report):
     """Returns {id: row} from every CSV in folder; reports every malformed row with file and line."""
     requirements = {}
@@ -52,35 +71,22 @@ def load_requirements(folder, report):
     if not files:
         report.error(folder, "no requirement files (*.csv)")
     for path in files:
-        with path.open(newline="", encoding="utf-8") as f:
-            reader = csv.reader(f)
-            header = next(reader, None)
-            if header != COLUMNS:
-                report.error(path, f"header must be {','.join(COLUMNS)}, found {header}")
+        for req in read_csv_rows(path, COLUMNS, report):
+            where = req["where"]
+            rid = req["id"]
+            if not ID_PATTERN.match(rid):
+                report.error(where, f"malformed requirement ID '{rid}' (expected HLR-XXX-000 or LLR-XXX-000)")
                 continue
-            for line_no, row in enumerate(reader, start=2):
-                where = f"{path}:{line_no}"
-                if not row or all(not cell.strip() for cell in row):
-                    continue
-                if len(row) != len(COLUMNS):
-                    report.error(where, f"{len(row)} fields, expected {len(COLUMNS)} (quote fields with commas)")
-                    continue
-                req = dict(zip(COLUMNS, (cell.strip() for cell in row)))
-                req["where"] = where
-                rid = req["id"]
-                if not ID_PATTERN.match(rid):
-                    report.error(where, f"malformed requirement ID '{rid}' (expected HLR-XXX-000 or LLR-XXX-000)")
-                    continue
-                if rid in requirements:
-                    report.error(where, f"duplicate requirement ID {rid} (first at {requirements[rid]['where']})")
-                    continue
-                if not req["component"]:
-                    report.error(where, f"{rid} has no component")
-                if req["verification"] not in METHODS:
-                    report.error(where, f"{rid}: verification '{req['verification']}' is not one of {sorted(METHODS)}")
-                if "shall" not in req["text"] and "should" not in req["text"]:
-                    report.error(where, f"{rid}: text is not a shall-statement")
-                requirements[rid] = req
+            if rid in requirements:
+                report.error(where, f"duplicate requirement ID {rid} (first at {requirements[rid]['where']})")
+                continue
+            if not req["component"]:
+                report.error(where, f"{rid} has no component")
+            if req["verification"] not in METHODS:
+                report.error(where, f"{rid}: verification '{req['verification']}' is not one of {sorted(METHODS)}")
+            if "shall" not in req["text"] and "should" not in req["text"]:
+                report.error(where, f"{rid}: text is not a shall-statement")
+            requirements[rid] = req
     for rid, req in requirements.items():
         parents = req["parent"].split()
         if rid.startswith("HLR") and parents:

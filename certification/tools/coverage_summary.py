@@ -7,9 +7,10 @@ by text rather than by line number keeps a justification attached to its code wh
 (the region shows up as unjustified again) when the code it names changes.
 """
 
-import csv
 import json
 import pathlib
+
+import check_requirements
 
 
 def load_scope(root):
@@ -37,20 +38,11 @@ def load_justifications(root, report):
     rows = []
     if not path.is_file():
         return rows
-    with path.open(newline="", encoding="utf-8") as f:
-        reader = csv.reader(f)
-        header = next(reader, None)
-        if header != ["file", "match", "reason"]:
-            report.error(path, f"header must be file,match,reason, found {header}")
-            return rows
-        for line_no, row in enumerate(reader, start=2):
-            if not row or all(not c.strip() for c in row):
-                continue
-            if len(row) != 3 or not all(c.strip() for c in row):
-                report.error(f"{path}:{line_no}", "expected file,match,reason, each non-empty")
-                continue
-            rows.append({"file": row[0].strip(), "match": row[1].strip(), "reason": row[2].strip(),
-                         "where": f"{path}:{line_no}", "used": False})
+    for row in check_requirements.read_csv_rows(path, ["file", "match", "reason"], report):
+        if not all(row[k] for k in ("file", "match", "reason")):
+            report.error(row["where"], "file, match and reason must each be non-empty")
+            continue
+        rows.append(dict(row, used=False))
     return rows
 
 

@@ -73,11 +73,11 @@ def main(argv):
     #    marks unreachable are not decisions of the source; see certification/docs/README.md.
     gcovr = ["gcovr", "--root", src, "--object-directory", cov, "--filter", f"{src}/components/",
              "--filter", f"{src}/platform/", "--filter", f"{src}/health/", "--exclude-throw-branches",
-             "--exclude-unreachable-branches", "--gcov-ignore-parse-errors", "-j", args.jobs]
-    step(log, "gcovr json", gcovr + ["--json", out / "coverage" / "coverage.json", "--json-summary-pretty",
-                                     "--json-summary", out / "coverage" / "summary.json"])
-    step(log, "gcovr html", gcovr + ["--html-details", out / "coverage" / "index.html",
-                                     "--html-title", "RSMS airborne code: structural coverage"])
+             "--exclude-unreachable-branches", "--gcov-ignore-parse-errors", "-j", args.jobs,
+             "--json", out / "coverage" / "coverage.json", "--json-summary-pretty",
+             "--json-summary", out / "coverage" / "summary.json", "--html-details", out / "coverage" / "index.html",
+             "--html-title", "RSMS airborne code: structural coverage", "--print-summary", cov]
+    step(log, "gcovr", gcovr)
 
     # 4. The campaigns, with the delivered (optimised) build's rsms.
     camp = out / "campaigns"

@@ -7,8 +7,9 @@ the analysis or review (`path#Heading`, relative to the project root), `outcome`
 file and the heading exist, so a record cannot point at nothing.
 """
 
-import csv
 import re
+
+import check_requirements
 
 COLUMNS = ["id", "record", "outcome", "summary"]
 OUTCOMES = {"pass", "fail"}
@@ -26,38 +27,24 @@ def load_records(root, requirements, report):
     records = {}
     if not path.is_file():
         return records
-    with path.open(newline="", encoding="utf-8") as f:
-        reader = csv.reader(f)
-        header = next(reader, None)
-        if header != COLUMNS:
-            report.error(path, f"header must be {','.join(COLUMNS)}, found {header}")
-            return records
-        for line_no, row in enumerate(reader, start=2):
-            where = f"{path}:{line_no}"
-            if not row or all(not cell.strip() for cell in row):
-                continue
-            if len(row) != len(COLUMNS):
-                report.error(where, f"{len(row)} fields, expected {len(COLUMNS)} (quote fields with commas)")
-                continue
-            rec = dict(zip(COLUMNS, (cell.strip() for cell in row)))
-            rec["where"] = where
-            rid = rec["id"]
-            if rid not in requirements:
-                report.error(where, f"record for unknown requirement {rid}")
-                continue
-            if requirements[rid]["verification"] == "test":
-                report.error(where, f"{rid} is verified by test; a record does not replace its test")
-                continue
-            if rid in records:
-                report.error(where, f"second record for {rid} (first at {records[rid]['where']})")
-                continue
-            if rec["outcome"] not in OUTCOMES:
-                report.error(where, f"{rid}: outcome '{rec['outcome']}' is not one of {sorted(OUTCOMES)}")
-            doc, _, section = rec["record"].partition("#")
-            target = root / doc
-            if not doc or not target.is_file():
-                report.error(where, f"{rid}: record document '{doc}' does not exist")
-            elif section and section not in headings(target):
-                report.error(where, f"{rid}: '{doc}' has no heading '{section}'")
-            records[rid] = rec
+    for rec in check_requirements.read_csv_rows(path, COLUMNS, report):
+        where, rid = rec["where"], rec["id"]
+        if rid not in requirements:
+            report.error(where, f"record for unknown requirement {rid}")
+            continue
+        if requirements[rid]["verification"] == "test":
+            report.error(where, f"{rid} is verified by test; a record does not replace its test")
+            continue
+        if rid in records:
+            report.error(where, f"second record for {rid} (first at {records[rid]['where']})")
+            continue
+        if rec["outcome"] not in OUTCOMES:
+            report.error(where, f"{rid}: outcome '{rec['outcome']}' is not one of {sorted(OUTCOMES)}")
+        doc, _, section = rec["record"].partition("#")
+        target = root / doc
+        if not doc or not target.is_file():
+            report.error(where, f"{rid}: record document '{doc}' does not exist")
+        elif section and section not in headings(target):
+            report.error(where, f"{rid}: '{doc}' has no heading '{section}'")
+        records[rid] = rec
     return records

@@ -276,6 +276,11 @@ def report_blocks(t, config, plots, coverage_html):
     if t.args.complete:
         blocks += [("h", 2, "Tests of the sources that did not run"), ("list", t.gaps["tests_not_run"])]
     blocks += coverage_blocks(t, coverage_html) + campaign_blocks(t, plots)
+    steps = t.args.out / "package-steps.json"
+    if steps.is_file():  # written by make_package.py before it runs this tool
+        blocks += [("h", 2, "How this package was made"),
+                   ("table", ["step", "seconds", "exit code"],
+                    [[e["step"], e["seconds"], e["exit_code"]] for e in json.loads(steps.read_text())])]
     return blocks
 
 

@@ -3,42 +3,38 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
 
 #include "tests/support/requirement_tag.hpp"
 #include "tests/support/subprocess.hpp"
+#include "tests/support/text_files.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-void write(const fs::path& path, const std::string& text) {
-  fs::create_directories(path.parent_path());
-  std::ofstream(path) << text;
-}
+using rsms::test::write_text_file;
 
 // A minimal consistent project: one HLR, one LLR, a docs table and a test naming the LLR.
 class CheckerTree : public ::testing::Test {
  protected:
   void SetUp() override {
-    root_ = fs::temp_directory_path() /
-            ("rsms-checker-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "-" +
-             std::to_string(getpid()));
-    fs::remove_all(root_);
-    write(root_ / "certification/requirements/hlr.csv",
-          "id,component,parent,verification,text,rationale\n"
-          "HLR-ACC-001,system,,test,\"RSMS shall measure, within 0.5 deg.\",Paper Table 1.\n");
-    write(root_ / "certification/requirements/llr.csv",
-          "id,component,parent,verification,text,rationale\n"
-          "LLR-EST-001,components/estimation,HLR-ACC-001,test,The solver shall fit.,Why.\n");
-    write(root_ / "docs/requirements.md", "| ID | text |\n| --- | --- |\n| HLR-ACC-001 | measure |\n");
-    write(root_ / "components/estimation/docs/README.md", "| ID | text |\n| --- | --- |\n| LLR-EST-001 | fit |\n");
+    root_ = rsms::test::fresh_temp_dir("rsms-checker-");
+    write_text_file(root_ / "certification/requirements/hlr.csv",
+                    "id,component,parent,verification,text,rationale\n"
+                    "HLR-ACC-001,system,,test,\"RSMS shall measure, within 0.5 deg.\",Paper Table 1.\n");
+    write_text_file(root_ / "certification/requirements/llr.csv",
+                    "id,component,parent,verification,text,rationale\n"
+                    "LLR-EST-001,components/estimation,HLR-ACC-001,test,The solver shall fit.,Why.\n");
+    write_text_file(root_ / "docs/requirements.md", "| ID | text |\n| --- | --- |\n| HLR-ACC-001 | measure |\n");
+    write_text_file(root_ / "components/estimation/docs/README.md",
+                    "| ID | text |\n| --- | --- |\n| LLR-EST-001 | fit |\n");
     write_test("RSMS_VERIFIES(\"HLR-ACC-001\", \"LLR-EST-001\");");
   }
   void TearDown() override { fs::remove_all(root_); }
 
   void write_test(const std::string& tag_line) {
-    write(root_ / "tests/solver_test.cpp", "TEST(Solver, Fits) {\n  " + tag_line + "\n  EXPECT_TRUE(true);\n}\n");
+    write_text_file(root_ / "tests/solver_test.cpp",
+                    "TEST(Solver, Fits) {\n  " + tag_line + "\n  EXPECT_TRUE(true);\n}\n");
   }
 
   rsms::test::ProcessResult check(std::vector<std::string> extra = {}) {
@@ -85,9 +81,9 @@ TEST_F(CheckerTree, UntaggedTestFails) {
 
 TEST_F(CheckerTree, BadRequirementDataFails) {
   RSMS_VERIFIES("LLR-CERT-002");
-  write(root_ / "certification/requirements/llr.csv",
-        "id,component,parent,verification,text,rationale\n"
-        "LLR-EST-001,components/estimation,HLR-XYZ-001,inspection,The solver shall fit.,Why.\n");
+  write_text_file(root_ / "certification/requirements/llr.csv",
+                  "id,component,parent,verification,text,rationale\n"
+                  "LLR-EST-001,components/estimation,HLR-XYZ-001,inspection,The solver shall fit.,Why.\n");
   const auto r = check();
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_NE(r.output.find("parent HLR-XYZ-001 is not a known HLR"), std::string::npos) << r.output;
@@ -97,7 +93,7 @@ TEST_F(CheckerTree, BadRequirementDataFails) {
 
 TEST_F(CheckerTree, RequirementMissingFromDocsFails) {
   RSMS_VERIFIES("LLR-CERT-002");
-  write(root_ / "components/estimation/docs/README.md", "no table yet\n");
+  write_text_file(root_ / "components/estimation/docs/README.md", "no table yet\n");
   const auto r = check();
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_NE(r.output.find("LLR-EST-001 is not in any requirement table"), std::string::npos) << r.output;
@@ -116,11 +112,11 @@ TEST_F(CheckerTree, UntestedRequirementFailsOnlyWhenStrict) {
 
 TEST_F(CheckerTree, UnknownIdInGtestXmlFails) {
   RSMS_VERIFIES("LLR-CERT-002");
-  write(root_ / "results/solver_test.xml",
-        "<?xml version=\"1.0\"?><testsuites><testsuite name=\"Solver\">"
-        "<testcase name=\"Fits\" classname=\"Solver\" status=\"run\" result=\"completed\"><properties>"
-        "<property name=\"requirements\" value=\"LLR-EST-001 HLR-NOPE-001\"/></properties></testcase>"
-        "</testsuite></testsuites>");
+  write_text_file(root_ / "results/solver_test.xml",
+                  "<?xml version=\"1.0\"?><testsuites><testsuite name=\"Solver\">"
+                  "<testcase name=\"Fits\" classname=\"Solver\" status=\"run\" result=\"completed\"><properties>"
+                  "<property name=\"requirements\" value=\"LLR-EST-001 HLR-NOPE-001\"/></properties></testcase>"
+                  "</testsuite></testsuites>");
   const auto r = check({"--results", (root_ / "results").string()});
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_NE(r.output.find("names unknown requirement HLR-NOPE-001"), std::string::npos) << r.output;

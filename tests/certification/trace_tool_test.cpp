@@ -4,7 +4,6 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
 
 #include "tests/support/requirement_tag.hpp"
 #include "tests/support/subprocess.hpp"
@@ -14,10 +13,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-void write(const fs::path& path, const std::string& text) {
-  fs::create_directories(path.parent_path());
-  std::ofstream(path) << text;
-}
+using rsms::test::write_text_file;
 
 std::string testcase_xml(const std::string& suite, const std::string& name, const std::string& ids,
                          const std::string& failure = "") {
@@ -31,24 +27,21 @@ std::string testcase_xml(const std::string& suite, const std::string& name, cons
 class TraceTree : public ::testing::Test {
  protected:
   void SetUp() override {
-    root_ = fs::temp_directory_path() /
-            ("rsms-trace-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "-" +
-             std::to_string(getpid()));
-    fs::remove_all(root_);
-    write(root_ / "certification/requirements/hlr.csv",
-          "id,component,parent,verification,text,rationale\n"
-          "HLR-ACC-001,system,,test,\"RSMS shall measure, within 0.5 deg.\",Paper Table 1.\n");
-    write(root_ / "certification/requirements/llr.csv",
-          "id,component,parent,verification,text,rationale\n"
-          "LLR-EST-001,components/estimation,HLR-ACC-001,test,The solver shall fit.,Why.\n"
-          "LLR-EST-002,components/estimation,HLR-ACC-001,review,The solver shall be pure.,Why.\n");
-    write(root_ / "docs/requirements.md", "| ID | text |\n| --- | --- |\n| HLR-ACC-001 | measure |\n");
-    write(root_ / "components/estimation/docs/README.md",
-          "# Estimation\n\n## Purity review\n\n| ID | text |\n| --- | --- |\n| LLR-EST-001 | fit |\n"
-          "| LLR-EST-002 | pure |\n");
-    write(root_ / "certification/reviews/records.csv",
-          "id,record,outcome,summary\n"
-          "LLR-EST-002,components/estimation/docs/README.md#Purity review,pass,No I/O in the solver.\n");
+    root_ = rsms::test::fresh_temp_dir("rsms-trace-");
+    write_text_file(root_ / "certification/requirements/hlr.csv",
+                    "id,component,parent,verification,text,rationale\n"
+                    "HLR-ACC-001,system,,test,\"RSMS shall measure, within 0.5 deg.\",Paper Table 1.\n");
+    write_text_file(root_ / "certification/requirements/llr.csv",
+                    "id,component,parent,verification,text,rationale\n"
+                    "LLR-EST-001,components/estimation,HLR-ACC-001,test,The solver shall fit.,Why.\n"
+                    "LLR-EST-002,components/estimation,HLR-ACC-001,review,The solver shall be pure.,Why.\n");
+    write_text_file(root_ / "docs/requirements.md", "| ID | text |\n| --- | --- |\n| HLR-ACC-001 | measure |\n");
+    write_text_file(root_ / "components/estimation/docs/README.md",
+                    "# Estimation\n\n## Purity review\n\n| ID | text |\n| --- | --- |\n| LLR-EST-001 | fit |\n"
+                    "| LLR-EST-002 | pure |\n");
+    write_text_file(root_ / "certification/reviews/records.csv",
+                    "id,record,outcome,summary\n"
+                    "LLR-EST-002,components/estimation/docs/README.md#Purity review,pass,No I/O in the solver.\n");
     write_test("solver_test.cpp", "Solver", "Fits", "RSMS_VERIFIES(\"HLR-ACC-001\", \"LLR-EST-001\");");
     write_test("solver_more_test.cpp", "Solver", "FitsAgain", "RSMS_VERIFIES(\"LLR-EST-001\");");
     write_result("Solver", "Fits", "HLR-ACC-001 LLR-EST-001");
@@ -58,11 +51,12 @@ class TraceTree : public ::testing::Test {
 
   void write_test(const std::string& file, const std::string& suite, const std::string& name,
                   const std::string& tag_line) {
-    write(root_ / "tests" / file, "TEST(" + suite + ", " + name + ") {\n  " + tag_line + "\n  EXPECT_TRUE(true);\n}\n");
+    write_text_file(root_ / "tests" / file,
+                    "TEST(" + suite + ", " + name + ") {\n  " + tag_line + "\n  EXPECT_TRUE(true);\n}\n");
   }
   void write_result(const std::string& suite, const std::string& name, const std::string& ids,
                     const std::string& failure = "") {
-    write(root_ / "results" / (suite + "." + name + ".xml"), testcase_xml(suite, name, ids, failure));
+    write_text_file(root_ / "results" / (suite + "." + name + ".xml"), testcase_xml(suite, name, ids, failure));
   }
 
   rsms::test::ProcessResult trace(std::vector<std::string> extra = {}) {
@@ -144,12 +138,13 @@ TEST_F(TraceTree, AFailingTestInTheResultsFails) {
 
 TEST_F(TraceTree, AReviewRequirementNeedsARecordThatPointsAtAnExistingSection) {
   RSMS_VERIFIES("HLR-EVD-001", "LLR-CERT-004", "LLR-CERT-005");
-  write(root_ / "certification/reviews/records.csv",
-        "id,record,outcome,summary\nLLR-EST-002,components/estimation/docs/README.md#No such section,pass,x\n");
+  write_text_file(
+      root_ / "certification/reviews/records.csv",
+      "id,record,outcome,summary\nLLR-EST-002,components/estimation/docs/README.md#No such section,pass,x\n");
   auto r = trace();
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_NE(r.output.find("has no heading 'No such section'"), std::string::npos) << r.output;
-  write(root_ / "certification/reviews/records.csv", "id,record,outcome,summary\n");
+  write_text_file(root_ / "certification/reviews/records.csv", "id,record,outcome,summary\n");
   r = trace();
   EXPECT_EQ(r.exit_code, 0) << "a test run is not judged on records: " << r.output;
   r = trace({"--complete"});
@@ -161,9 +156,10 @@ TEST_F(TraceTree, CompletePackageNeedsEveryTestRunCoverageOnTargetAndTheCampaign
   RSMS_VERIFIES("HLR-EVD-001", "LLR-CERT-005", "LLR-CERT-006");
   fs::remove(root_ / "results/Solver.FitsAgain.xml");
   // The core: one file, 9 of 10 statements and 3 of 4 branches covered; its uncovered line is justified.
-  write(root_ / "certification/coverage/scope.txt", "airborne components/\ncore components/estimation/solver.cpp\n");
-  write(root_ / "certification/coverage/justifications.csv",
-        "file,match,reason\ncomponents/estimation/solver.cpp,defensive(),Unreachable by construction.\n");
+  write_text_file(root_ / "certification/coverage/scope.txt",
+                  "airborne components/\ncore components/estimation/solver.cpp\n");
+  write_text_file(root_ / "certification/coverage/justifications.csv",
+                  "file,match,reason\ncomponents/estimation/solver.cpp,defensive(),Unreachable by construction.\n");
   std::string solver, lines;
   for (int i = 1; i <= 10; ++i) {
     solver += i == 10 ? "defensive();\n" : "x();\n";
@@ -174,10 +170,11 @@ TEST_F(TraceTree, CompletePackageNeedsEveryTestRunCoverageOnTargetAndTheCampaign
                        : "[]") +
              "}";
   }
-  write(root_ / "components/estimation/solver.cpp", solver);
-  write(root_ / "coverage.json", "{\"files\": [{\"file\": \"components/estimation/solver.cpp\", \"lines\": [" + lines +
-                                     "]}, {\"file\": \"components/acquisition/link.cpp\", \"lines\": "
-                                     "[{\"line_number\": 1, \"count\": 0, \"branches\": []}]}]}");
+  write_text_file(root_ / "components/estimation/solver.cpp", solver);
+  write_text_file(root_ / "coverage.json",
+                  "{\"files\": [{\"file\": \"components/estimation/solver.cpp\", \"lines\": [" + lines +
+                      "]}, {\"file\": \"components/acquisition/link.cpp\", \"lines\": "
+                      "[{\"line_number\": 1, \"count\": 0, \"branches\": []}]}]}");
   const auto r = trace({"--complete", "--coverage-json", (root_ / "coverage.json").string()});
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_NE(r.output.find("tests_not_run: Solver.FitsAgain"), std::string::npos) << r.output;
@@ -196,23 +193,24 @@ TEST_F(TraceTree, CompletePackageNeedsEveryTestRunCoverageOnTargetAndTheCampaign
 
 TEST_F(TraceTree, CampaignsAreShownBesideThePaperAndAFailingOneFailsItsRequirement) {
   RSMS_VERIFIES("HLR-EVD-001", "LLR-CERT-007");
-  write(root_ / "certification/requirements/hlr.csv",
-        "id,component,parent,verification,text,rationale\n"
-        "HLR-ACC-001,system,,test,\"RSMS shall measure, within 0.5 deg.\",Paper Table 1.\n"
-        "HLR-RNG-001,system,,test,RSMS shall measure every pose of Table 3.,Paper Table 3.\n");
-  write(root_ / "docs/requirements.md", "| ID |\n| --- |\n| HLR-ACC-001 |\n| HLR-RNG-001 |\n");
+  write_text_file(root_ / "certification/requirements/hlr.csv",
+                  "id,component,parent,verification,text,rationale\n"
+                  "HLR-ACC-001,system,,test,\"RSMS shall measure, within 0.5 deg.\",Paper Table 1.\n"
+                  "HLR-RNG-001,system,,test,RSMS shall measure every pose of Table 3.,Paper Table 3.\n");
+  write_text_file(root_ / "docs/requirements.md", "| ID |\n| --- |\n| HLR-ACC-001 |\n| HLR-RNG-001 |\n");
   write_test("solver_test.cpp", "Solver", "Fits", "RSMS_VERIFIES(\"HLR-ACC-001\", \"HLR-RNG-001\", \"LLR-EST-001\");");
   write_result("Solver", "Fits", "HLR-ACC-001 HLR-RNG-001 LLR-EST-001");
   auto campaign = [&](const std::string& name, double pitch_error) {
-    write(root_ / name,
-          "{\"mode\": \"images\", \"pattern\": \"C\", \"sun\": \"none\", \"cases\": ["
-          "{\"case\": 1, \"status\": \"VALID\", \"error_deg\": {\"lag\": -0.02, \"flap\": 0.01, \"pitch\": " +
-              std::to_string(pitch_error) +
-              "}},"
-              "{\"case\": 2, \"status\": \"INVALID\", \"error_deg\": {\"lag\": 9, \"flap\": 9, \"pitch\": 9}}],"
-              "\"summary\": {\"cases\": 2, \"valid\": 1, \"recovered\": 0, \"invalid\": 1, \"wrong\": 0, "
-              "\"max_abs_error_deg\": {\"lag\": 0.02, \"flap\": 0.01, \"pitch\": " +
-              std::to_string(pitch_error) + "}, \"raw_blobs_wrong\": 0}}");
+    write_text_file(
+        root_ / name,
+        "{\"mode\": \"images\", \"pattern\": \"C\", \"sun\": \"none\", \"cases\": ["
+        "{\"case\": 1, \"status\": \"VALID\", \"error_deg\": {\"lag\": -0.02, \"flap\": 0.01, \"pitch\": " +
+            std::to_string(pitch_error) +
+            "}},"
+            "{\"case\": 2, \"status\": \"INVALID\", \"error_deg\": {\"lag\": 9, \"flap\": 9, \"pitch\": 9}}],"
+            "\"summary\": {\"cases\": 2, \"valid\": 1, \"recovered\": 0, \"invalid\": 1, \"wrong\": 0, "
+            "\"max_abs_error_deg\": {\"lag\": 0.02, \"flap\": 0.01, \"pitch\": " +
+            std::to_string(pitch_error) + "}, \"raw_blobs_wrong\": 0}}");
   };
   campaign("good.json", 0.05);
   auto r = trace({"--complete", "--campaign", (root_ / "good.json").string()});
