@@ -80,7 +80,7 @@ using Writer = rsms::dds::TypedWriter<rsms::StereoCentroidsPubSubType>;
 
 constexpr const char* kUsage =
     "usage: rsms_e2e_latency [--samples N] [--warmup N] [--rate HZ] [--mode same-process|two-process]\n"
-    "                        [--domain D] [--noise-px SIGMA] [--json FILE]\n"
+    "                        [--domain D] [--noise-px SIGMA] [--secure DIR] [--json FILE]\n"
     "\n"
     "End-to-end latency of the RSMS host path (camera-link bytes written into two pseudo-terminals ->\n"
     "AcquisitionComponent -> StereoCentroids on the project's DDS writer -> a DDS reader) beside Fast DDS's\n"
@@ -95,6 +95,8 @@ constexpr const char* kUsage =
     "                two-process (default): the reader runs in a second process (this program, forked)\n"
     "  --domain D    DDS domain (default 60 + pid % 150)\n"
     "  --noise-px S  centroid noise of the virtual rig's cameras, 1-sigma px (default 0.05, 0..1)\n"
+    "  --secure DIR  DDS Security with the files in DIR: the publisher as role run, the reader as recorder\n"
+    "                (platform/dds/docs/security.md; make a test set with platform/dds/security/make_test_pki.sh)\n"
     "  --json FILE   also write the results as JSON\n"
     "Prints p50/p90/p99/max per path and the ratios of the RSMS p99 to the bare p99. Exit 0 when every measured\n"
     "sample of every path arrived and every BladeState is VALID, 1 otherwise, 2 on a usage error.\n";
@@ -126,6 +128,7 @@ struct Options {
   double deadline_s = 60.0;
   TopicKind topic = TopicKind::kCentroids;
   double noise_px = 0.05;  // centroid noise of the virtual rig's cameras, 1-sigma px
+  std::string secure_dir;  // DDS Security files (platform/dds/docs/security.md); empty: unsecured
 };
 
 // The same blobs for both paths: eight disks per camera, as the throughput tool uses.
@@ -146,6 +149,10 @@ rsms::dds::ParticipantOptions participant_options(const Options& o, const std::s
   p.domain_id = o.domain;
   p.partition = partition;
   p.name = name;
+  if (!o.secure_dir.empty()) {  // DDS Security: the publisher holds rsms run's identity, the reader the recorder's
+    p.security_dir = o.secure_dir;
+    p.security_role = std::string(name) == "rsms-e2e-sub" ? "recorder" : "run";
+  }
   return p;
 }
 
@@ -280,6 +287,10 @@ class ChildReceiver : public Receiver {
                                      std::to_string(deadline_s),
                                      "--topic",
                                      topic_option(topic)};
+    if (!o.secure_dir.empty()) {
+      args.emplace_back("--secure");
+      args.push_back(o.secure_dir);
+    }
     std::vector<char*> argv;
     for (auto& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);
@@ -812,6 +823,8 @@ std::optional<Options> parse(int argc, char** argv, std::string& error) {
       o.json_file = v;
     } else if (a == "--partition") {
       o.partition = v;
+    } else if (a == "--secure") {
+      o.secure_dir = v;
     } else if (a == "--noise-px") {
       if (!numeric || x < 0 || x > 1) return bad("0..1 px");
       o.noise_px = x;
@@ -874,8 +887,8 @@ int main(int argc, char** argv) {
 
     std::printf(
         "rsms_e2e_latency: %s, %zu samples (+%zu warm-up) per path at %.0f Hz, domain %d, UDPv4 loopback "
-        "(rsms.participant.loopback); rsms::StereoCentroids 8 + 8 blobs, rsms::BladeState\n",
-        mode, o.samples, o.warmup, o.rate_hz, o.domain);
+        "(rsms.participant.loopback)%s; rsms::StereoCentroids 8 + 8 blobs, rsms::BladeState\n",
+        mode, o.samples, o.warmup, o.rate_hz, o.domain, o.secure_dir.empty() ? "" : ", DDS Security (encrypted)");
     std::printf("%-50s %11s %9s %9s %9s %9s\n", "path (latency in us)", "received", "p50", "p90", "p99", "max");
     const std::array<std::pair<const PathResult*, const char*>, 4> rows{{
         {&rsms_path, "RSMS pty bytes -> StereoCentroids reader"},
@@ -920,6 +933,7 @@ int main(int argc, char** argv) {
       std::ofstream f(o.json_file);
       f << "{\"tool\": \"rsms_e2e_latency\", \"mode\": \"" << mode << "\", \"samples\": " << o.samples
         << ", \"warmup\": " << o.warmup << ", \"rate_hz\": " << json::number(o.rate_hz) << ", \"domain\": " << o.domain
+        << ", \"secure\": " << (o.secure_dir.empty() ? "false" : "true")
         << ", \"message\": \"rsms::StereoCentroids, 8 blobs per camera; rsms::BladeState\", \"transport\": "
            "\"UDPv4 on 127.0.0.1 (rsms.participant.loopback, no shared memory)\", \"clock\": \"CLOCK_MONOTONIC\",\n"
            " \"paths\": {\n  \"rsms\": "

@@ -11,6 +11,8 @@
 #include <set>
 #include <sstream>
 
+#include "platform/dds/security.hpp"
+
 namespace fdds = eprosima::fastdds::dds;
 using eprosima::fastrtps::types::ReturnCode_t;
 
@@ -121,9 +123,18 @@ DdsParticipant::DdsParticipant(const ParticipantOptions& options)
   apply_network(qos, profile_, options.domain_id, list_or_env(options.interfaces, "RSMS_DDS_INTERFACES"),
                 list_or_env(options.initial_peers, "RSMS_DDS_PEERS"));
   qos.name(options.name);
+  if (!options.security_dir.empty()) {
+    const SecurityFiles files = security_files(options.security_dir, options.security_role);
+    validate_security_files(files);
+    add_security_properties(qos, files);
+    secure_ = true;
+  }
   participant_ = factory->create_participant(options.domain_id, qos);
   if (participant_ == nullptr)
-    throw DdsError("cannot create a DDS participant on domain " + std::to_string(options.domain_id));
+    throw DdsError("cannot create a DDS participant on domain " + std::to_string(options.domain_id) +
+                   (secure_ ? " with the security files of role '" + options.security_role + "' in " +
+                                  options.security_dir + " (Fast DDS refused them; its log says why)"
+                            : std::string()));
 
   fdds::PublisherQos publisher_qos = fdds::PUBLISHER_QOS_DEFAULT;
   fdds::SubscriberQos subscriber_qos = fdds::SUBSCRIBER_QOS_DEFAULT;

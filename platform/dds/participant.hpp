@@ -40,6 +40,11 @@ struct ParticipantOptions {
   std::string profiles_file;  // empty: default_profiles_file()
   std::string partition;      // empty: the default partition; tests use a unique one
   std::string name = "rsms";  // participant name seen by discovery tools
+  // DDS Security (security.hpp, docs/security.md): non-empty, the participant authenticates with the
+  // identity of `security_role` found in `security_dir`, under the governance and permissions there. The files
+  // are checked first (SecurityError naming the file); empty, the participant is unsecured.
+  std::string security_dir;
+  std::string security_role;
 };
 
 // The profiles file shipped with the project: $RSMS_DDS_PROFILES if set, else the one in the source tree.
@@ -67,12 +72,14 @@ class DdsParticipant {
   eprosima::fastdds::dds::Subscriber* subscriber() { return subscriber_; }
   int domain_id() const { return domain_id_; }
   const std::string& profile() const { return profile_; }  // the participant profile it was created from
+  bool secure() const { return secure_; }                  // created with DDS Security
 
  private:
   void teardown();
 
   int domain_id_;
   std::string profile_;
+  bool secure_ = false;
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;

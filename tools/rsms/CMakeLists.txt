@@ -27,3 +27,4 @@ target_sources(rsms PRIVATE cmd_render.cpp)  # render: a stereo pair of target i
 target_link_libraries(rsms PRIVATE rsms_image_renderer opencv_imgcodecs)
 target_sources(rsms PRIVATE cmd_health.cpp)  # health: the health component in its own process
 target_link_libraries(rsms PRIVATE rsms_health_component)  # health, run
+target_sources(rsms PRIVATE dds_options.cpp)  # --domain, --partition, --secure of every command on the bus

@@ -20,6 +20,7 @@
 #include "simulation/rendered_blob_source.hpp"
 #include "tools/recording/recorded_blob_source.hpp"
 #include "tools/rsms/command_line.hpp"
+#include "tools/rsms/dds_options.hpp"
 #include "tools/rsms/json_writer.hpp"
 #include "tools/run/simulated_acquisition.hpp"
 
@@ -58,8 +59,7 @@ struct Options {
   std::string cameras = "projected";  // what the cameras see: projected centroids or rendered images
   std::string from_recording;         // feed the cameras with this recording's blobs instead of projected ones
   bool publish = false;               // also publish every StereoCentroids on DDS
-  int domain = 0;                     // DDS domain id, 0..232 (with publish)
-  std::string partition;              // DDS partition, empty: the default one (with publish)
+  dds::ParticipantOptions dds;        // domain, partition, security (with publish)
 };
 
 // With --publish: how long discovery may settle before the first trigger, so that subscribers already on the bus
@@ -76,7 +76,7 @@ class SimulatedAcquisitionRun {
  public:
   explicit SimulatedAcquisitionRun(const Options& o)
       : options_(o),
-        participant_(o.publish ? std::make_unique<dds::DdsParticipant>(participant_options(o)) : nullptr),
+        participant_(o.publish ? std::make_unique<dds::DdsParticipant>(o.dds) : nullptr),
         writer_(o.publish ? std::make_unique<dds::TypedWriter<StereoCentroidsPubSubType>>(*participant_,
                                                                                           dds::kStereoCentroidsTopic)
                           : nullptr),
@@ -88,7 +88,8 @@ class SimulatedAcquisitionRun {
     runtime_.on_termination_signal([this](int) { finish(); });
     if (options_.publish) {
       std::printf("rsms acquisition: publishing StereoCentroids on DDS domain %d%s%s; discovery settles for %.1f s\n",
-                  options_.domain, options_.partition.empty() ? "" : ", partition ", options_.partition.c_str(),
+                  options_.dds.domain_id, options_.dds.partition.empty() ? "" : ", partition ",
+                  (options_.dds.partition + security_note(options_.dds)).c_str(),
                   std::chrono::duration<double>(kDiscoverySettle).count());
       std::fflush(stdout);
       settle_.expires_after(kDiscoverySettle);
@@ -106,14 +107,6 @@ class SimulatedAcquisitionRun {
   }
 
  private:
-  static dds::ParticipantOptions participant_options(const Options& o) {
-    dds::ParticipantOptions p;
-    p.domain_id = o.domain;
-    p.partition = o.partition;
-    p.name = "rsms-acquisition";
-    return p;
-  }
-
   // Every record, MISSING ones included, on the acquisition's strand.
   void publish(const StereoCentroids& s) {
     if (!writer_) return;
@@ -301,7 +294,7 @@ class SimulatedAcquisitionRun {
       << ", \"samples\": " << c.samples;
     if (options_.publish) {
       o << ",\n \"published\": " << published_ << ", \"published_missing\": " << published_missing_
-        << ", \"publish_failures\": " << publish_failures_ << ", \"domain\": " << options_.domain;
+        << ", \"publish_failures\": " << publish_failures_ << ", \"domain\": " << options_.dds.domain_id;
     }
     o << ",\n \"trigger_generator\": {\"pulses\": " << c.trigger_generator.pulses
       << ", \"pulses_late\": " << c.trigger_generator.pulses_late
@@ -385,14 +378,13 @@ int run_acquisition(const std::vector<std::string>& args) {
       "publish", po::bool_switch(&o.publish),
       "also publish every StereoCentroids (MISSING records included) on DDS, for `rsms estimation` and\n"
       "`rsms health` in other processes (the first trigger after 1.5 s of discovery)")(
-      "domain", po::value<int>(&o.domain)->default_value(0), "DDS domain id, 0..232 (with --publish)")(
-      "partition", po::value<std::string>(&o.partition)->default_value(""),
-      "DDS partition (with --publish; empty: the default partition)")("summary-json", po::value<std::string>(),
-                                                                      "also write the summary to this JSON file");
+      "summary-json", po::value<std::string>(), "also write the summary to this JSON file");
+  add_dds_options(options, "acquisition");  // with --publish
   const auto parsed = parse_options(
       "acquisition",
       "--simulate [--duration S] [--rpm R] [--byte-error-rate X] [--drop-rate Y] [--seed N] [--cameras "
-      "projected|images | --from-recording FILE] [--blade B] [--publish [--domain N] [--partition P]] [--summary-json "
+      "projected|images | --from-recording FILE] [--blade B] [--publish [--domain N] [--partition P] [--secure DIR]] "
+      "[--summary-json "
       "FILE]",
       "Runs two simulated smart cameras writing real camera-link frames into pseudo-terminals, and the acquisition\n"
       "reading them like RS-422 devices (1/rev pulses from the virtual rotor, N = 7 triggers per revolution).\n"
@@ -427,10 +419,10 @@ int run_acquisition(const std::vector<std::string>& args) {
     return report_usage_error("acquisition", "--cameras images and --from-recording exclude each other");
   }
   if (o.blade < 0 || o.blade > 4) return report_usage_error("acquisition", "--blade must be in 0..4");
-  if (o.domain < 0 || o.domain > 232) return report_usage_error("acquisition", "--domain must be in 0..232");
-  if (!o.publish && (!vm["domain"].defaulted() || !vm["partition"].defaulted())) {
-    return report_usage_error("acquisition", "--domain and --partition go with --publish");
+  if (!o.publish && (!vm["domain"].defaulted() || !vm["partition"].defaulted() || vm.count("secure") != 0)) {
+    return report_usage_error("acquisition", "--domain, --partition and --secure go with --publish");
   }
+  o.dds = dds_participant_options(vm, "rsms-acquisition");
   if (!(o.processing_delay_ms >= 0.0 && o.processing_delay_ms <= 1000.0)) {
     return report_usage_error("acquisition", "--processing-delay-ms must be in [0, 1000]");
   }

@@ -10,6 +10,7 @@
 #include "components/estimation/target_file.hpp"
 #include "simulation/virtual_installation.hpp"
 #include "tools/rsms/command_line.hpp"
+#include "tools/rsms/dds_options.hpp"
 
 namespace po = boost::program_options;
 
@@ -17,16 +18,16 @@ namespace rsms::cli {
 
 int run_estimation(const std::vector<std::string>& args) {
   po::options_description options("Options");
-  options.add_options()("domain", po::value<int>()->default_value(0), "DDS domain id (0..232)")(
-      "partition", po::value<std::string>()->default_value(""), "DDS partition (empty: the default partition)")(
-      "role", po::value<std::string>()->default_value("primary"), "primary or backup (ownership strength)")(
-      "calib", po::value<std::string>(), "calibration file (default: the virtual rig's)")(
+  options.add_options()("role", po::value<std::string>()->default_value("primary"),
+                        "primary or backup (ownership strength)")("calib", po::value<std::string>(),
+                                                                  "calibration file (default: the virtual rig's)")(
       "target", po::value<std::string>(), "target file (default: the virtual rig's pattern C target)")(
       "triggers-per-rev", po::value<int>()->default_value(7), "N, triggers per revolution")(
       "duration", po::value<double>()->default_value(0.0), "stop after S seconds (0: run until Ctrl-C)")(
       "summary-json", po::value<std::string>(), "write the sample counts to FILE at the end");
+  add_dds_options(options, "estimation");
   const auto parsed = parse_options(
-      "estimation", "[--role primary|backup] [--domain N] [--calib FILE --target FILE] [--duration S]",
+      "estimation", "[--role primary|backup] [--domain N] [--secure DIR] [--calib FILE --target FILE] [--duration S]",
       "The estimation component in its own process: StereoCentroids in, BladeState and RotorHarmonics out.", options,
       args);
   if (parsed.exit_now) return *parsed.exit_now;
@@ -54,17 +55,16 @@ int run_estimation(const std::vector<std::string>& args) {
   }
 
   platform::Runtime runtime(1);
-  dds::ParticipantOptions dds_options;
-  dds_options.domain_id = vm["domain"].as<int>();
-  dds_options.partition = vm["partition"].as<std::string>();
-  dds_options.name = "rsms-estimation-" + role_text;
+  const dds::ParticipantOptions dds_options = dds_participant_options(vm, "rsms-estimation-" + role_text);
   dds::DdsParticipant participant(dds_options);
   estimation::EstimationComponent component(
       runtime.make_strand(), participant,
       estimation::EstimationStage(estimation::SampleEstimator(model, target), vm["triggers-per-rev"].as<int>()),
       role_text == "primary" ? estimation::EstimationRole::kPrimary : estimation::EstimationRole::kBackup);
   component.subscribe_to_centroids(participant);
-  std::cout << "rsms estimation: " << role_text << " on DDS domain " << dds_options.domain_id << "\n" << std::flush;
+  std::cout << "rsms estimation: " << role_text << " on DDS domain " << dds_options.domain_id
+            << security_note(dds_options) << "\n"
+            << std::flush;
 
   runtime.on_termination_signal([&](int) { runtime.stop(); });
   if (duration_s > 0) {

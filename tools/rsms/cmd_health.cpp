@@ -13,6 +13,7 @@
 #include "platform/dds/wire_names.hpp"
 #include "platform/runtime/runtime.hpp"
 #include "tools/rsms/command_line.hpp"
+#include "tools/rsms/dds_options.hpp"
 
 namespace po = boost::program_options;
 
@@ -58,14 +59,13 @@ struct StateCounts {
 
 int run_health(const std::vector<std::string>& args) {
   po::options_description options("Options");
-  options.add_options()("domain", po::value<int>()->default_value(0), "DDS domain id (0..232)")(
-      "partition", po::value<std::string>()->default_value(""), "DDS partition (empty: the default partition)")(
-      "window", po::value<double>()->default_value(1.0), "assessment window, seconds (0.1..60)")(
+  options.add_options()("window", po::value<double>()->default_value(1.0), "assessment window, seconds (0.1..60)")(
       "duration", po::value<double>()->default_value(0.0), "stop after S seconds (0: run until Ctrl-C)")(
       "summary-json", po::value<std::string>(), "write the summary (records seen, HealthStatus by state) to FILE")(
       "quiet", "no line per window (the summary only)");
+  add_dds_options(options, "health");
   const auto parsed = parse_options(
-      "health", "[--domain N] [--partition P] [--window S] [--duration S] [--summary-json FILE]",
+      "health", "[--domain N] [--secure DIR] [--partition P] [--window S] [--duration S] [--summary-json FILE]",
       "The health component in its own process: subscribes to StereoCentroids (acquisition) and BladeState\n"
       "(estimation) and, once per window, judges each with the interim window assessment: OK, DEGRADED when more\n"
       "than 1 % of the window's records are MISSING (acquisition) or INVALID (estimation), FAILED above 50 %, STALE\n"
@@ -81,10 +81,7 @@ int run_health(const std::vector<std::string>& args) {
   const bool quiet = vm.count("quiet") != 0;
 
   platform::Runtime runtime(1);
-  dds::ParticipantOptions dds_options;
-  dds_options.domain_id = vm["domain"].as<int>();
-  dds_options.partition = vm["partition"].as<std::string>();
-  dds_options.name = "rsms-health";
+  const dds::ParticipantOptions dds_options = dds_participant_options(vm, "rsms-health");
   dds::DdsParticipant participant(dds_options);
 
   health::HealthComponentOptions health_options;
@@ -114,7 +111,8 @@ int run_health(const std::vector<std::string>& args) {
   };
   health::HealthComponent component(runtime.make_strand(), participant, health_options, on_status);
   component.subscribe(participant);
-  std::cout << "rsms health: on DDS domain " << dds_options.domain_id << ", window " << window_s << " s"
+  std::cout << "rsms health: on DDS domain " << dds_options.domain_id << security_note(dds_options) << ", window "
+            << window_s << " s"
             << (duration_s > 0 ? ", " + std::to_string(duration_s) + " s" : std::string(" (Ctrl-C to stop)")) << "\n"
             << std::flush;
   component.start();

@@ -17,6 +17,7 @@
 #include "rsms_idl/RotorHarmonicsPubSubTypes.h"
 #include "tools/pai/pai_model.hpp"
 #include "tools/rsms/command_line.hpp"
+#include "tools/rsms/dds_options.hpp"
 
 namespace po = boost::program_options;
 
@@ -44,12 +45,12 @@ std::string summary_json(const pai::PaiSummary& s) {
 
 int run_pai(const std::vector<std::string>& args) {
   po::options_description options("Options");
-  options.add_options()("domain", po::value<int>()->default_value(0), "DDS domain id (0..232)")(
-      "partition", po::value<std::string>()->default_value(""), "DDS partition (empty: the default partition)")(
-      "duration", po::value<double>()->default_value(0.0), "stop after S seconds (0: run until Ctrl-C)")(
+  options.add_options()("duration", po::value<double>()->default_value(0.0),
+                        "stop after S seconds (0: run until Ctrl-C)")(
       "summary-json", po::value<std::string>(), "write the summary (revolutions and samples seen) to FILE");
+  add_dds_options(options, "pai");
   const auto parsed = parse_options(
-      "pai", "[--domain N] [--duration S] [--summary-json FILE]",
+      "pai", "[--domain N] [--secure DIR] [--duration S] [--summary-json FILE]",
       "The Pilot Acoustic Indicator stand-in: per revolution flap mean, beta_1c, beta_1s, tip-path-plane tilt,\n"
       "sample quality and health, live, from a running `rsms run` on this machine (no configuration needed).\n"
       "Exit 0 when samples were received, 1 when none arrived.",
@@ -62,10 +63,7 @@ int run_pai(const std::vector<std::string>& args) {
   platform::Runtime runtime(1);
   auto strand = runtime.make_strand();
   pai::PaiModel model;
-  dds::ParticipantOptions dds_options;
-  dds_options.domain_id = vm["domain"].as<int>();
-  dds_options.partition = vm["partition"].as<std::string>();
-  dds_options.name = "rsms-pai";
+  const dds::ParticipantOptions dds_options = dds_participant_options(vm, "rsms-pai");
   dds::DdsParticipant participant(dds_options);
 
   // DDS threads only post: the model is touched on the strand alone.
@@ -83,7 +81,7 @@ int run_pai(const std::vector<std::string>& args) {
       participant, dds::kHealthStatusTopic,
       {[&](HealthStatus&& h) { boost::asio::post(strand, [&model, h] { print(model.on_health(h)); }); }, on_event});
 
-  std::cout << "rsms pai: listening on DDS domain " << dds_options.domain_id;
+  std::cout << "rsms pai: listening on DDS domain " << dds_options.domain_id << security_note(dds_options);
   if (duration_s > 0) {
     std::cout << " for " << duration_s << " s\n";
   } else {

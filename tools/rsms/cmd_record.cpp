@@ -15,6 +15,7 @@
 #include "tools/recording/recording_subscriber.hpp"
 #include "tools/recording/text_format.hpp"
 #include "tools/rsms/command_line.hpp"
+#include "tools/rsms/dds_options.hpp"
 
 namespace po = boost::program_options;
 namespace rec = rsms::recording;
@@ -46,13 +47,13 @@ int run_record(const std::vector<std::string>& args) {
   po::options_description options("Options");
   options.add_options()("out", po::value<std::string>()->required(), "the recording to create (SQLite)")(
       "duration", po::value<double>(), "stop after S seconds (default: until SIGINT or SIGTERM)")(
-      "domain", po::value<int>()->default_value(0), "DDS domain id (0..232)")(
-      "partition", po::value<std::string>()->default_value(""), "DDS partition (default: the default partition)")(
       "summary-json", po::value<std::string>(), "also write the summary as JSON to FILE")(
       "force", "overwrite --out if it exists")("progress-interval", po::value<double>()->default_value(5.0),
                                                "seconds between progress lines (0: none)");
+  add_dds_options(options, "recorder");
   const auto parsed = parse_options(
-      "record", "--out FILE.sqlite [--duration S] [--domain N] [--partition P] [--summary-json FILE] [--force]",
+      "record",
+      "--out FILE.sqlite [--duration S] [--domain N] [--secure DIR] [--partition P] [--summary-json FILE] [--force]",
       "Records every RSMS topic (StereoCentroids, BladeState, RotorHarmonics, HealthStatus and the\n"
       "SessionConfiguration with the calibration, target and configuration texts) into a SQLite file in WAL\n"
       "mode, committed at least every 0.25 s: killed with SIGKILL it loses at most the last second. Prints a\n"
@@ -71,11 +72,7 @@ int run_record(const std::vector<std::string>& args) {
   }
   const double progress_s = vm["progress-interval"].as<double>();
 
-  dds::ParticipantOptions dds_options;
-  dds_options.domain_id = vm["domain"].as<int>();
-  dds_options.partition = vm["partition"].as<std::string>();
-  dds_options.name = "rsms-record";
-  if (dds_options.domain_id < 0 || dds_options.domain_id > 232) throw UsageError{"--domain must be 0..232"};
+  const dds::ParticipantOptions dds_options = dds_participant_options(vm, "rsms-record");
 
   rec::WriterOptions writer_options;
   writer_options.overwrite = force;
@@ -99,7 +96,7 @@ int run_record(const std::vector<std::string>& args) {
   std::string stopped_by = "duration";
   {
     rec::RecordingSubscriber subscriber(dds_options, recorder);
-    std::cout << "rsms record: recording domain " << dds_options.domain_id
+    std::cout << "rsms record: recording domain " << dds_options.domain_id << security_note(dds_options)
               << (dds_options.partition.empty() ? "" : ", partition '" + dds_options.partition + "'") << " into " << out
               << std::endl;
     const auto end = vm.count("duration") != 0 ? start + std::chrono::duration_cast<Clock::duration>(

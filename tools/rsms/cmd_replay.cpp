@@ -9,6 +9,7 @@
 #include "tools/recording/replay_publisher.hpp"
 #include "tools/recording/text_format.hpp"
 #include "tools/rsms/command_line.hpp"
+#include "tools/rsms/dds_options.hpp"
 
 namespace po = boost::program_options;
 namespace rec = rsms::recording;
@@ -37,8 +38,6 @@ std::string counts_line(const std::array<std::uint64_t, rec::kTopicCount>& count
 int run_replay(const std::vector<std::string>& args) {
   po::options_description options("Options");
   options.add_options()("file", po::value<std::string>()->required(), "the recording (SQLite)")(
-      "domain", po::value<int>()->default_value(0), "DDS domain id (0..232)")(
-      "partition", po::value<std::string>()->default_value(""), "DDS partition (default: the default partition)")(
       "rate-factor", po::value<double>()->default_value(1.0), "play F times as fast as recorded (0.5: half speed)")(
       "as-fast-as-possible", "ignore the recorded timing; as fast as the readers acknowledge")(
       "wait-readers", po::value<int>()->default_value(0),
@@ -49,9 +48,10 @@ int run_replay(const std::vector<std::string>& args) {
       "json-out", po::value<std::string>(), "with --reprocess: the reprocessed samples and summary as JSON");
   po::positional_options_description positional;
   positional.add("file", 1);
+  add_dds_options(options, "replay");
   const auto parsed = parse_options(
       "replay",
-      "FILE.sqlite [--domain N] [--partition P] [--rate-factor F | --as-fast-as-possible]\n"
+      "FILE.sqlite [--domain N] [--secure DIR] [--partition P] [--rate-factor F | --as-fast-as-possible]\n"
       "       rsms replay FILE.sqlite --reprocess [--json-out FILE]",
       "Republishes every recorded sample on its DDS topic in the order the recorder received it, with the\n"
       "recorded intervals divided by --rate-factor. With --reprocess, estimates every recorded StereoCentroids\n"
@@ -82,11 +82,13 @@ int run_replay(const std::vector<std::string>& args) {
     std::cout << "rsms replay: " << elapsed << ", published " << counts_line(published) << std::endl;
   };
 
-  dds::ParticipantOptions dds_options;
-  dds_options.domain_id = vm["domain"].as<int>();
-  dds_options.partition = vm["partition"].as<std::string>();
-  dds_options.name = "rsms-replay";
-  if (dds_options.domain_id < 0 || dds_options.domain_id > 232) throw UsageError{"--domain must be 0..232"};
+  const dds::ParticipantOptions dds_options = dds_participant_options(vm, "rsms-replay");
+  if (dds_options.security_role == "replay" && !dds_options.partition.starts_with("replay")) {
+    // A recording must never pass for live data on a secured bus: the replay identity may write every topic,
+    // but only into replay* partitions (platform/dds/docs/security.md).
+    throw UsageError{"--secure: the replay identity publishes only into partitions named replay* (got --partition '" +
+                     dds_options.partition + "')"};
+  }
 
   g_stop_signal = 0;
   struct sigaction action {};

@@ -25,6 +25,7 @@
 #include "simulation/virtual_installation.hpp"
 #include "tools/pai/pai_model.hpp"
 #include "tools/rsms/command_line.hpp"
+#include "tools/rsms/dds_options.hpp"
 #include "tools/run/run_config.hpp"
 #include "tools/run/simulated_acquisition.hpp"
 
@@ -70,13 +71,12 @@ int run_run(const std::vector<std::string>& args) {
   po::options_description options("Options");
   options.add_options()("duration", po::value<double>()->default_value(0.0), "stop after S seconds (0: until Ctrl-C)")(
       "config", po::value<std::string>(), "run configuration YAML (keys in tools/docs/run.md)")(
-      "domain", po::value<int>()->default_value(0), "DDS domain id (0..232)")(
-      "partition", po::value<std::string>()->default_value(""), "DDS partition (empty: the default partition)")(
       "blade", po::value<int>(), "blade id 0..4 (overrides the configuration)")(
       "summary-json", po::value<std::string>(), "write the run summary to FILE")(
       "quiet", "no line per revolution (the summary only)");
+  add_dds_options(options, "run");
   const auto parsed = parse_options(
-      "run", "[--duration S] [--config FILE] [--domain N] [--blade N] [--summary-json FILE]",
+      "run", "[--duration S] [--config FILE] [--domain N] [--secure DIR] [--blade N] [--summary-json FILE]",
       "The main job: the whole chain on the built-in virtual rig (rotor, trigger generator, simulated cameras on\n"
       "pseudo-terminals, acquisition, estimation, harmonics, health), publishing every topic on DDS (loopback).\n"
       "Prints one line per revolution and a summary. Watch it with `rsms pai`, record it with `rsms record`.",
@@ -102,10 +102,7 @@ int run_run(const std::vector<std::string>& args) {
   const bool quiet = vm.count("quiet") != 0;
 
   platform::Runtime runtime(1);
-  dds::ParticipantOptions dds_options;
-  dds_options.domain_id = vm["domain"].as<int>();
-  dds_options.partition = vm["partition"].as<std::string>();
-  dds_options.name = "rsms-run";
+  const dds::ParticipantOptions dds_options = dds_participant_options(vm, "rsms-run");
   dds::DdsParticipant participant(dds_options);
 
   // What this run is made of, for recorders and late joiners.
@@ -167,6 +164,7 @@ int run_run(const std::vector<std::string>& args) {
                                                                : "C")
             << ", " << config.rig.rpm << " rpm, blade " << config.rig.blade_id << ", cameras on "
             << rig.device_paths()[0] << " and " << rig.device_paths()[1] << ", DDS domain " << dds_options.domain_id
+            << security_note(dds_options)
             << (duration_s > 0 ? ", " + std::to_string(static_cast<int>(duration_s)) + " s" : std::string("")) << "\n"
             << std::flush;
 
