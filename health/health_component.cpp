@@ -68,15 +68,22 @@ void HealthComponent::post(rsms::BladeState state) {
   });
 }
 
-void HealthComponent::subscribe(dds::DdsParticipant& participant) {
-  // The DDS threads only hand the samples to the strand.
+void HealthComponent::subscribe(dds::DdsParticipant& participant,
+                                std::function<void(const std::string&)> on_bus_change) {
+  on_bus_change_ = std::move(on_bus_change);
+  // The DDS threads only hand the samples and events to the strand (naming the writer there is a lookup in
+  // the participant's thread-safe directory).
   centroids_ = std::make_unique<dds::TypedReader<StereoCentroidsPubSubType>>(
       participant, dds::kStereoCentroidsTopic,
       dds::TypedReader<StereoCentroidsPubSubType>::Handlers{[this](rsms::StereoCentroids&& s) { post(std::move(s)); },
                                                             {}});
   states_ = std::make_unique<dds::TypedReader<BladeStatePubSubType>>(
       participant, dds::kBladeStateTopic,
-      dds::TypedReader<BladeStatePubSubType>::Handlers{[this](rsms::BladeState&& s) { post(std::move(s)); }, {}});
+      dds::TypedReader<BladeStatePubSubType>::Handlers{
+          [this](rsms::BladeState&& s) { post(std::move(s)); },
+          [this, &participant](const dds::BusEvent& e) {
+            boost::asio::post(strand_, [this, e, name = participant.peer_name(e.writer)] { bus_event(e, name); });
+          }});
 }
 
 void HealthComponent::start() {
@@ -106,27 +113,58 @@ void HealthComponent::schedule() {
   });
 }
 
+WindowCounts HealthComponent::acquisition_window() const {
+  const ComponentCounts& a = acquisition_;
+  const ComponentCounts& b = acquisition_before_;
+  return {a.records - b.records, a.paired - b.paired, a.missing - b.missing, 0};
+}
+
+// Acquisition answers for MISSING records, estimation for INVALID samples (a sample MISSING for lack of data is
+// the acquisition's loss, not the estimation's).
+WindowCounts HealthComponent::estimation_window() const {
+  const ComponentCounts& e = estimation_;
+  const ComponentCounts& b = estimation_before_;
+  return {e.records - b.records, (e.valid + e.recovered + e.degraded) - (b.valid + b.recovered + b.degraded), 0,
+          e.invalid - b.invalid};
+}
+
 void HealthComponent::judge() {
   ++windows_;
-  const ComponentCounts& a = acquisition_;
-  const ComponentCounts& e = estimation_;
-  // Acquisition answers for MISSING records, estimation for INVALID samples (a sample MISSING for lack of data
-  // is the acquisition's loss, not the estimation's).
-  publish("acquisition", a,
-          WindowCounts{a.records - acquisition_before_.records, a.paired - acquisition_before_.paired,
-                       a.missing - acquisition_before_.missing, 0});
-  const std::uint64_t usable = e.valid + e.recovered + e.degraded;
-  const std::uint64_t usable_before =
-      estimation_before_.valid + estimation_before_.recovered + estimation_before_.degraded;
-  publish("estimation", e,
-          WindowCounts{e.records - estimation_before_.records, usable - usable_before, 0,
-                       e.invalid - estimation_before_.invalid});
+  const WindowCounts a = acquisition_window();
+  const WindowCounts e = estimation_window();
+  publish("acquisition", acquisition_, assess_window(a, options_.thresholds), a.triggers);
+  publish("estimation", estimation_, worse_of(assess_window(e, options_.thresholds), blade_state_writers_.assessment()),
+          e.triggers);
   acquisition_before_ = acquisition_;
   estimation_before_ = estimation_;
 }
 
-void HealthComponent::publish(const char* component, const ComponentCounts& now, const WindowCounts& window) {
-  const Assessment assessment = assess_window(window, options_.thresholds);
+void HealthComponent::bus_event(const dds::BusEvent& event, const std::string& writer_name) {
+  std::optional<std::string> change;
+  switch (event.kind) {
+    case dds::BusEvent::Kind::kLivelinessRecovered:
+      change = blade_state_writers_.alive(event.writer, writer_name);
+      break;
+    case dds::BusEvent::Kind::kLivelinessLost:
+      change = blade_state_writers_.lost(event.writer, writer_name);
+      break;
+    case dds::BusEvent::Kind::kWriterUnmatched:
+      change = blade_state_writers_.left(event.writer, writer_name);
+      break;
+    default:  // deadlines and lost samples: issue 7's monitors
+      return;
+  }
+  if (!change) return;
+  if (on_bus_change_) on_bus_change_(*change);
+  // A loss is published at once, not at the end of the window; a writer back is published at once too. The
+  // window assessment is left out: the window is not over.
+  if (running_) {
+    publish("estimation", estimation_, blade_state_writers_.assessment(), estimation_window().triggers);
+  }
+}
+
+void HealthComponent::publish(const char* component, const ComponentCounts& now, const Assessment& assessment,
+                              std::uint64_t records_in_window) {
   rsms::HealthStatus h;
   h.component_name(component);
   h.unit_name("");
@@ -142,7 +180,7 @@ void HealthComponent::publish(const char* component, const ComponentCounts& now,
   h.missing(now.missing);
   rsms::Counter window_records;
   window_records.name("window_records");
-  window_records.value(window.triggers);
+  window_records.value(records_in_window);
   h.counters().push_back(window_records);
   if (now.paired != 0 || std::string(component) == "acquisition") {
     rsms::Counter paired;

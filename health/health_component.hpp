@@ -4,6 +4,9 @@
 // samples (estimation) handed to it, from the bus or directly by the components of the same process, and once
 // per window judges each component over the window's records and publishes one HealthStatus per component
 // (TRANSIENT_LOCAL: a late joiner sees the last state). `rsms run` and `rsms health` both use it.
+// When it takes BladeState from the bus it also follows the liveliness of every BladeState writer (primary and
+// backup estimation): a writer lost is published at once, with the writer named, and keeps estimation at least
+// DEGRADED until as many writers are alive again (writer_liveliness.hpp).
 #include <boost/asio/steady_timer.hpp>
 
 #include <chrono>
@@ -12,6 +15,7 @@
 #include <memory>
 
 #include "health/window_health.hpp"
+#include "health/writer_liveliness.hpp"
 #include "platform/dds/participant.hpp"
 #include "platform/dds/typed_reader.hpp"
 #include "platform/dds/typed_writer.hpp"
@@ -52,9 +56,10 @@ class HealthComponent {
   // Hand one record over from another component of this process; counted on this component's strand.
   void post(rsms::StereoCentroids record);
   void post(rsms::BladeState state);
-  // Also take StereoCentroids and BladeState from the bus (health in its own process). Reader callbacks only
-  // post to the strand.
-  void subscribe(dds::DdsParticipant& participant);
+  // Also take StereoCentroids and BladeState from the bus (health in its own process), and follow the
+  // BladeState writers' liveliness. Reader callbacks only post to the strand. `on_bus_change` (optional) is
+  // called on the strand with one line per change of a writer's liveliness, before the HealthStatus it causes.
+  void subscribe(dds::DdsParticipant& participant, std::function<void(const std::string&)> on_bus_change = {});
 
   // Starts the window timer (the first HealthStatus one window from now); stop() cancels it. Both are posted
   // to the strand; `done` (optional) runs on the strand once the timer is cancelled.
@@ -66,11 +71,16 @@ class HealthComponent {
   const ComponentCounts& estimation() const { return estimation_; }
   std::uint64_t windows() const { return windows_; }
   std::uint64_t published() const { return published_; }
+  const WriterLiveliness& blade_state_writers() const { return blade_state_writers_; }
 
  private:
   void schedule();
   void judge();
-  void publish(const char* component, const ComponentCounts& now, const WindowCounts& window);
+  void bus_event(const dds::BusEvent& event, const std::string& writer_name);
+  WindowCounts acquisition_window() const;
+  WindowCounts estimation_window() const;
+  void publish(const char* component, const ComponentCounts& now, const Assessment& assessment,
+               std::uint64_t records_in_window);
 
   platform::Strand strand_;
   HealthComponentOptions options_;
@@ -81,6 +91,8 @@ class HealthComponent {
   std::unique_ptr<dds::TypedReader<BladeStatePubSubType>> states_;
   ComponentCounts acquisition_, estimation_;
   ComponentCounts acquisition_before_, estimation_before_;  // at the start of the window
+  WriterLiveliness blade_state_writers_{"BladeState"};
+  std::function<void(const std::string&)> on_bus_change_;
   std::uint64_t seq_ = 0;
   std::uint64_t windows_ = 0;
   std::uint64_t published_ = 0;

@@ -19,6 +19,28 @@ const char* to_string(HealthLevel level) {
   return "?";
 }
 
+namespace {
+int severity(HealthLevel level) {
+  switch (level) {
+    case HealthLevel::kOk:
+      return 0;
+    case HealthLevel::kDegraded:
+      return 1;
+    case HealthLevel::kStale:
+      return 2;
+    case HealthLevel::kFailed:
+      return 3;
+  }
+  return 3;
+}
+}  // namespace
+
+Assessment worse_of(const Assessment& a, const Assessment& b) {
+  if (severity(a.level) != severity(b.level)) return severity(a.level) > severity(b.level) ? a : b;
+  if (a.reason.empty() || b.reason.empty()) return a.reason.empty() ? b : a;
+  return {a.level, a.reason + "; " + b.reason};
+}
+
 Assessment assess_window(const WindowCounts& w, const WindowThresholds& t) {
   if (t.degraded_loss_fraction > t.failed_loss_fraction) {
     throw std::invalid_argument("health thresholds: degraded fraction above the failed fraction");

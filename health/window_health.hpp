@@ -28,6 +28,9 @@ struct Assessment {
   std::string reason;  // empty when OK
 };
 
+// The more serious of two assessments (FAILED > STALE > DEGRADED > OK); on a tie both reasons, joined.
+Assessment worse_of(const Assessment& a, const Assessment& b);
+
 // Judges one window. Throws std::invalid_argument when degraded > failed fraction.
 Assessment assess_window(const WindowCounts& window, const WindowThresholds& thresholds = {});
 

@@ -129,7 +129,9 @@ DdsParticipant::DdsParticipant(const ParticipantOptions& options)
     add_security_properties(qos, files);
     secure_ = true;
   }
-  participant_ = factory->create_participant(options.domain_id, qos);
+  // No status callbacks on the participant (StatusMask::none): readers and writers keep their own listeners;
+  // discovery callbacks are delivered regardless of the mask.
+  participant_ = factory->create_participant(options.domain_id, qos, &peers_, fdds::StatusMask::none());
   if (participant_ == nullptr)
     throw DdsError("cannot create a DDS participant on domain " + std::to_string(options.domain_id) +
                    (secure_ ? " with the security files of role '" + options.security_role + "' in " +
@@ -159,6 +161,35 @@ void DdsParticipant::teardown() {
   participant_->delete_contained_entities();
   fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
   participant_ = nullptr;
+}
+
+namespace {
+std::string hex(const unsigned char* bytes, std::size_t size) {
+  static constexpr char kDigits[] = "0123456789abcdef";
+  std::string out;
+  for (std::size_t i = 0; i < size; ++i) {
+    out += kDigits[bytes[i] >> 4];
+    out += kDigits[bytes[i] & 0xf];
+  }
+  return out;
+}
+}  // namespace
+
+void DdsParticipant::PeerDirectory::on_participant_discovery(
+    fdds::DomainParticipant*, eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) {
+  const auto& prefix = info.info.m_guid.guidPrefix;
+  const std::lock_guard lock(mutex_);
+  names_[hex(prefix.value, sizeof prefix.value)] = info.info.m_participantName.to_string();
+}
+
+std::string DdsParticipant::PeerDirectory::name_of(const std::string& prefix_hex) const {
+  const std::lock_guard lock(mutex_);
+  const auto found = names_.find(prefix_hex);
+  return found == names_.end() ? std::string() : found->second;
+}
+
+std::string DdsParticipant::peer_name(const std::string& entity_handle_hex) const {
+  return peers_.name_of(entity_handle_hex.substr(0, 24));
 }
 
 fdds::Topic* DdsParticipant::topic(const TopicSpec& spec, fdds::TypeSupport type) {

@@ -5,12 +5,14 @@
 // at exit. Writers and readers (typed_writer.hpp, typed_reader.hpp) must be destroyed before their participant:
 // declare the participant first in the owning class.
 #include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
 #include <map>
+#include <mutex>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -74,12 +76,31 @@ class DdsParticipant {
   const std::string& profile() const { return profile_; }  // the participant profile it was created from
   bool secure() const { return secure_; }                  // created with DDS Security
 
+  // The name a participant on the bus gave itself (ParticipantOptions::name, e.g. "rsms-estimation-primary"),
+  // from the handle of any of its writers or readers as handle_to_string renders it (the first 24 hex digits
+  // are the participant's GUID prefix); empty when it was never discovered. Remembered after it leaves, so a
+  // lost writer can still be named. Thread-safe.
+  std::string peer_name(const std::string& entity_handle_hex) const;
+
  private:
+  // Records every participant discovery (on a Fast DDS thread): GUID prefix -> name.
+  class PeerDirectory : public eprosima::fastdds::dds::DomainParticipantListener {
+   public:
+    void on_participant_discovery(eprosima::fastdds::dds::DomainParticipant* participant,
+                                  eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override;
+    std::string name_of(const std::string& prefix_hex) const;
+
+   private:
+    mutable std::mutex mutex_;
+    std::map<std::string, std::string> names_;
+  };
+
   void teardown();
 
   int domain_id_;
   std::string profile_;
   bool secure_ = false;
+  PeerDirectory peers_;  // declared before the participant: it must outlive it
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;

@@ -1,2 +1,2 @@
-rsms_add_test(rsms_health_tests SOURCES window_health_test.cpp DEPS rsms_health)
+rsms_add_test(rsms_health_tests SOURCES window_health_test.cpp writer_liveliness_test.cpp DEPS rsms_health)
 rsms_add_test(rsms_health_component_tests SOURCES health_component_test.cpp DEPS rsms_health_component)

@@ -5,14 +5,12 @@
 
 #include <sqlite3.h>
 
+#include <algorithm>
 #include <cmath>
-#include <condition_variable>
 #include <cstdio>
 #include <cstring>
-#include <deque>
 #include <filesystem>
 #include <fstream>
-#include <mutex>
 #include <regex>
 #include <thread>
 #include <unordered_map>
@@ -21,6 +19,7 @@
 #include "components/estimation/calibration_file.hpp"
 #include "components/estimation/target_file.hpp"
 #include "simulation/virtual_installation.hpp"
+#include "tools/recording/ordered_batch_pipeline.hpp"
 #include "tools/recording/recording_writer.hpp"
 #include "tools/recording/text_format.hpp"
 
@@ -142,98 +141,8 @@ estimation::SampleEstimator estimator_from_session(RecordingReader& reader) {
   }
 }
 
-namespace {
-
-// Decoded StereoCentroids handed from the decoding thread to the estimating thread in batches, bounded.
-class BatchHandoff {
- public:
-  using Batch = std::vector<rsms::StereoCentroids>;
-  static constexpr std::size_t kBatchSize = 256;
-  static constexpr std::size_t kMaxBatches = 8;
-
-  // Producer side; false when the consumer has given up.
-  bool push(Batch&& batch) {
-    std::unique_lock lock(mutex_);
-    changed_.wait(lock, [this] { return batches_.size() < kMaxBatches || cancelled_; });
-    if (cancelled_) return false;
-    batches_.push_back(std::move(batch));
-    changed_.notify_all();
-    return true;
-  }
-  void finish(std::string error) {
-    const std::lock_guard lock(mutex_);
-    done_ = true;
-    error_ = std::move(error);
-    changed_.notify_all();
-  }
-  // Consumer side; false at the end (then error() says whether it ended well).
-  bool pop(Batch& batch) {
-    std::unique_lock lock(mutex_);
-    changed_.wait(lock, [this] { return !batches_.empty() || done_; });
-    if (batches_.empty()) return false;
-    batch = std::move(batches_.front());
-    batches_.pop_front();
-    changed_.notify_all();
-    return true;
-  }
-  void cancel() {
-    const std::lock_guard lock(mutex_);
-    cancelled_ = true;
-    changed_.notify_all();
-  }
-  std::string error() {
-    const std::lock_guard lock(mutex_);
-    return error_;
-  }
-
- private:
-  std::mutex mutex_;
-  std::condition_variable changed_;
-  std::deque<Batch> batches_;
-  bool done_ = false;
-  bool cancelled_ = false;
-  std::string error_;
-};
-
-}  // namespace
-
-ReprocessResult reprocess_recording(RecordingReader& reader, bool keep_results) {
+ReprocessResult reprocess_recording(RecordingReader& reader, bool keep_results, unsigned workers) {
   const estimation::SampleEstimator estimator = estimator_from_session(reader);
-
-  // Reading and decoding run on a second thread with its own read-only connection, estimation runs here,
-  // one sample after the other in order of arrival: the pipeline moves work between threads, it does not
-  // change a single operation of the estimate, so the results are those of a sequential loop.
-  BatchHandoff handoff;
-  std::thread decoder([&handoff, path = reader.path()] {
-    std::string error;
-    try {
-      RecordingReader own(path);
-      BatchHandoff::Batch batch;
-      batch.reserve(BatchHandoff::kBatchSize);
-      bool go_on = true;
-      own.for_each(Topic::kStereoCentroids, [&](Arrival&& a) {
-        batch.push_back(std::get<rsms::StereoCentroids>(std::move(a.sample)));
-        if (batch.size() == BatchHandoff::kBatchSize) {
-          go_on = handoff.push(std::move(batch));
-          batch = {};
-          batch.reserve(BatchHandoff::kBatchSize);
-        }
-        return go_on;
-      });
-      if (go_on && !batch.empty()) handoff.push(std::move(batch));
-    } catch (const std::exception& e) {
-      error = e.what();
-    }
-    handoff.finish(std::move(error));
-  });
-  struct Join {
-    BatchHandoff& handoff;
-    std::thread& thread;
-    ~Join() {
-      handoff.cancel();
-      thread.join();
-    }
-  } join{handoff, decoder};
 
   // What was recorded, by (blade, seq_no): status and angles, from the typed columns (a REAL column holds
   // the double's exact bits; NULL is NaN), which is several times cheaper than decoding every BladeState.
@@ -251,27 +160,62 @@ ReprocessResult reprocess_recording(RecordingReader& reader, bool keep_results) 
     }
   }
 
+  // Reading and decoding run on one thread with its own read-only connection, estimation on `workers`
+  // threads, and the comparison here, in the order of the rows: each estimate is a pure function of its
+  // sample, so the results are those of a sequential loop whatever the number of threads.
+  using Batch = std::vector<rsms::StereoCentroids>;
+  constexpr std::size_t kBatchSize = 256;
+  using Pipeline = OrderedBatchPipeline<Batch, std::vector<ReprocessedSample>>;
+  const auto produce = [path = reader.path()](const Pipeline::Push& push) {
+    try {
+      RecordingReader own(path);
+      Batch batch;
+      batch.reserve(kBatchSize);
+      bool go_on = true;
+      own.for_each(Topic::kStereoCentroids, [&](Arrival&& a) {
+        batch.push_back(std::get<rsms::StereoCentroids>(std::move(a.sample)));
+        if (batch.size() == kBatchSize) {
+          go_on = push(std::move(batch));
+          batch = {};
+          batch.reserve(kBatchSize);
+        }
+        return go_on;
+      });
+      if (go_on && !batch.empty()) push(std::move(batch));
+    } catch (const RecordingError&) {
+      throw;
+    } catch (const std::exception& e) {  // a malformed row deep in decoding: name the file
+      throw RecordingError(path + ": " + e.what());
+    }
+  };
+  const auto estimate = [&estimator](Batch&& batch) {
+    std::vector<ReprocessedSample> out(batch.size());
+    std::vector<estimation::Blob> left, right;  // reused: no allocation per sample
+    for (std::size_t i = 0; i < batch.size(); ++i) {
+      const rsms::StereoCentroids& c = batch[i];
+      out[i].blade_id = c.blade_id();
+      out[i].seq_no = c.seq_no();
+      if (!c.complete() || !c.left().received() || !c.right().received()) continue;
+      to_estimator_blobs(c.left().blobs(), left);
+      to_estimator_blobs(c.right().blobs(), right);
+      out[i].estimated = true;
+      out[i].estimate = estimator.estimate(left, right);
+    }
+    return out;
+  };
+
   ReprocessResult result;
-  std::vector<estimation::Blob> left, right;  // reused: no allocation per sample
   result.digest = 14695981039346656037ULL;
-  auto process = [&](const rsms::StereoCentroids& c) {
+  auto compare = [&](ReprocessedSample&& out) {
     ++result.samples;
-    ReprocessedSample out;
-    out.blade_id = c.blade_id();
-    out.seq_no = c.seq_no();
-    if (!c.complete() || !c.left().received() || !c.right().received()) {
+    if (!out.estimated) {
       ++result.incomplete;
       if (keep_results) result.results.push_back(std::move(out));
       return;
     }
-    to_estimator_blobs(c.left().blobs(), left);
-    to_estimator_blobs(c.right().blobs(), right);
-    out.estimated = true;
-    out.estimate = estimator.estimate(left, right);
     ++result.estimated;
     ++result.by_status[static_cast<std::size_t>(out.estimate.status)];
     result.digest = digest_estimate(result.digest, out.blade_id, out.seq_no, out.estimate);
-
     const auto found = recorded.find(instance_key(out.blade_id, out.seq_no));
     if (found != recorded.end()) {
       const Recorded& r = found->second;
@@ -297,11 +241,12 @@ ReprocessResult reprocess_recording(RecordingReader& reader, bool keep_results) 
     }
     if (keep_results) result.results.push_back(std::move(out));
   };
-  BatchHandoff::Batch batch;
-  while (handoff.pop(batch)) {
-    for (const auto& c : batch) process(c);
-  }
-  if (const std::string error = handoff.error(); !error.empty()) throw RecordingError(error);
+  Pipeline::run(
+      produce, estimate,
+      [&compare](std::vector<ReprocessedSample>&& batch) {
+        for (auto& s : batch) compare(std::move(s));
+      },
+      workers == 0 ? std::max(1u, std::thread::hardware_concurrency()) : workers, 8);
   return result;
 }
 

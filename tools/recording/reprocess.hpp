@@ -1,8 +1,10 @@
 #pragma once
 // `rsms replay --reprocess`: runs the recorded StereoCentroids through estimation again with the calibration
 // and target stored in the recording's session table, and compares the result with the recorded BladeState
-// (same blade_id and seq_no) bit for bit. Deterministic: the samples are taken in order of arrival, one at a
-// time, by the pure estimator (no clock, no threads, no randomness), so the same file gives the same bits.
+// (same blade_id and seq_no) bit for bit. Deterministic: each sample's estimate is a pure function of the
+// sample (no clock, no randomness, no state carried between samples); the estimates are computed on several
+// threads but compared, counted and digested in order of arrival, so the same file gives the same bits
+// whatever the number of threads.
 #include <array>
 #include <cstdint>
 #include <string>
@@ -45,7 +47,8 @@ struct ReprocessResult {
   std::vector<ReprocessedSample> results;  // filled when asked for
 };
 
-ReprocessResult reprocess_recording(RecordingReader& reader, bool keep_results);
+// `workers`: estimating threads (0: one per hardware thread); the result does not depend on it.
+ReprocessResult reprocess_recording(RecordingReader& reader, bool keep_results, unsigned workers = 0);
 
 // The digest step for one estimate (exposed so that tests and benchmarks can check it).
 std::uint64_t digest_estimate(std::uint64_t digest, std::uint16_t blade_id, std::uint64_t seq_no,

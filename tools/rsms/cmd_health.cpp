@@ -8,12 +8,14 @@
 #include <fstream>
 #include <iostream>
 #include <string>
+#include <vector>
 
 #include "health/health_component.hpp"
 #include "platform/dds/wire_names.hpp"
 #include "platform/runtime/runtime.hpp"
 #include "tools/rsms/command_line.hpp"
 #include "tools/rsms/dds_options.hpp"
+#include "tools/rsms/json_writer.hpp"
 
 namespace po = boost::program_options;
 
@@ -89,6 +91,18 @@ int run_health(const std::vector<std::string>& args) {
   StateCounts acquisition_states, estimation_states;
   const auto started = std::chrono::steady_clock::now();
   std::string line;
+  auto elapsed = [&] {
+    char head[32];
+    std::snprintf(head, sizeof head, "t = %6.1f s  ",
+                  std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
+    return std::string(head);
+  };
+  auto with_reason = [](const rsms::HealthStatus& h) {
+    const std::string reason = h.reason().to_string();
+    return reason.empty() ? std::string() : " (" + reason + ")";
+  };
+  // One line per window: the acquisition part waits for the estimation part. A HealthStatus published between
+  // windows (a BladeState writer lost or back) gets a line of its own.
   auto on_status = [&](const rsms::HealthStatus& h) {  // on the health strand
     const bool is_acq = h.component_name() == "acquisition";
     (is_acq ? acquisition_states : estimation_states).add(h.state());
@@ -97,20 +111,23 @@ int run_health(const std::vector<std::string>& args) {
       std::snprintf(part, sizeof part, "acquisition %-8s %3llu records (missing %llu total)", dds::to_string(h.state()),
                     static_cast<unsigned long long>(counter(h, "window_records")),
                     static_cast<unsigned long long>(h.missing()));
-      const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-      char head[32];
-      std::snprintf(head, sizeof head, "t = %6.1f s  ", t);
-      line = std::string(head) + part;
-    } else {
-      std::snprintf(part, sizeof part, " | estimation %-8s %3llu samples (invalid %llu total)",
-                    dds::to_string(h.state()), static_cast<unsigned long long>(counter(h, "window_records")),
-                    static_cast<unsigned long long>(h.invalid()));
-      line += part;
-      if (!quiet) std::cout << line << "\n" << std::flush;
+      line = elapsed() + part + with_reason(h);
+      return;
     }
+    std::snprintf(part, sizeof part, "estimation %-8s %3llu samples (invalid %llu total)", dds::to_string(h.state()),
+                  static_cast<unsigned long long>(counter(h, "window_records")),
+                  static_cast<unsigned long long>(h.invalid()));
+    const std::string text = (line.empty() ? elapsed() : line + " | ") + part + with_reason(h);
+    line.clear();
+    if (!quiet) std::cout << text << "\n" << std::flush;
+  };
+  std::vector<std::string> bus_changes;
+  auto on_bus_change = [&](const std::string& change) {  // on the health strand
+    bus_changes.push_back(elapsed() + change);
+    std::cout << elapsed() << "bus: " << change << "\n" << std::flush;  // printed even when --quiet: an event
   };
   health::HealthComponent component(runtime.make_strand(), participant, health_options, on_status);
-  component.subscribe(participant);
+  component.subscribe(participant, on_bus_change);
   std::cout << "rsms health: on DDS domain " << dds_options.domain_id << security_note(dds_options) << ", window "
             << window_s << " s"
             << (duration_s > 0 ? ", " + std::to_string(duration_s) + " s" : std::string(" (Ctrl-C to stop)")) << "\n"
@@ -144,7 +161,14 @@ int run_health(const std::vector<std::string>& args) {
         << ", \"missing\": " << a.missing << ", \"states\": " << acquisition_states.json()
         << "}, \"estimation\": {\"records\": " << e.records << ", \"valid\": " << e.valid
         << ", \"recovered\": " << e.recovered << ", \"degraded\": " << e.degraded << ", \"invalid\": " << e.invalid
-        << ", \"missing\": " << e.missing << ", \"states\": " << estimation_states.json() << "}}\n";
+        << ", \"missing\": " << e.missing << ", \"states\": " << estimation_states.json()
+        << "}, \"blade_state_writers\": {\"alive\": " << component.blade_state_writers().alive_count()
+        << ", \"expected\": " << component.blade_state_writers().expected_count()
+        << ", \"losses\": " << component.blade_state_writers().losses() << ", \"changes\": [";
+    for (std::size_t i = 0; i < bus_changes.size(); ++i) {
+      out << (i == 0 ? "" : ", ") << json::string(bus_changes[i]);
+    }
+    out << "]}}\n";
     if (!out) {
       std::cerr << "rsms health: cannot write " << path << "\n";
       return kExitFailure;

@@ -1,7 +1,8 @@
 // Primary/backup estimation with real processes on a real bus: both `rsms estimation` processes take the
 // same StereoCentroids; a subscriber sees one BladeState stream (exclusive ownership). Killing the primary
 // with SIGKILL hands the stream to the backup with no gap longer than the liveliness lease plus one trigger
-// period (plus the scheduling slack of a loaded 2-core machine, stated below).
+// period (plus the scheduling slack of a loaded 2-core machine, stated below), and `rsms health`, in a process
+// of its own, reports the loss at once with the lost writer named.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -16,12 +17,14 @@
 #include "platform/dds/typed_reader.hpp"
 #include "platform/dds/typed_writer.hpp"
 #include "rsms_idl/BladeStatePubSubTypes.h"
+#include "rsms_idl/HealthStatusPubSubTypes.h"
 #include "rsms_idl/StereoCentroidsPubSubTypes.h"
 #include "simulation/centroid_projector.hpp"
 #include "simulation/rotor_model.hpp"
 #include "simulation/virtual_installation.hpp"
 #include "tests/support/requirement_tag.hpp"
 #include "tests/support/subprocess.hpp"
+#include "tests/support/text_files.hpp"
 #include "tests/support/wire_centroids.hpp"
 
 using namespace std::chrono_literals;
@@ -51,7 +54,7 @@ std::vector<rsms::StereoCentroids> one_revolution() {
 }  // namespace
 
 TEST(Failover, KillingThePrimaryHandsTheStreamToTheBackupWithinTheLease) {
-  RSMS_VERIFIES("LLR-DDS-004", "HLR-FLT-001");
+  RSMS_VERIFIES("LLR-DDS-004", "HLR-FLT-001", "LLR-HLT-003");
   const int domain = 60 + static_cast<int>((getpid() + 37) % 150);
   const std::string partition = "rsms-failover-" + std::to_string(getpid());
   const std::vector<std::string> common{"--domain", std::to_string(domain), "--partition", partition};
@@ -62,6 +65,10 @@ TEST(Failover, KillingThePrimaryHandsTheStreamToTheBackupWithinTheLease) {
   };
   rsms::test::ChildProcess primary(RSMS_CLI_PATH, args("primary"));
   rsms::test::ChildProcess backup(RSMS_CLI_PATH, args("backup"));
+  const std::string health_json = testing::TempDir() + "failover-health-" + std::to_string(getpid()) + ".json";
+  auto health_args = std::vector<std::string>{"health", "--window", "0.5", "--quiet", "--summary-json", health_json};
+  health_args.insert(health_args.end(), common.begin(), common.end());
+  rsms::test::ChildProcess health(RSMS_CLI_PATH, health_args);
 
   rsms::dds::ParticipantOptions options;
   options.domain_id = domain;
@@ -76,11 +83,25 @@ TEST(Failover, KillingThePrimaryHandsTheStreamToTheBackupWithinTheLease) {
                                                                arrivals.emplace_back(Clock::now(), s.seq_no());
                                                              },
                                                              {}});
+  struct Reported {
+    Clock::time_point at;
+    rsms::HealthStatus status;
+  };
+  std::vector<Reported> reports;
+  rsms::dds::TypedReader<rsms::HealthStatusPubSubType> health_reader(participant, rsms::dds::kHealthStatusTopic,
+                                                                     {[&](rsms::HealthStatus&& h) {
+                                                                        const std::lock_guard lock(mutex);
+                                                                        reports.push_back({Clock::now(), std::move(h)});
+                                                                      },
+                                                                      {}});
   rsms::dds::TypedWriter<rsms::StereoCentroidsPubSubType> centroids(participant, rsms::dds::kStereoCentroidsTopic);
-  for (int i = 0; i < 1000 && (centroids.matched_readers() < 2 || states.matched_writers() < 2); ++i) {
+  for (int i = 0; i < 1000 && (centroids.matched_readers() < 3 || states.matched_writers() < 2 ||
+                               health_reader.matched_writers() < 1);
+       ++i) {
     std::this_thread::sleep_for(10ms);
   }
-  ASSERT_EQ(centroids.matched_readers(), 2) << primary.output_so_far() << backup.output_so_far();
+  ASSERT_EQ(centroids.matched_readers(), 3)
+      << primary.output_so_far() << backup.output_so_far() << health.output_so_far();
   ASSERT_EQ(states.matched_writers(), 2);
 
   // Warm-up: one revolution, then a pause, so both processes run before the measured stream starts (at first
@@ -115,11 +136,44 @@ TEST(Failover, KillingThePrimaryHandsTheStreamToTheBackupWithinTheLease) {
     }
     std::this_thread::sleep_until(start + kPeriod * static_cast<int>(seq - 13));
   }
+  const auto stream_ended = Clock::now();
   std::this_thread::sleep_for(300ms);
+  health.signal(SIGTERM);
+  const auto health_result = health.wait(10);
+  EXPECT_EQ(health_result.exit_code, 0) << health_result.output;
   backup.signal(SIGTERM);
   const auto backup_result = backup.wait(10);
   EXPECT_EQ(backup_result.exit_code, 0) << backup_result.output;
   primary.wait(5);
+
+  // Health reported the loss at once (not at the end of its 0.5 s window), naming the primary, and the stream
+  // as DEGRADED (the backup still writes), never FAILED while the stream went on (after it ends, the backup's
+  // liveliness lapses too and FAILED is right).
+  {
+    const std::lock_guard lock(mutex);
+    const Reported* loss = nullptr;
+    bool failed = false;
+    for (const auto& r : reports) {
+      if (r.status.component_name() != "estimation" || r.at < killed_at) continue;
+      failed = failed || (r.status.state() == rsms::health_state::FAILED && r.at < stream_ended);
+      if (loss == nullptr && r.status.state() == rsms::health_state::DEGRADED &&
+          r.status.reason().to_string().find("rsms-estimation-primary") != std::string::npos) {
+        loss = &r;
+      }
+    }
+    ASSERT_NE(loss, nullptr) << health_result.output;
+    const double report_ms = std::chrono::duration<double, std::milli>(loss->at - killed_at).count();
+    std::printf("failover: health reported the loss %.1f ms after the kill: %s\n", report_ms,
+                loss->status.reason().to_string().c_str());
+    RecordProperty("health_report_ms", std::to_string(report_ms));
+    EXPECT_LE(report_ms, 150.0 + 100.0 + 100.0);  // lease + liveliness timer granularity + slack
+    EXPECT_FALSE(failed);
+    EXPECT_NE(health_result.output.find("bus: BladeState writer rsms-estimation-primary"), std::string::npos)
+        << health_result.output;
+    const std::string summary = rsms::test::read_text_file(health_json);
+    EXPECT_GE(rsms::test::json_integer(summary, "losses"), 1) << summary;
+    EXPECT_EQ(rsms::test::json_integer(summary, "expected"), 2) << summary;
+  }
 
   const std::lock_guard lock(mutex);
   ASSERT_GT(arrivals.size(), 150u);

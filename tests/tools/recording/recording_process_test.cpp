@@ -503,3 +503,26 @@ TEST(ReplayProcess, ReprocessRebuildsTheEstimatorFromAVirtualRigSession) {
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("13 compared, 13 bit-identical, 0 differing"), std::string::npos) << r.output;
 }
+
+TEST(ReplayProcess, ReprocessGivesTheSameResultsInTheSameOrderWithOneOrManyThreads) {
+  RSMS_VERIFIES("LLR-REC-013", "LLR-REC-008");
+  TempDir dir;
+  // Nearly three batches of 256 (with the spurious-blob, incomplete and INVALID samples in the first): what
+  // matters is that order and bits do not depend on the number of threads.
+  write_estimation_recording(dir, dir.file("est.sqlite"), 700);
+  rec::RecordingReader reader(dir.file("est.sqlite"));
+  const auto one = rec::reprocess_recording(reader, true, 1);
+  const auto many = rec::reprocess_recording(reader, true, 4);
+  ASSERT_EQ(one.samples, 700u);
+  EXPECT_EQ(one.identical, one.compared);
+  EXPECT_EQ(many.digest, one.digest);
+  EXPECT_EQ(many.by_status, one.by_status);
+  EXPECT_EQ(many.identical, one.identical);
+  ASSERT_EQ(many.results.size(), one.results.size());
+  for (std::size_t i = 0; i < one.results.size(); ++i) {
+    ASSERT_EQ(many.results[i].seq_no, static_cast<std::uint64_t>(i));
+    ASSERT_EQ(one.results[i].seq_no, static_cast<std::uint64_t>(i));
+    EXPECT_EQ(rec::digest_estimate(0, 0, i, many.results[i].estimate),
+              rec::digest_estimate(0, 0, i, one.results[i].estimate));
+  }
+}
