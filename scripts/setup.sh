@@ -21,6 +21,8 @@ packages=(
   python3 gcovr
   # integration tests: pseudo-terminals, namespaces, captures
   iproute2 procps
+  # multi-host tests: a network without multicast (nft drops it), for the discovery-server variant
+  nftables
   # DDS Security: OpenSSL headers (security file checks) and the openssl command (the test PKI)
   libssl-dev openssl
   # fuzzing (fuzz/, -DRSMS_FUZZ=ON): clang with the libFuzzer runtime
