@@ -128,6 +128,7 @@ DdsParticipant::DdsParticipant(const ParticipantOptions& options)
     validate_security_files(files);
     add_security_properties(qos, files);
     secure_ = true;
+    security_role_ = options.security_role;
   }
   // No status callbacks on the participant (StatusMask::none): readers and writers keep their own listeners;
   // discovery callbacks are delivered regardless of the mask.

@@ -73,8 +73,9 @@ class DdsParticipant {
   eprosima::fastdds::dds::Publisher* publisher() { return publisher_; }
   eprosima::fastdds::dds::Subscriber* subscriber() { return subscriber_; }
   int domain_id() const { return domain_id_; }
-  const std::string& profile() const { return profile_; }  // the participant profile it was created from
-  bool secure() const { return secure_; }                  // created with DDS Security
+  const std::string& profile() const { return profile_; }              // the participant profile it was created from
+  bool secure() const { return secure_; }                              // created with DDS Security
+  const std::string& security_role() const { return security_role_; }  // its identity, when secure()
 
   // The name a participant on the bus gave itself (ParticipantOptions::name, e.g. "rsms-estimation-primary"),
   // from the handle of any of its writers or readers as handle_to_string renders it (the first 24 hex digits
@@ -100,6 +101,7 @@ class DdsParticipant {
   int domain_id_;
   std::string profile_;
   bool secure_ = false;
+  std::string security_role_;
   PeerDirectory peers_;  // declared before the participant: it must outlive it
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;

@@ -44,7 +44,13 @@ class TypedReader {
       throw DdsError(std::string("no DDS reader profile '") + spec.reader_profile + "'");
     }
     reader_ = subscriber_->create_datareader(topic, qos, &listener_);
-    if (reader_ == nullptr) throw DdsError(std::string("cannot create a DDS reader on ") + spec.topic_name);
+    if (reader_ == nullptr) {
+      // Secured, the likely reason is the identity's permissions (Fast DDS only logs it).
+      throw DdsError(std::string("cannot create a DDS reader on ") + spec.topic_name +
+                     (participant.secure() ? std::string(" (DDS Security: do the permissions of role '") +
+                                                 participant.security_role() + "' grant subscribing to it?)"
+                                           : std::string()));
+    }
   }
   ~TypedReader() {
     reader_->set_listener(nullptr);

@@ -25,7 +25,13 @@ class TypedWriter {
     }
     if (ownership_strength) qos.ownership_strength().value = static_cast<std::uint32_t>(*ownership_strength);
     writer_ = publisher_->create_datawriter(topic, qos);
-    if (writer_ == nullptr) throw DdsError(std::string("cannot create a DDS writer on ") + spec.topic_name);
+    if (writer_ == nullptr) {
+      // Secured, the likely reason is the identity's permissions (Fast DDS only logs it).
+      throw DdsError(std::string("cannot create a DDS writer on ") + spec.topic_name +
+                     (participant.secure() ? std::string(" (DDS Security: do the permissions of role '") +
+                                                 participant.security_role() + "' grant publishing it?)"
+                                           : std::string()));
+    }
   }
   ~TypedWriter() { publisher_->delete_datawriter(writer_); }
   TypedWriter(const TypedWriter&) = delete;
