@@ -105,6 +105,15 @@ std::string ChildProcess::output_so_far() const {
   return text;
 }
 
+bool ChildProcess::wait_for_output(const std::string& text, double timeout_s) const {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  while (std::chrono::steady_clock::now() < deadline) {
+    if (output_so_far().find(text) != std::string::npos) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  return false;
+}
+
 ProcessResult ChildProcess::wait(double timeout_s) {
   ProcessResult result;
   int status = 0;

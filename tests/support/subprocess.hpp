@@ -30,6 +30,8 @@ class ChildProcess {
   ProcessResult wait(double timeout_s = 30.0);
   // What it printed so far.
   std::string output_so_far() const;
+  // Waits (bounded, polling every 50 ms) until it has printed `text`; false when `timeout_s` passed first.
+  bool wait_for_output(const std::string& text, double timeout_s) const;
 
  private:
   int pid_ = -1;

@@ -75,16 +75,6 @@ std::set<std::string> shm_files_in_use() {
   return used;
 }
 
-// Waits (bounded, sleeping) until `child` has printed `text`.
-bool wait_for_output(const rsms::test::ChildProcess& child, const std::string& text, std::chrono::seconds limit) {
-  const auto deadline = std::chrono::steady_clock::now() + limit;
-  while (std::chrono::steady_clock::now() < deadline) {
-    if (child.output_so_far().find(text) != std::string::npos) return true;
-    std::this_thread::sleep_for(50ms);
-  }
-  return false;
-}
-
 }  // namespace
 
 TEST(ProcessSplit, AcquisitionEstimationHealthAndPaiRunAsFourProcessesAndStopCleanly) {
@@ -110,15 +100,14 @@ TEST(ProcessSplit, AcquisitionEstimationHealthAndPaiRunAsFourProcessesAndStopCle
   rsms::test::ChildProcess health(RSMS_CLI_PATH,
                                   with_bus({"health", "--duration", "40", "--summary-json", health_json}));
   rsms::test::ChildProcess pai(RSMS_CLI_PATH, with_bus({"pai", "--duration", "40", "--summary-json", pai_json}));
-  ASSERT_TRUE(wait_for_output(estimation, "rsms estimation: primary on DDS domain", 10s)) << estimation.output_so_far();
-  ASSERT_TRUE(wait_for_output(health, "rsms health: on DDS domain", 10s)) << health.output_so_far();
-  ASSERT_TRUE(wait_for_output(pai, "rsms pai: listening", 10s)) << pai.output_so_far();
+  ASSERT_TRUE(estimation.wait_for_output("rsms estimation: primary on DDS domain", 10)) << estimation.output_so_far();
+  ASSERT_TRUE(health.wait_for_output("rsms health: on DDS domain", 10)) << health.output_so_far();
+  ASSERT_TRUE(pai.wait_for_output("rsms pai: listening", 10)) << pai.output_so_far();
   rsms::test::ChildProcess acquisition(RSMS_CLI_PATH, with_bus({"acquisition", "--simulate", "--publish", "--duration",
                                                                 "40", "--summary-json", acq_json}));
 
   // 1.5 s of discovery, then about 6 s of triggers (about 205 at 293 rpm and 7 per revolution).
-  ASSERT_TRUE(wait_for_output(acquisition, "rsms acquisition: simulated cameras on", 10s))
-      << acquisition.output_so_far();
+  ASSERT_TRUE(acquisition.wait_for_output("rsms acquisition: simulated cameras on", 10)) << acquisition.output_so_far();
   std::this_thread::sleep_for(6s);
   acquisition.signal(SIGTERM);
   const auto acq = acquisition.wait(15);

@@ -28,6 +28,19 @@ std::string refusal(const std::string& dir, const std::string& role, std::time_t
   return {};
 }
 
+// A copy of the PKI named `name` in which `file` is replaced by `source`, and what validating `role` there says.
+struct Refused {
+  std::string dir;
+  std::string why;
+  bool says(const std::string& text) const { return why.find(text) != std::string::npos; }
+};
+Refused refusal_with(const TestPki& pki, const std::string& name, const std::string& file, const std::string& source,
+                     const std::string& role) {
+  const auto dir = pki.copy(name);
+  TestPki::replace(dir, file, source);
+  return {dir, refusal(dir, role)};
+}
+
 TEST(SecurityFiles, EveryRoleOfTheTestPkiPassesAndFollowsTheNamingConvention) {
   RSMS_VERIFIES("LLR-SEC-001", "LLR-SEC-006");
   const TestPki pki;
@@ -81,12 +94,8 @@ TEST(SecurityFiles, AMissingFileIsNamed) {
 TEST(SecurityFiles, AnExpiredOrNotYetValidCertificateIsRefusedWithItsDate) {
   RSMS_VERIFIES("LLR-SEC-005");
   const TestPki pki;
-  const auto dir = pki.copy("expired");
-  TestPki::replace(dir, "estimation.cert.pem", pki.fixture("expired.cert.pem"));
-  const auto why = refusal(dir, "estimation");
-  EXPECT_NE(why.find("certificate " + dir + "/estimation.cert.pem expired on Jan  2 00:00:00 2020 GMT"),
-            std::string::npos)
-      << why;
+  const auto r = refusal_with(pki, "expired", "estimation.cert.pem", pki.fixture("expired.cert.pem"), "estimation");
+  EXPECT_TRUE(r.says("certificate " + r.dir + "/estimation.cert.pem expired on Jan  2 00:00:00 2020 GMT")) << r.why;
   // A good certificate checked at a time before it was issued (2001).
   const auto early = refusal(pki.dir(), "estimation", 1'000'000'000);
   EXPECT_NE(early.find("is not valid before"), std::string::npos) << early;
@@ -95,58 +104,45 @@ TEST(SecurityFiles, AnExpiredOrNotYetValidCertificateIsRefusedWithItsDate) {
 TEST(SecurityFiles, ACertificateFromAnotherCaIsRefused) {
   RSMS_VERIFIES("LLR-SEC-005");
   const TestPki pki;
-  const auto dir = pki.copy("wrong-ca");
-  TestPki::replace(dir, "estimation.cert.pem", pki.fixture("wrong_ca.cert.pem"));
-  const auto why = refusal(dir, "estimation");
-  EXPECT_NE(why.find("certificate " + dir + "/estimation.cert.pem is not issued by the identity CA " + dir +
-                     "/identity_ca.cert.pem"),
-            std::string::npos)
-      << why;
+  const auto r = refusal_with(pki, "wrong-ca", "estimation.cert.pem", pki.fixture("wrong_ca.cert.pem"), "estimation");
+  EXPECT_TRUE(r.says("certificate " + r.dir + "/estimation.cert.pem is not issued by the identity CA " + r.dir +
+                     "/identity_ca.cert.pem"))
+      << r.why;
 }
 
 TEST(SecurityFiles, PermissionsForAnotherSubjectAreRefusedNamingBoth) {
   RSMS_VERIFIES("LLR-SEC-005");
   const TestPki pki;
-  const auto dir = pki.copy("mismatch");
-  TestPki::replace(dir, "estimation.permissions.p7s", pki.file("pai.permissions.p7s"));
-  const auto why = refusal(dir, "estimation");
-  EXPECT_NE(why.find("permissions " + dir + "/estimation.permissions.p7s do not match the certificate " + dir +
-                     "/estimation.cert.pem"),
-            std::string::npos)
-      << why;
-  EXPECT_NE(why.find("'CN=rsms-estimation,O=RSMS test PKI,C=DE' has no grant"), std::string::npos) << why;
-  EXPECT_NE(why.find("'CN=rsms-pai,O=RSMS test PKI,C=DE'"), std::string::npos) << why;
+  const auto r =
+      refusal_with(pki, "mismatch", "estimation.permissions.p7s", pki.file("pai.permissions.p7s"), "estimation");
+  EXPECT_TRUE(r.says("permissions " + r.dir + "/estimation.permissions.p7s do not match the certificate " + r.dir +
+                     "/estimation.cert.pem"))
+      << r.why;
+  EXPECT_TRUE(r.says("'CN=rsms-estimation,O=RSMS test PKI,C=DE' has no grant")) << r.why;
+  EXPECT_TRUE(r.says("'CN=rsms-pai,O=RSMS test PKI,C=DE'")) << r.why;
 }
 
 TEST(SecurityFiles, DocumentsNotSignedByThePermissionsCaAreRefused) {
   RSMS_VERIFIES("LLR-SEC-005");
   const TestPki pki;
-  const auto dir = pki.copy("forged");
-  TestPki::replace(dir, "governance.p7s", pki.fixture("forged_governance.p7s"));
-  const auto why = refusal(dir, "pai");
-  EXPECT_NE(why.find("governance " + dir + "/governance.p7s is not signed by the permissions CA"), std::string::npos)
-      << why;
-  const auto dir2 = pki.copy("forged-permissions");
-  TestPki::replace(dir2, "pai.permissions.p7s", pki.fixture("forged_pai.permissions.p7s"));
-  const auto why2 = refusal(dir2, "pai");
-  EXPECT_NE(why2.find("permissions " + dir2 + "/pai.permissions.p7s is not signed by the permissions CA"),
-            std::string::npos)
-      << why2;
-  // Not a signed document at all.
-  TestPki::replace(dir2, "pai.permissions.p7s", pki.file("pai.permissions.xml"));
-  const auto why3 = refusal(dir2, "pai");
-  EXPECT_NE(why3.find("is not an S/MIME signed document"), std::string::npos) << why3;
+  const auto governance = refusal_with(pki, "forged", "governance.p7s", pki.fixture("forged_governance.p7s"), "pai");
+  EXPECT_TRUE(governance.says("governance " + governance.dir + "/governance.p7s is not signed by the permissions CA"))
+      << governance.why;
+  const auto permissions =
+      refusal_with(pki, "forged-permissions", "pai.permissions.p7s", pki.fixture("forged_pai.permissions.p7s"), "pai");
+  EXPECT_TRUE(
+      permissions.says("permissions " + permissions.dir + "/pai.permissions.p7s is not signed by the permissions CA"))
+      << permissions.why;
+  const auto unsigned_xml =
+      refusal_with(pki, "unsigned", "pai.permissions.p7s", pki.file("pai.permissions.xml"), "pai");
+  EXPECT_TRUE(unsigned_xml.says("is not an S/MIME signed document")) << unsigned_xml.why;
 }
 
 TEST(SecurityFiles, AKeyOfAnotherIdentityIsRefused) {
   RSMS_VERIFIES("LLR-SEC-005");
   const TestPki pki;
-  const auto dir = pki.copy("other-key");
-  TestPki::replace(dir, "estimation.key.pem", pki.file("pai.key.pem"));
-  const auto why = refusal(dir, "estimation");
-  EXPECT_NE(why.find("private key " + dir + "/estimation.key.pem does not belong to the certificate"),
-            std::string::npos)
-      << why;
+  const auto r = refusal_with(pki, "other-key", "estimation.key.pem", pki.file("pai.key.pem"), "estimation");
+  EXPECT_TRUE(r.says("private key " + r.dir + "/estimation.key.pem does not belong to the certificate")) << r.why;
 }
 
 }  // namespace

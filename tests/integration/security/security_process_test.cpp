@@ -53,15 +53,6 @@ std::vector<std::string> with(std::vector<std::string> a, const std::vector<std:
   return a;
 }
 
-bool wait_for_output(const ChildProcess& child, const std::string& text, std::chrono::seconds limit) {
-  const auto deadline = std::chrono::steady_clock::now() + limit;
-  while (std::chrono::steady_clock::now() < deadline) {
-    if (child.output_so_far().find(text) != std::string::npos) return true;
-    std::this_thread::sleep_for(50ms);
-  }
-  return false;
-}
-
 rsms::dds::ParticipantOptions participant(const std::string& test, const std::string& name,
                                           const std::string& security_dir = {}, const std::string& role = {}) {
   rsms::dds::ParticipantOptions o;
@@ -134,14 +125,13 @@ TEST(SecureProcesses, EveryComponentRunsInItsOwnSecuredProcessWithItsOwnIdentity
   ChildProcess estimation(RSMS_CLI_PATH, with({"estimation", "--duration", "40", "--summary-json", est_json}, secured));
   ChildProcess health(RSMS_CLI_PATH, with({"health", "--duration", "40", "--summary-json", health_json}, secured));
   ChildProcess pai(RSMS_CLI_PATH, with({"pai", "--duration", "40", "--summary-json", pai_json}, secured));
-  ASSERT_TRUE(wait_for_output(estimation, "(secured as estimation)", 10s)) << estimation.output_so_far();
-  ASSERT_TRUE(wait_for_output(health, "(secured as health)", 10s)) << health.output_so_far();
-  ASSERT_TRUE(wait_for_output(pai, "(secured as pai)", 10s)) << pai.output_so_far();
+  ASSERT_TRUE(estimation.wait_for_output("(secured as estimation)", 10)) << estimation.output_so_far();
+  ASSERT_TRUE(health.wait_for_output("(secured as health)", 10)) << health.output_so_far();
+  ASSERT_TRUE(pai.wait_for_output("(secured as pai)", 10)) << pai.output_so_far();
   ChildProcess acquisition(
       RSMS_CLI_PATH,
       with({"acquisition", "--simulate", "--publish", "--duration", "40", "--summary-json", acq_json}, secured));
-  ASSERT_TRUE(wait_for_output(acquisition, "rsms acquisition: simulated cameras on", 10s))
-      << acquisition.output_so_far();
+  ASSERT_TRUE(acquisition.wait_for_output("rsms acquisition: simulated cameras on", 10)) << acquisition.output_so_far();
   std::this_thread::sleep_for(4s);
   acquisition.signal(SIGTERM);
   const auto acq = acquisition.wait(15);
@@ -174,7 +164,7 @@ TEST(SecureProcesses, AParticipantWithoutCertificateDiscoversNoTopicAndReceivesN
   const std::string pai_json = "/tmp/rsms-sec-nocert-" + std::to_string(getpid()) + ".json";
   ChildProcess pai(RSMS_CLI_PATH, with({"pai", "--secure", pki.dir(), "--duration", "25", "--summary-json", pai_json},
                                        bus("no-certificate")));
-  ASSERT_TRUE(wait_for_output(pai, "rsms pai: listening", 10s)) << pai.output_so_far();
+  ASSERT_TRUE(pai.wait_for_output("rsms pai: listening", 10)) << pai.output_so_far();
   DiscoveryCounter discovered;  // outlives the participant it listens to
   std::atomic<int> plain_samples{0};
   int plain_matched = 0, secured_writers = 0, secured_readers = 0, secured_run_samples = 0;
@@ -236,7 +226,7 @@ TEST(SecureProcesses, AValidIdentityWithoutWritePermissionGetsNoBladeStateAccept
   const std::string pai_json = "/tmp/rsms-sec-nowrite-" + std::to_string(getpid()) + ".json";
   ChildProcess pai(RSMS_CLI_PATH, with({"pai", "--secure", pki.dir(), "--duration", "25", "--summary-json", pai_json},
                                        bus("no-write")));
-  ASSERT_TRUE(wait_for_output(pai, "rsms pai: listening", 10s)) << pai.output_so_far();
+  ASSERT_TRUE(pai.wait_for_output("rsms pai: listening", 10)) << pai.output_so_far();
   constexpr int kSamples = 100;
   int rogue_matched = 0;
   {
