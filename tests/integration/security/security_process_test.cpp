@@ -426,3 +426,49 @@ TEST(SecureProcesses, BadSecurityFilesStopTheProcessBeforeFastDdsNamingTheFile) 
   EXPECT_EQ(replay.exit_code, 2) << replay.output;
   EXPECT_NE(replay.output.find("partitions named replay*"), std::string::npos) << replay.output;
 }
+
+TEST(SecureProcesses, TheRecorderRecordsASecuredRunAndTheReplayRepublishesItIntoReplayPartitionsOnly) {
+  RSMS_VERIFIES("LLR-SEC-001", "LLR-SEC-003", "HLR-SEC-001");
+  const TestPki pki;
+  const std::string id = std::to_string(getpid());
+  const std::string live = "/tmp/rsms-sec-live-" + id + ".sqlite";
+  const std::string replayed = "/tmp/rsms-sec-replayed-" + id + ".sqlite";
+  const std::string live_json = live + ".json", replayed_json = replayed + ".json";
+  const auto record = [&](const std::string& out, const std::string& json, const std::string& partition_name) {
+    return std::vector<std::string>{"record",      "--secure",    pki.dir(),        "--out",
+                                    out,           "--force",     "--summary-json", json,
+                                    "--duration",  "25",          "--domain",       std::to_string(test_domain()),
+                                    "--partition", partition_name};
+  };
+  {
+    ChildProcess recorder(RSMS_CLI_PATH, record(live, live_json, partition("replay")));
+    ASSERT_TRUE(recorder.wait_for_output("(secured as recorder)", 10)) << recorder.output_so_far();
+    const auto run =
+        run_process(RSMS_CLI_PATH, with({"run", "--secure", pki.dir(), "--duration", "3", "--quiet"}, bus("replay")));
+    EXPECT_EQ(run.exit_code, 0) << run.output;
+    std::this_thread::sleep_for(1s);
+    recorder.signal(SIGTERM);
+    const auto r = recorder.wait(15);
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+  }
+  const long long live_states = json_integer(read_text_file(live_json), "BladeState");
+  EXPECT_GT(live_states, 50) << read_text_file(live_json);
+  {
+    ChildProcess recorder(RSMS_CLI_PATH, record(replayed, replayed_json, "replay-" + partition("replay")));
+    ASSERT_TRUE(recorder.wait_for_output("(secured as recorder)", 10)) << recorder.output_so_far();
+    const auto replay = run_process(
+        RSMS_CLI_PATH, {"replay", live, "--secure", pki.dir(), "--as-fast-as-possible", "--wait-readers", "1",
+                        "--domain", std::to_string(test_domain()), "--partition", "replay-" + partition("replay")});
+    EXPECT_EQ(replay.exit_code, 0) << replay.output;
+    std::this_thread::sleep_for(1s);
+    recorder.signal(SIGTERM);
+    const auto r = recorder.wait(15);
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+  }
+  EXPECT_EQ(json_integer(read_text_file(replayed_json), "BladeState"), live_states) << read_text_file(replayed_json);
+  // Below the command line too: Access-Permissions refuses the replay identity a writer in a live partition.
+  rsms::dds::DdsParticipant replay_identity(participant("replay", "rsms-test-replay", pki.dir(), "replay"));
+  EXPECT_THROW(rsms::dds::TypedWriter<rsms::BladeStatePubSubType>(replay_identity, rsms::dds::kBladeStateTopic),
+               rsms::dds::DdsError);
+  for (const auto& path : {live, replayed, live_json, replayed_json}) std::remove(path.c_str());
+}
