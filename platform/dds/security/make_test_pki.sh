@@ -10,7 +10,8 @@
 # DIR/<role>.cert.pem  DIR/<role>.key.pem  DIR/<role>.permissions.p7s   for every role below
 # DIR/ca/                   the two CA keys (a deployment copies DIR without ca/)
 # --fixtures adds DIR/fixtures/ for the negative tests: an expired estimation certificate, one from another CA
-# (rogue), and permissions + governance for the pai identity that allow everything, signed by the rogue CA.
+# (rogue), permissions + governance for the pai identity that allow everything, signed by the rogue CA, and
+# genuine estimation permissions whose grant has expired.
 set -euo pipefail
 
 usage() { echo "usage: $0 DIR [--fixtures]" >&2; exit 2; }
@@ -119,10 +120,10 @@ topics_xml() {  # "topic topic ..." PARTITION
   echo "          <partitions><partition>$2</partition></partitions>"
 }
 
-permissions_xml() {  # ROLE PUBLISH SUBSCRIBE PARTITION -> stdout
+permissions_xml() {  # ROLE PUBLISH SUBSCRIBE PARTITION [NOT_BEFORE NOT_AFTER] -> stdout
   local now until
-  now=$(date -u +%Y-%m-%dT%H:%M:%S -d '-1 day')
-  until=$(date -u +%Y-%m-%dT%H:%M:%S -d '+10 years')
+  now=${5:-$(date -u +%Y-%m-%dT%H:%M:%S -d '-1 day')}
+  until=${6:-$(date -u +%Y-%m-%dT%H:%M:%S -d '+10 years')}
   cat <<XML
 <?xml version="1.0" encoding="UTF-8"?>
 <dds xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"
@@ -179,5 +180,9 @@ if $fixtures; then
   permissions_xml pai "rsms/*" "rsms/*" "*" >"$f/forged_pai.permissions.xml"
   sign rogue_ca "$f/forged_pai.permissions.xml" "$f/forged_pai.permissions.p7s"
   sign rogue_ca "$dir/governance.xml" "$f/forged_governance.p7s"
+  # Genuine estimation permissions whose grant ended in 2020.
+  permissions_xml estimation "${publish[estimation]}" "${subscribe[estimation]}" "*" 2019-01-01T00:00:00 \
+    2020-01-01T00:00:00 >"$f/expired_grant.permissions.xml"
+  sign permissions_ca "$f/expired_grant.permissions.xml" "$f/expired_grant.permissions.p7s"
 fi
 echo "$0: test PKI in $dir (roles: ${roles[*]})"

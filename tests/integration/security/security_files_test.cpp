@@ -101,6 +101,18 @@ TEST(SecurityFiles, AnExpiredOrNotYetValidCertificateIsRefusedWithItsDate) {
   EXPECT_NE(early.find("is not valid before"), std::string::npos) << early;
 }
 
+TEST(SecurityFiles, AGrantOutsideItsValidityIsRefused) {
+  RSMS_VERIFIES("LLR-SEC-005");
+  const TestPki pki;
+  const auto r = refusal_with(pki, "expired-grant", "estimation.permissions.p7s",
+                              pki.fixture("expired_grant.permissions.p7s"), "estimation");
+  EXPECT_TRUE(r.says("permissions " + r.dir +
+                     "/estimation.permissions.p7s: the grant for "
+                     "'CN=rsms-estimation,O=RSMS test PKI,C=DE' is valid from 2019-01-01T00:00:00 to "
+                     "2020-01-01T00:00:00 UTC, not now"))
+      << r.why;
+}
+
 TEST(SecurityFiles, ACertificateFromAnotherCaIsRefused) {
   RSMS_VERIFIES("LLR-SEC-005");
   const TestPki pki;
