@@ -1,5 +1,6 @@
 #include "platform/dds/participant.hpp"
 
+#include <fastdds/rtps/attributes/ServerAttributes.h>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
@@ -92,6 +93,23 @@ void apply_network(fdds::DomainParticipantQos& qos, const std::string& profile, 
   }
 }
 
+// Makes the participant a client of the discovery servers `servers` names ("ip:port;ip:port", position =
+// server id, as `fastdds discovery -i ID` expects): SPDP then goes to them by unicast, no multicast needed.
+void apply_discovery_servers(fdds::DomainParticipantQos& qos, const std::string& profile, const std::string& servers) {
+  if (servers.empty()) return;
+  if (profile == kLoopbackProfile) {
+    throw DdsError("DDS discovery servers were named (RSMS_DDS_DISCOVERY_SERVER) with the loopback profile " + profile +
+                   ": select a deployment profile (RSMS_DDS_PROFILE=deployment)");
+  }
+  eprosima::fastdds::rtps::RemoteServerList_t list;
+  if (!eprosima::fastdds::rtps::load_environment_server_info(servers, list) || list.empty()) {
+    throw DdsError("DDS discovery servers '" + servers + "': expected ip:port, ';'-separated (position = server id)");
+  }
+  auto& discovery = qos.wire_protocol().builtin.discovery_config;
+  discovery.discoveryProtocol = eprosima::fastrtps::rtps::DiscoveryProtocol_t::CLIENT;
+  discovery.m_DiscoveryServers = list;
+}
+
 // Loads each profiles file once per process (the factory keeps them for every later participant).
 void load_profiles_once(const std::string& file) {
   static std::mutex mutex;
@@ -122,6 +140,11 @@ DdsParticipant::DdsParticipant(const ParticipantOptions& options)
   }
   apply_network(qos, profile_, options.domain_id, list_or_env(options.interfaces, "RSMS_DDS_INTERFACES"),
                 list_or_env(options.initial_peers, "RSMS_DDS_PEERS"));
+  const char* servers_env = std::getenv("RSMS_DDS_DISCOVERY_SERVER");
+  apply_discovery_servers(qos, profile_,
+                          !options.discovery_servers.empty() ? options.discovery_servers
+                          : servers_env != nullptr           ? std::string(servers_env)
+                                                             : std::string());
   qos.name(options.name);
   if (!options.security_dir.empty()) {
     const SecurityFiles files = security_files(options.security_dir, options.security_role);

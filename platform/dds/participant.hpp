@@ -39,6 +39,9 @@ struct ParticipantOptions {
   // $RSMS_DDS_PEERS (comma-separated), else the profile's own.
   std::vector<std::string> interfaces;
   std::vector<std::string> initial_peers;
+  // A non-loopback profile only: the discovery servers this participant is a client of ("ip:port;ip:port",
+  // position = server id). Empty: $RSMS_DDS_DISCOVERY_SERVER, else none.
+  std::string discovery_servers;
   std::string profiles_file;  // empty: default_profiles_file()
   std::string partition;      // empty: the default partition; tests use a unique one
   std::string name = "rsms";  // participant name seen by discovery tools

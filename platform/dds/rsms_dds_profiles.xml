@@ -47,7 +47,7 @@
     <!-- Deployment: across hosts on the flight-test network, UDP only (shared memory is same-host only).
          Selected without recompiling: RSMS_DDS_PROFILE=deployment (RSMS_DDS_INTERFACES=addr[,addr] replaces the
          whitelist; RSMS_DDS_PEERS=addr[,addr] adds unicast discovery peers where multicast does not pass; a
-         discovery server: ROS_DISCOVERY_SERVER, see platform/docs/README.md "Across hosts"). SPDP multicast
+         discovery server: RSMS_DDS_DISCOVERY_SERVER=ip:port, see platform/docs/README.md "Across hosts"). SPDP multicast
          (239.255.0.1) stays on for networks that carry it. -->
     <participant profile_name="rsms.participant.deployment">
       <rtps>

@@ -59,12 +59,16 @@ struct Options {
   std::string cameras = "projected";  // what the cameras see: projected centroids or rendered images
   std::string from_recording;         // feed the cameras with this recording's blobs instead of projected ones
   bool publish = false;               // also publish every StereoCentroids on DDS
+  int wait_for_readers = 0;           // with publish: start triggering once this many readers have matched
   dds::ParticipantOptions dds;        // domain, partition, security (with publish)
 };
 
 // With --publish: how long discovery may settle before the first trigger, so that subscribers already on the bus
 // (estimation, health) have matched this new participant and miss no VOLATILE sample (as `rsms run` does).
 constexpr auto kDiscoverySettle = std::chrono::milliseconds(1500);
+// --wait-for-readers: how often the match count is looked at, and for how long at most.
+constexpr auto kReaderPoll = std::chrono::milliseconds(50);
+constexpr int kReaderPollLimit = 600;  // 30 s
 
 // A memory growth allowance for the flat-memory check (heap noise of the allocator and Asio's handler
 // recycling); a per-trigger leak of even 100 bytes exceeds it within a 10-minute run.
@@ -92,16 +96,21 @@ class SimulatedAcquisitionRun {
                   (options_.dds.partition + security_note(options_.dds)).c_str(),
                   std::chrono::duration<double>(kDiscoverySettle).count());
       std::fflush(stdout);
-      settle_.expires_after(kDiscoverySettle);
-      settle_.async_wait([this](const boost::system::error_code& ec) {
-        if (!ec && !finishing_) begin();
-      });
+      if (options_.wait_for_readers > 0) {
+        wait_for_readers(0);
+      } else {
+        settle_.expires_after(kDiscoverySettle);
+        settle_.async_wait([this](const boost::system::error_code& ec) {
+          if (!ec && !finishing_) begin();
+        });
+      }
     } else {
       begin();
     }
     runtime_.run();
     progress_.cancel();
     end_.cancel();
+    if (readers_missing_) return kExitFailure;
     memory_end_ = read_memory();
     return report(summary_json);
   }
@@ -154,6 +163,30 @@ class SimulatedAcquisitionRun {
         std::fflush(stdout);
       });
       schedule_progress(timer, n + 1);
+    });
+  }
+
+  // --wait-for-readers N: the first trigger once N readers (estimation, health, ...) have matched the
+  // StereoCentroids writer, however long discovery takes (a discovery server, a slow network), at most 30 s.
+  void wait_for_readers(int polls) {
+    const int matched = writer_->matched_readers();
+    if (matched >= options_.wait_for_readers) {
+      std::printf("rsms acquisition: %d StereoCentroids reader(s) matched after %.2f s\n", matched,
+                  std::chrono::duration<double>(kReaderPoll * polls).count());
+      std::fflush(stdout);
+      begin();
+      return;
+    }
+    if (polls >= kReaderPollLimit) {
+      std::fprintf(stderr, "rsms acquisition: only %d of %d StereoCentroids readers matched within %.0f s\n", matched,
+                   options_.wait_for_readers, std::chrono::duration<double>(kReaderPoll * polls).count());
+      readers_missing_ = true;
+      finish();
+      return;
+    }
+    settle_.expires_after(kReaderPoll);
+    settle_.async_wait([this, polls](const boost::system::error_code& ec) {
+      if (!ec && !finishing_) wait_for_readers(polls + 1);
     });
   }
 
@@ -353,6 +386,7 @@ class SimulatedAcquisitionRun {
   Memory memory_start_, memory_warm_, memory_end_;
   double elapsed_s_ = 0.0;
   bool finishing_ = false;
+  bool readers_missing_ = false;  // --wait-for-readers gave up: the run fails
 };
 
 }  // namespace
@@ -378,6 +412,9 @@ int run_acquisition(const std::vector<std::string>& args) {
       "publish", po::bool_switch(&o.publish),
       "also publish every StereoCentroids (MISSING records included) on DDS, for `rsms estimation` and\n"
       "`rsms health` in other processes (the first trigger after 1.5 s of discovery)")(
+      "wait-for-readers", po::value<int>(&o.wait_for_readers)->default_value(0),
+      "with --publish: the first trigger once N StereoCentroids readers have matched instead of after 1.5 s\n"
+      "(at most 30 s, then exit 1): no record is lost to a discovery slower than the settle time")(
       "summary-json", po::value<std::string>(), "also write the summary to this JSON file");
   add_dds_options(options, "acquisition");  // with --publish
   const auto parsed = parse_options(
@@ -422,6 +459,11 @@ int run_acquisition(const std::vector<std::string>& args) {
   if (!o.publish && (!vm["domain"].defaulted() || !vm["partition"].defaulted() || vm.count("secure") != 0)) {
     return report_usage_error("acquisition", "--domain, --partition and --secure go with --publish");
   }
+  if (o.wait_for_readers < 0 || o.wait_for_readers > 64) {
+    return report_usage_error("acquisition", "--wait-for-readers must be in 0..64");
+  }
+  if (o.wait_for_readers > 0 && !o.publish)
+    return report_usage_error("acquisition", "--wait-for-readers goes with --publish");
   o.dds = dds_participant_options(vm, "rsms-acquisition");
   if (!(o.processing_delay_ms >= 0.0 && o.processing_delay_ms <= 1000.0)) {
     return report_usage_error("acquisition", "--processing-delay-ms must be in [0, 1000]");

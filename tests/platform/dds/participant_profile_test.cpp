@@ -133,3 +133,40 @@ TEST(ParticipantProfile, UnknownProfileAndMisuseAreRefusedNamingThem) {
 }
 
 }  // namespace
+
+TEST(ParticipantProfile, DiscoveryServersMakeTheParticipantAClientOrAreRefusedNamingThem) {
+  RSMS_VERIFIES("LLR-DDS-007");
+  using eprosima::fastrtps::rtps::DiscoveryProtocol_t;
+  auto options = test_options("rsms-ds-client");
+  options.profile = "deployment";
+  options.interfaces = {"127.0.0.1"};
+  options.discovery_servers = "127.0.0.1:11811;127.0.0.1:11812";
+  {
+    rsms::dds::DdsParticipant p(options);
+    const auto& discovery = p.participant()->get_qos().wire_protocol().builtin.discovery_config;
+    EXPECT_EQ(discovery.discoveryProtocol, DiscoveryProtocol_t::CLIENT);
+    ASSERT_EQ(discovery.m_DiscoveryServers.size(), 2U);
+    EXPECT_EQ(discovery.m_DiscoveryServers.front().metatrafficUnicastLocatorList.begin()->port, 11811U);
+  }
+  {
+    const ScopedEnv servers("RSMS_DDS_DISCOVERY_SERVER", "127.0.0.1:11811");
+    options.discovery_servers.clear();
+    rsms::dds::DdsParticipant p(options);
+    EXPECT_EQ(p.participant()->get_qos().wire_protocol().builtin.discovery_config.discoveryProtocol,
+              DiscoveryProtocol_t::CLIENT);
+  }
+  options.discovery_servers = "not-an-address:port";
+  try {
+    rsms::dds::DdsParticipant p(options);
+    FAIL() << "a malformed server list was accepted";
+  } catch (const rsms::dds::DdsError& e) {
+    EXPECT_NE(std::string(e.what()).find("not-an-address:port"), std::string::npos) << e.what();
+  }
+  auto loopback = test_options("rsms-ds-loopback");
+  loopback.discovery_servers = "127.0.0.1:11811";
+  EXPECT_THROW(rsms::dds::DdsParticipant p(loopback), rsms::dds::DdsError);
+  // Without servers the participant keeps multicast (SIMPLE) discovery.
+  rsms::dds::DdsParticipant simple(test_options("rsms-ds-none"));
+  EXPECT_EQ(simple.participant()->get_qos().wire_protocol().builtin.discovery_config.discoveryProtocol,
+            DiscoveryProtocol_t::SIMPLE);
+}
