@@ -148,11 +148,13 @@ std::time_t xml_time(const std::string& text) {
   return timegm(&tm);
 }
 
-// A grant of `permissions` names the certificate's subject and is valid at `now`.
+// A grant of `permissions` names the certificate's subject and is valid at `now` (as Fast DDS takes the first
+// grant that does both). Subjects are compared as sets of type=value attributes; escaped commas are not supported.
 void check_grant(const SecurityFiles& files, const std::string& permissions, const std::string& subject,
                  std::time_t now) {
   const auto wanted = name_attributes(subject);
   std::vector<std::string> others;
+  std::string out_of_time;  // why the last grant for this subject did not apply
   std::size_t at = 0;
   for (;;) {
     std::size_t end = 0;
@@ -169,16 +171,16 @@ void check_grant(const SecurityFiles& files, const std::string& permissions, con
     const std::time_t b = xml_time(not_before);
     const std::time_t e = xml_time(not_after);
     if (b < 0 || e < 0) {
-      throw SecurityError("permissions " + files.permissions + ": the grant for '" + subject +
-                          "' has no readable validity (not_before '" + not_before + "', not_after '" + not_after +
-                          "')");
+      out_of_time = "permissions " + files.permissions + ": the grant for '" + subject +
+                    "' has no readable validity (not_before '" + not_before + "', not_after '" + not_after + "')";
+    } else if (now < b || now > e) {
+      out_of_time = "permissions " + files.permissions + ": the grant for '" + subject + "' is valid from " +
+                    not_before + " to " + not_after + " UTC, not now";
+    } else {
+      return;
     }
-    if (now < b || now > e) {
-      throw SecurityError("permissions " + files.permissions + ": the grant for '" + subject + "' is valid from " +
-                          not_before + " to " + not_after + " UTC, not now");
-    }
-    return;
   }
+  if (!out_of_time.empty()) throw SecurityError(out_of_time);
   std::string named;
   for (const auto& o : others) named += (named.empty() ? "" : ", ") + o;
   throw SecurityError("permissions " + files.permissions + " do not match the certificate " + files.certificate +
