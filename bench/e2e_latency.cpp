@@ -65,6 +65,7 @@
 #include "platform/dds/participant.hpp"
 #include "platform/dds/typed_reader.hpp"
 #include "platform/dds/typed_writer.hpp"
+#include "platform/runtime/realtime.hpp"
 #include "rsms_idl/BladeStatePubSubTypes.h"
 #include "rsms_idl/StereoCentroidsPubSubTypes.h"
 #include "simulation/projected_blob_source.hpp"
@@ -80,7 +81,7 @@ using Writer = rsms::dds::TypedWriter<rsms::StereoCentroidsPubSubType>;
 
 constexpr const char* kUsage =
     "usage: rsms_e2e_latency [--samples N] [--warmup N] [--rate HZ] [--mode same-process|two-process]\n"
-    "                        [--domain D] [--noise-px SIGMA] [--secure DIR] [--json FILE]\n"
+    "                        [--domain D] [--noise-px SIGMA] [--secure DIR] [--realtime PRIO] [--json FILE]\n"
     "\n"
     "End-to-end latency of the RSMS host path (camera-link bytes written into two pseudo-terminals ->\n"
     "AcquisitionComponent -> StereoCentroids on the project's DDS writer -> a DDS reader) beside Fast DDS's\n"
@@ -97,6 +98,8 @@ constexpr const char* kUsage =
     "  --noise-px S  centroid noise of the virtual rig's cameras, 1-sigma px (default 0.05, 0..1)\n"
     "  --secure DIR  DDS Security with the files in DIR: the publisher as role run, the reader as recorder\n"
     "                (platform/dds/docs/security.md; make a test set with platform/dds/security/make_test_pki.sh)\n"
+    "  --realtime P  run every thread of both processes at SCHED_FIFO priority P (1..99; root), as the airborne\n"
+    "                processes do with `rsms run --realtime P`: on a loaded machine the tail is scheduling\n"
     "  --json FILE   also write the results as JSON\n"
     "Prints p50/p90/p99/max per path and the ratios of the RSMS p99 to the bare p99. Exit 0 when every measured\n"
     "sample of every path arrived and every BladeState is VALID, 1 otherwise, 2 on a usage error.\n";
@@ -127,8 +130,9 @@ struct Options {
   std::string partition;
   double deadline_s = 60.0;
   TopicKind topic = TopicKind::kCentroids;
-  double noise_px = 0.05;  // centroid noise of the virtual rig's cameras, 1-sigma px
-  std::string secure_dir;  // DDS Security files (platform/dds/docs/security.md); empty: unsecured
+  double noise_px = 0.05;     // centroid noise of the virtual rig's cameras, 1-sigma px
+  int realtime_priority = 0;  // SCHED_FIFO priority of every thread (0: the normal scheduler)
+  std::string secure_dir;     // DDS Security files (platform/dds/docs/security.md); empty: unsecured
 };
 
 // The same blobs for both paths: eight disks per camera, as the throughput tool uses.
@@ -825,6 +829,9 @@ std::optional<Options> parse(int argc, char** argv, std::string& error) {
       o.partition = v;
     } else if (a == "--secure") {
       o.secure_dir = v;
+    } else if (a == "--realtime") {
+      if (!numeric || x < 1 || x > 99) return bad("1..99");
+      o.realtime_priority = static_cast<int>(x);
     } else if (a == "--noise-px") {
       if (!numeric || x < 0 || x > 1) return bad("0..1 px");
       o.noise_px = x;
@@ -860,6 +867,8 @@ int main(int argc, char** argv) {
   const Options& o = *parsed;
   ::signal(SIGPIPE, SIG_IGN);  // a subscriber that died must not kill us mid-write
   try {
+    // Before any participant or thread exists: they, and the forked subscriber, inherit the policy.
+    if (o.realtime_priority > 0) rsms::platform::run_realtime(o.realtime_priority);
     if (o.subscriber) return run_subscriber(o);
 
     const PathResult rsms_path = run_rsms_path(o, false);
@@ -887,8 +896,9 @@ int main(int argc, char** argv) {
 
     std::printf(
         "rsms_e2e_latency: %s, %zu samples (+%zu warm-up) per path at %.0f Hz, domain %d, UDPv4 loopback "
-        "(rsms.participant.loopback)%s; rsms::StereoCentroids 8 + 8 blobs, rsms::BladeState\n",
-        mode, o.samples, o.warmup, o.rate_hz, o.domain, o.secure_dir.empty() ? "" : ", DDS Security (encrypted)");
+        "(rsms.participant.loopback)%s%s; rsms::StereoCentroids 8 + 8 blobs, rsms::BladeState\n",
+        mode, o.samples, o.warmup, o.rate_hz, o.domain, o.secure_dir.empty() ? "" : ", DDS Security (encrypted)",
+        o.realtime_priority > 0 ? (", SCHED_FIFO " + std::to_string(o.realtime_priority)).c_str() : "");
     std::printf("%-50s %11s %9s %9s %9s %9s\n", "path (latency in us)", "received", "p50", "p90", "p99", "max");
     const std::array<std::pair<const PathResult*, const char*>, 4> rows{{
         {&rsms_path, "RSMS pty bytes -> StereoCentroids reader"},
@@ -934,6 +944,7 @@ int main(int argc, char** argv) {
       f << "{\"tool\": \"rsms_e2e_latency\", \"mode\": \"" << mode << "\", \"samples\": " << o.samples
         << ", \"warmup\": " << o.warmup << ", \"rate_hz\": " << json::number(o.rate_hz) << ", \"domain\": " << o.domain
         << ", \"secure\": " << (o.secure_dir.empty() ? "false" : "true")
+        << ", \"realtime_priority\": " << o.realtime_priority
         << ", \"message\": \"rsms::StereoCentroids, 8 blobs per camera; rsms::BladeState\", \"transport\": "
            "\"UDPv4 on 127.0.0.1 (rsms.participant.loopback, no shared memory)\", \"clock\": \"CLOCK_MONOTONIC\",\n"
            " \"paths\": {\n  \"rsms\": "

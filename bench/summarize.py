@@ -151,7 +151,7 @@ def scaling_of(gb):
 def latency_of(raw):
     """The latency tool's reports, one stage per mode."""
     stages = []
-    for mode in ("same-process", "two-process"):
+    for mode in ("same-process", "two-process", "two-process-realtime"):
         path = raw / f"e2e_latency_{mode}.json"
         if not path.exists():
             continue
@@ -163,7 +163,8 @@ def latency_of(raw):
         r, b = data["paths"]["rsms"], data["paths"]["fastdds_bare"]
         stages.append({
             "name": f"End-to-end host latency, {mode} (pty bytes in -> DDS subscriber)",
-            "benchmark": f"rsms_e2e_latency --mode {mode}", "time": "latency", "mode": mode,
+            "benchmark": ("rsms_e2e_latency --mode two-process --realtime 50" if mode.endswith("realtime")
+                          else f"rsms_e2e_latency --mode {mode}"), "time": "latency", "mode": mode,
             "note": f"{data['samples']} samples at {data['rate_hz']:g} Hz, {data['transport']}",
             "median_ns": r["p50_ns"], "p90_ns": r["p90_ns"], "p99_ns": r["p99_ns"], "max_ns": r["max_ns"],
             "received": r["received"], "measured": r["measured"],
@@ -283,15 +284,20 @@ def targets_of(stages, latency):
     add("Frame decoding >= 5 M frames/s", f"{rate / 1e6:.1f} M frames/s" if rate else "not measured",
         rate >= 5e6 if rate else None, "BM_DecodeFrames (1000 frames per iteration)")
     two = next((s for s in latency if s["mode"] == "two-process"), None)
-    if two and two.get("issue6") and two.get("blade_state") and two.get("bare_blade_state"):
-        i6, bl, bb = two["issue6"], two["blade_state"], two["bare_blade_state"]
+    # The target is judged on the airborne configuration (SCHED_FIFO) when it was measured; the normal
+    # scheduler's figure is shown beside it.
+    for run in [s for s in latency if s["mode"] in ("two-process-realtime", "two-process")]:
+        if not (run.get("issue6") and run.get("blade_state") and run.get("bare_blade_state")):
+            continue
+        i6, bl, bb = run["issue6"], run["blade_state"], run["bare_blade_state"]
         complete = bl["received"] == bl["measured"] and bb["received"] == bb["measured"]
-        add("End-to-end host latency p99 <= 0.3 ms across processes (frame bytes read -> BladeState)",
+        how = "SCHED_FIFO 50, as deployed" if run["mode"].endswith("realtime") else "normal scheduler"
+        add(f"End-to-end host latency p99 <= 0.3 ms across processes (frame bytes read -> BladeState; {how})",
             f"{i6['p99_ns'] / 1e3:.0f} us (p50 {i6['p50_ns'] / 1e3:.0f} us)", i6["p99_ns"] <= 300000 and complete,
-            "rsms_e2e_latency --mode two-process")
-        add("... within 3x of Fast DDS's bare one-way p99 for the same message (BladeState)",
+            run["benchmark"])
+        add(f"... within 3x of Fast DDS's bare one-way p99 for the same message (BladeState; {how})",
             f"{i6['ratio_p99']:.2f} x (bare p99 {i6['bare_p99_ns'] / 1e3:.0f} us)",
-            i6["ratio_p99"] <= 3.0 and complete, "rsms_e2e_latency --mode two-process")
+            i6["ratio_p99"] <= 3.0 and complete, run["benchmark"])
     if two:
         complete = two["received"] == two["measured"] and two["peer_received"] == two["measured"]
         add("Pty bytes written -> StereoCentroids p99 <= 0.3 ms across processes", f"{two['p99_ns'] / 1e3:.0f} us",

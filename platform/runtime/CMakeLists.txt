@@ -1,2 +1,2 @@
-# The Asio runtime: io_context, strands, termination signals.
-rsms_add_library(rsms_platform_runtime SOURCES runtime.cpp DEPS Boost::boost Threads::Threads)
+# The Asio runtime: io_context, strands, termination signals; real-time scheduling.
+rsms_add_library(rsms_platform_runtime SOURCES runtime.cpp realtime.cpp DEPS Boost::boost Threads::Threads)

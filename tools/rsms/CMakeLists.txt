@@ -28,3 +28,4 @@ target_link_libraries(rsms PRIVATE rsms_image_renderer opencv_imgcodecs)
 target_sources(rsms PRIVATE cmd_health.cpp)  # health: the health component in its own process
 target_link_libraries(rsms PRIVATE rsms_health_component)  # health, run
 target_sources(rsms PRIVATE dds_options.cpp)  # --domain, --partition, --secure of every command on the bus
+target_sources(rsms PRIVATE realtime_option.cpp)  # --realtime of the airborne commands

@@ -22,6 +22,7 @@
 #include "tools/rsms/command_line.hpp"
 #include "tools/rsms/dds_options.hpp"
 #include "tools/rsms/json_writer.hpp"
+#include "tools/rsms/realtime_option.hpp"
 #include "tools/run/simulated_acquisition.hpp"
 
 namespace po = boost::program_options;
@@ -417,6 +418,7 @@ int run_acquisition(const std::vector<std::string>& args) {
       "(at most 30 s, then exit 1): no record is lost to a discovery slower than the settle time")(
       "summary-json", po::value<std::string>(), "also write the summary to this JSON file");
   add_dds_options(options, "acquisition");  // with --publish
+  add_realtime_option(options);
   const auto parsed = parse_options(
       "acquisition",
       "--simulate [--duration S] [--rpm R] [--byte-error-rate X] [--drop-rate Y] [--seed N] [--cameras "
@@ -464,6 +466,7 @@ int run_acquisition(const std::vector<std::string>& args) {
   }
   if (o.wait_for_readers > 0 && !o.publish)
     return report_usage_error("acquisition", "--wait-for-readers goes with --publish");
+  apply_realtime_option(vm);  // before any participant or thread exists
   o.dds = dds_participant_options(vm, "rsms-acquisition");
   if (!(o.processing_delay_ms >= 0.0 && o.processing_delay_ms <= 1000.0)) {
     return report_usage_error("acquisition", "--processing-delay-ms must be in [0, 1000]");

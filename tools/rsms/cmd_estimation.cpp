@@ -11,6 +11,7 @@
 #include "simulation/virtual_installation.hpp"
 #include "tools/rsms/command_line.hpp"
 #include "tools/rsms/dds_options.hpp"
+#include "tools/rsms/realtime_option.hpp"
 
 namespace po = boost::program_options;
 
@@ -26,6 +27,7 @@ int run_estimation(const std::vector<std::string>& args) {
       "duration", po::value<double>()->default_value(0.0), "stop after S seconds (0: run until Ctrl-C)")(
       "summary-json", po::value<std::string>(), "write the sample counts to FILE at the end");
   add_dds_options(options, "estimation");
+  add_realtime_option(options);
   const auto parsed = parse_options(
       "estimation", "[--role primary|backup] [--domain N] [--secure DIR] [--calib FILE --target FILE] [--duration S]",
       "The estimation component in its own process: StereoCentroids in, BladeState and RotorHarmonics out.", options,
@@ -54,6 +56,7 @@ int run_estimation(const std::vector<std::string>& args) {
     target = simulation::target_for(rig, estimation::Pattern::C);
   }
 
+  apply_realtime_option(vm);  // before any participant or thread exists
   platform::Runtime runtime(1);
   const dds::ParticipantOptions dds_options = dds_participant_options(vm, "rsms-estimation-" + role_text);
   dds::DdsParticipant participant(dds_options);

@@ -16,6 +16,7 @@
 #include "tools/rsms/command_line.hpp"
 #include "tools/rsms/dds_options.hpp"
 #include "tools/rsms/json_writer.hpp"
+#include "tools/rsms/realtime_option.hpp"
 
 namespace po = boost::program_options;
 
@@ -66,6 +67,7 @@ int run_health(const std::vector<std::string>& args) {
       "summary-json", po::value<std::string>(), "write the summary (records seen, HealthStatus by state) to FILE")(
       "quiet", "no line per window (the summary only)");
   add_dds_options(options, "health");
+  add_realtime_option(options);
   const auto parsed = parse_options(
       "health", "[--domain N] [--secure DIR] [--partition P] [--window S] [--duration S] [--summary-json FILE]",
       "The health component in its own process: subscribes to StereoCentroids (acquisition) and BladeState\n"
@@ -82,6 +84,7 @@ int run_health(const std::vector<std::string>& args) {
   if (!(window_s >= 0.1 && window_s <= 60.0)) throw UsageError{"--window must be in [0.1, 60] s"};
   const bool quiet = vm.count("quiet") != 0;
 
+  apply_realtime_option(vm);  // before any participant or thread exists
   platform::Runtime runtime(1);
   const dds::ParticipantOptions dds_options = dds_participant_options(vm, "rsms-health");
   dds::DdsParticipant participant(dds_options);

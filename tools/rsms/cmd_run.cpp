@@ -26,6 +26,7 @@
 #include "tools/pai/pai_model.hpp"
 #include "tools/rsms/command_line.hpp"
 #include "tools/rsms/dds_options.hpp"
+#include "tools/rsms/realtime_option.hpp"
 #include "tools/run/run_config.hpp"
 #include "tools/run/simulated_acquisition.hpp"
 
@@ -75,6 +76,7 @@ int run_run(const std::vector<std::string>& args) {
       "summary-json", po::value<std::string>(), "write the run summary to FILE")(
       "quiet", "no line per revolution (the summary only)");
   add_dds_options(options, "run");
+  add_realtime_option(options);
   const auto parsed = parse_options(
       "run", "[--duration S] [--config FILE] [--domain N] [--secure DIR] [--blade N] [--summary-json FILE]",
       "The main job: the whole chain on the built-in virtual rig (rotor, trigger generator, simulated cameras on\n"
@@ -101,6 +103,7 @@ int run_run(const std::vector<std::string>& args) {
   if (config_text.empty()) config_text = tools::to_yaml(config);
   const bool quiet = vm.count("quiet") != 0;
 
+  apply_realtime_option(vm);  // before any participant or thread exists
   platform::Runtime runtime(1);
   const dds::ParticipantOptions dds_options = dds_participant_options(vm, "rsms-run");
   dds::DdsParticipant participant(dds_options);
