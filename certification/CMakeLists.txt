@@ -9,6 +9,7 @@ add_custom_target(certification
           --source ${PROJECT_SOURCE_DIR} --build ${CMAKE_BINARY_DIR} --rsms $<TARGET_FILE:rsms>
           --coverage-build ${RSMS_COVERAGE_BUILD_DIR} --out ${CMAKE_BINARY_DIR}/certification
   DEPENDS rsms
+  WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
   USES_TERMINAL
   VERBATIM
   COMMENT "certification package: coverage build, whole test suite, campaigns, trace and report")

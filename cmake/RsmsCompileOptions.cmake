@@ -11,13 +11,14 @@ if(RSMS_SANITIZE)
   target_link_options(rsms_project_options INTERFACE -fsanitize=address,undefined)
 endif()
 
-# Structural coverage (certification/docs/README.md, "Structural coverage"): gcov instrumentation at -O0 so that
-# every statement and branch of the source maps onto the object code; NDEBUG stays as in the delivered build
-# (RelWithDebInfo), so the measured branches are the delivered ones. Generated code (idl/) does not link this
-# target and is not instrumented. Used by the `certification` target in its own build folder.
-option(RSMS_COVERAGE "Instrument project code for gcov/gcovr structural coverage (--coverage -O0)" OFF)
+# Structural coverage (certification/docs/README.md, "Structural coverage"): the airborne libraries (components/,
+# platform/, health/) are instrumented for gcov at -O0, so that every statement and branch of the source maps
+# onto the object code; NDEBUG stays as in the delivered build (RelWithDebInfo), so the measured branches are the
+# delivered ones. Ground code and the tests keep the build's optimisation (at -O0 the renderer made the image
+# tests run past their time-outs); they link the gcov runtime only. Generated code (idl/) is not instrumented.
+# Used by the `certification` target in its own build folder.
+option(RSMS_COVERAGE "Instrument airborne code for gcov/gcovr structural coverage (--coverage -O0)" OFF)
 if(RSMS_COVERAGE)
-  target_compile_options(rsms_project_options INTERFACE --coverage -O0 -fprofile-abs-path)
   target_link_options(rsms_project_options INTERFACE --coverage)
 endif()
 
@@ -33,4 +34,8 @@ function(rsms_add_library name)
   add_library(${name} STATIC ${ARG_SOURCES})
   target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR})
   target_link_libraries(${name} PUBLIC ${ARG_DEPS} PRIVATE rsms_project_options)
+  file(RELATIVE_PATH folder ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
+  if(RSMS_COVERAGE AND folder MATCHES "^(components|platform|health)(/|$)")
+    target_compile_options(${name} PRIVATE --coverage -O0 -fprofile-abs-path)
+  endif()
 endfunction()

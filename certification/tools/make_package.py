@@ -12,6 +12,7 @@ Steps, each timed (the times go into build/certification/package-steps.json and 
 Exit status: the trace tool's (1 on any gap), or the failing step's.
 
 Usage: make_package.py --source DIR --build DIR --rsms FILE [--coverage-build DIR] [--out DIR] [--jobs N]
+                       [--reuse-test-run]
 """
 
 import argparse
@@ -45,29 +46,37 @@ def main(argv):
     parser.add_argument("--coverage-build", type=pathlib.Path)
     parser.add_argument("--out", type=pathlib.Path)
     parser.add_argument("--jobs", type=int, default=os.cpu_count() or 2)
+    parser.add_argument("--reuse-test-run", action="store_true",
+                        help="skip steps 1-2: keep the coverage build's counters and XML of its last run (to redo "
+                             "the report after a change of records or justifications)")
     args = parser.parse_args(argv)
     src, build = args.source.resolve(), args.build.resolve()
     cov = (args.coverage_build or build / "coverage").resolve()
     out = (args.out or build / "certification").resolve()
-    if out.exists():
-        shutil.rmtree(out)
-    (out / "coverage").mkdir(parents=True)
+    out.mkdir(parents=True, exist_ok=True)
+    for old in out.iterdir():  # empty it, but keep the folder (it may be a caller's working directory)
+        shutil.rmtree(old) if old.is_dir() else old.unlink()
+    (out / "coverage").mkdir()
     (out / "campaigns").mkdir()
+    os.chdir(build)
     log = []
     started = time.monotonic()
     python = sys.executable
 
     # 1-2. The instrumented build and its whole test suite. ccache shares objects across folders and clones.
     env = dict(os.environ, CCACHE_BASEDIR=str(src), CCACHE_NOHASHDIR="true")
-    step(log, "configure coverage build", ["cmake", "-S", src, "-B", cov, "-G", "Ninja",
-                                            "-DCMAKE_BUILD_TYPE=RelWithDebInfo", "-DRSMS_COVERAGE=ON"], env=env)
-    step(log, "build coverage build", ["cmake", "--build", cov, "-j", args.jobs], env=env)
-    for gcda in cov.rglob("*.gcda"):
-        gcda.unlink()
-    junit = out / "ctest-junit.xml"
-    tests_code = step(log, "test suite (coverage build)",
-                      ["ctest", "--test-dir", cov, "-j", args.jobs, "--output-on-failure", "--output-junit", junit],
-                      check=False)
+    tests_code = 0
+    if not args.reuse_test_run:
+        step(log, "configure coverage build", ["cmake", "-S", src, "-B", cov, "-G", "Ninja",
+                                                "-DCMAKE_BUILD_TYPE=RelWithDebInfo", "-DRSMS_COVERAGE=ON"], env=env)
+        step(log, "build coverage build", ["cmake", "--build", cov, "-j", args.jobs], env=env)
+        for gcda in cov.rglob("*.gcda"):
+            gcda.unlink()
+        tests_code = step(log, "test suite (coverage build)",
+                          ["ctest", "--test-dir", cov, "-j", args.jobs, "--output-on-failure", "--output-junit",
+                           cov / "ctest-junit.xml"], check=False)
+    if (cov / "ctest-junit.xml").is_file():
+        shutil.copy(cov / "ctest-junit.xml", out / "ctest-junit.xml")
 
     # 3. Coverage of the airborne code. Exception-only branches (the compiler's landing pads) and branches gcov
     #    marks unreachable are not decisions of the source; see certification/docs/README.md.

@@ -121,9 +121,11 @@ class Trace:
         gaps["failing_tests"] = sorted(n for n, c in self.cases.items() if c["verdict"] == "failed")
         gaps["failing_requirements"] = [rid for rid, v in self.verdicts.items() if v == "FAILED" and (
             self.args.complete or "failed" in [self.test_verdict(n) for n in self.tests_of.get(rid, [])])]
-        ran = set(self.cases)
+        ran = {n for n, c in self.cases.items() if c["verdict"] != "skipped"}  # a skipped test verified nothing
         gaps["tests_not_run"] = sorted(n for n, t in self.sources.items()
                                        if n not in ran and t["where"] not in PROBE_SOURCES)
+        gaps["requirements_not_verified"] = [rid for rid, v in self.verdicts.items()
+                                             if v == "NOT RUN" and self.args.complete]
         gaps["coverage"], gaps["unjustified_regions"], gaps["campaigns"] = [], [], []
         if self.args.complete:
             gaps["coverage"] = self.coverage_gaps()
@@ -172,6 +174,7 @@ class Trace:
             "tests_without_requirement": len(self.gaps["tests_without_requirement"]),
             "failing_tests": len(self.gaps["failing_tests"]),
             "tests_not_run": len(self.gaps["tests_not_run"]),
+            "requirements_not_verified": len(self.gaps["requirements_not_verified"]),
             "checker_errors": len(self.gaps["check"]),
             "statement_coverage_pct": pct("statement_coverage_pct"),
             "branch_coverage_pct": pct("branch_coverage_pct"),

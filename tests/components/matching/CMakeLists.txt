@@ -1,4 +1,4 @@
 # rsms_matching_tests: disk matching, 7-of-8 recovery and the sample estimator, driven by the virtual rig.
 rsms_add_test(rsms_matching_tests
-  SOURCES sample_estimator_test.cpp
+  SOURCES sample_estimator_test.cpp recovery_decisions_test.cpp
   DEPS rsms_estimation rsms_simulation)

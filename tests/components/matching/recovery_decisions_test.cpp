@@ -1,0 +1,125 @@
+// The refusals of the measurement core, each driven to its own reason: recovery's INVALID decisions (too many or
+// too few blobs, an implausible best pose, no consistent disk set), the installations the matcher cannot
+// work with, and estimator parameters out of range. Found by the structural-coverage report (certification/).
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "components/estimation/disk_matcher.hpp"
+#include "components/estimation/outlier_recovery.hpp"
+#include "components/estimation/sample_estimator.hpp"
+#include "simulation/accuracy_campaign.hpp"
+#include "tests/support/requirement_tag.hpp"
+
+using namespace rsms;
+
+namespace {
+
+struct Rig {
+  simulation::VirtualInstallation installation = simulation::default_virtual_installation();
+  estimation::TargetModel target = simulation::target_for(installation, estimation::Pattern::C);
+  estimation::MatchingLayout layout = estimation::make_matching_layout(installation.stereo, target);
+
+  // Exact disk centres of both images at a blade pose (deg), kDiskLetters order.
+  std::array<std::vector<Eigen::Vector2d>, 2> centres(double lag, double flap, double pitch) const {
+    const simulation::CentroidProjector projector(installation.stereo, target);
+    const auto uv = projector.project_centres(simulation::blade_rotation(lag, flap, pitch), {0, 0, 0});
+    return {std::vector<Eigen::Vector2d>(uv[0].begin(), uv[0].end()),
+            std::vector<Eigen::Vector2d>(uv[1].begin(), uv[1].end())};
+  }
+  estimation::RecoveryResult recover(const std::vector<Eigen::Vector2d>& left,
+                                     const std::vector<Eigen::Vector2d>& right,
+                                     const estimation::RecoveryParameters& p = {}) const {
+    return estimation::recover_sample(installation.stereo, target, layout, left, right, p);
+  }
+};
+
+template <typename F>
+std::string thrown_message(F&& f) {
+  try {
+    f();
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "(nothing thrown)";
+}
+
+}  // namespace
+
+TEST(RecoveryDecisions, TooManyOrTooFewBlobsAreRefusedWithTheCounts) {
+  RSMS_VERIFIES("LLR-EST-072");
+  const Rig rig;
+  auto [left, right] = rig.centres(3, 5, -8);
+  const std::vector<Eigen::Vector2d> six(left.begin(), left.begin() + 6);
+  auto r = rig.recover(six, right);
+  EXPECT_FALSE(r.recovered);
+  EXPECT_EQ(r.reason, "too few blobs (left 6, right 8, at least 7)");
+  std::vector<Eigen::Vector2d> eleven = right;
+  for (int i = 0; i < 3; ++i) eleven.push_back({50.0 + 40 * i, 60.0});
+  r = rig.recover(left, eleven);
+  EXPECT_FALSE(r.recovered);
+  EXPECT_EQ(r.reason, "too many blobs (left 8, right 11, at most 10)");
+}
+
+TEST(RecoveryDecisions, ABestPoseOutsideThePlausibleRangeIsInvalid) {
+  RSMS_VERIFIES("LLR-EST-071", "HLR-REC-002");
+  const Rig rig;
+  const auto [left, right] = rig.centres(10, 15, -20);
+  estimation::RecoveryParameters p;
+  p.max_abs_angle_deg = 12.0;  // the true pose (pitch -20 deg) is outside: no answer, not a guess
+  const auto r = rig.recover(left, right, p);
+  EXPECT_FALSE(r.recovered);
+  EXPECT_NE(r.reason.find("implausible pose (lag 10.0, flap 15.0, pitch -20.0 deg)"), std::string::npos) << r.reason;
+}
+
+TEST(RecoveryDecisions, SwappedImagesGiveNoConsistentDiskSet) {
+  RSMS_VERIFIES("LLR-EST-071", "HLR-REC-002");
+  const Rig rig;
+  auto [left, right] = rig.centres(3, 5, -8);
+  left.push_back({20.0, 20.0});
+  // Each image's blobs given as the other camera's: no labelling of them fits the rigid target.
+  const auto r = rig.recover(right, left);
+  EXPECT_FALSE(r.recovered);
+  EXPECT_NE(r.reason.find("no consistent disk set: best rigid-fit residual"), std::string::npos) << r.reason;
+}
+
+TEST(RecoveryDecisions, AnInstallationTheMatcherCannotUseIsRefusedNamingTheImage) {
+  RSMS_VERIFIES("LLR-EST-052", "HLR-CFG-001");
+  const Rig rig;
+  const Eigen::Isometry3d left_T_hub = rig.installation.stereo.hub_T_left.inverse();
+  estimation::TargetModel behind = rig.target;
+  for (auto& p : behind.p_f0_hub) {  // the target moved to 2 m behind the left camera
+    p = rig.installation.stereo.hub_T_left * (left_T_hub * p - Eigen::Vector3d(0, 0, 2000.0));
+  }
+  EXPECT_EQ(thrown_message([&] { (void)estimation::make_matching_layout(rig.installation.stereo, behind); }),
+            "matching layout: disk E is behind the left camera at zero angles");
+  estimation::TargetModel turned = rig.target;  // turned a quarter in its own plane: the columns are now rows
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  for (const auto& p : turned.p_f0_hub) centre += p / estimation::kDiskCount;
+  const Eigen::Vector3d normal =
+      (turned.p_f0_hub[1] - turned.p_f0_hub[0]).cross(turned.p_f0_hub[4] - turned.p_f0_hub[0]).normalized();
+  for (auto& p : turned.p_f0_hub) p = centre + Eigen::AngleAxisd(M_PI / 2, normal) * (p - centre);
+  EXPECT_NE(thrown_message([&] {
+              (void)estimation::make_matching_layout(rig.installation.stereo, turned);
+            }).find("do not appear side by side in the left image"),
+            std::string::npos);
+}
+
+TEST(RecoveryDecisions, EstimatorParametersOutOfRangeAreRefusedNamingTheBound) {
+  RSMS_VERIFIES("HLR-CFG-001");
+  const Rig rig;
+  auto refused = [&](auto change) {
+    estimation::EstimatorParameters p;
+    change(p);
+    return thrown_message([&] { (void)estimation::SampleEstimator(rig.installation.stereo, rig.target, p); });
+  };
+  EXPECT_EQ(refused([](auto& p) { p.min_area_px = 10, p.max_area_px = 5; }),
+            "estimator: area limits must satisfy 0 <= min_area_px < max_area_px");
+  EXPECT_EQ(refused([](auto& p) { p.centroid_sigma_px = 0; }), "estimator: centroid_sigma_px must be > 0");
+  EXPECT_EQ(refused([](auto& p) { p.recovery.min_disks = 3; }), "estimator: min_disks must be 4..8");
+  EXPECT_EQ(refused([](auto& p) { p.recovery.max_blobs = 7; }),
+            "estimator: recovery parameters out of range (see outlier_recovery.hpp)");
+  EXPECT_EQ(refused([](auto&) {}), "(nothing thrown)");
+}
