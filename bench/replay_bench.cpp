@@ -162,17 +162,19 @@ void BM_ReadRows_BareSqliteSelect(benchmark::State& state) {
 BENCHMARK(BM_ReadRows_BareSqliteSelect)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // Reprocessing as `rsms replay --reprocess` does it: read, decode, estimate, compare with the recorded angles.
+// Argument: estimating threads (0: one per hardware thread, what the command uses; 1: the sequential peer).
 void BM_Reprocess_Recording(benchmark::State& state) {
   rec::RecordingReader reader(fixture().path);
+  const auto workers = static_cast<unsigned>(state.range(0));
   std::int64_t samples = 0;
   for (auto _ : state) {
-    const auto result = rec::reprocess_recording(reader, false);
+    const auto result = rec::reprocess_recording(reader, false, workers);
     if (result.differing != 0 || result.identical != kSamples) state.SkipWithError("reprocessing differs");
     samples += static_cast<std::int64_t>(result.samples);
   }
   state.SetItemsProcessed(samples);
 }
-BENCHMARK(BM_Reprocess_Recording)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Reprocess_Recording)->ArgName("workers")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // Peer: the bare estimator on the same samples already in memory (the floor for reprocessing).
 void BM_Reprocess_BareEstimatorInMemory(benchmark::State& state) {

@@ -68,9 +68,10 @@ STAGES = [
     ("Recording read-back, 20,000 rows", "rsms_replay_bench", "BM_ReadRows_RecordingReader", "real_time",
      "SELECT + CDR decode",
      [("bare SQLite SELECT of the same rows", "rsms_replay_bench", "BM_ReadRows_BareSqliteSelect")]),
-    ("Reprocessing a recording, 20,000 samples", "rsms_replay_bench", "BM_Reprocess_Recording", "real_time",
-     "read + decode + estimate + compare",
-     [("bare estimator on blobs in memory", "rsms_replay_bench", "BM_Reprocess_BareEstimatorInMemory")]),
+    ("Reprocessing a recording, 20,000 samples", "rsms_replay_bench", "BM_Reprocess_Recording/workers:0", "real_time",
+     "read + decode + estimate + compare, one estimating thread per hardware thread",
+     [("bare estimator on blobs in memory, one thread", "rsms_replay_bench", "BM_Reprocess_BareEstimatorInMemory"),
+      ("the same reprocessing with one estimating thread", "rsms_replay_bench", "BM_Reprocess_Recording/workers:1")]),
 ]
 
 # (title, program, ours family, peer label, peer family): benchmarks with a /N argument.
@@ -307,6 +308,11 @@ def targets_of(stages, latency):
             "rsms_e2e_latency --mode two-process")
     else:
         add("End-to-end host latency p99 <= 0.3 ms across processes", "not measured", None, "rsms_e2e_latency")
+    rep = find(stages, "rsms_replay_bench/BM_Reprocess_Recording/workers:0")
+    v = rep["median_ns"] if rep else None
+    rate = 20000 / (v * 1e-9) if v else None  # the bench's recording holds 20,000 samples
+    add("Replay reprocessing >= 200,000 samples/s", f"{rate / 1e3:,.0f} k samples/s" if rate else "not measured",
+        rate >= 2e5 if rate else None, "BM_Reprocess_Recording/workers:0 (20,000 samples)")
     return out
 
 
