@@ -14,7 +14,7 @@ target_link_libraries(rsms_sample_estimation_bench PRIVATE rsms_simulation rsms_
 # rsms_acquisition_throughput: ptys -> paired StereoCentroids at 10,000 stereo frames/s on one core (LLR-ACQ-023).
 add_executable(rsms_acquisition_throughput acquisition_throughput.cpp)
 target_link_libraries(rsms_acquisition_throughput PRIVATE rsms_acquisition_component rsms_simulated_cameras
-  rsms_project_options)
+  rsms_estimation_stage rsms_simulation rsms_rotor_model rsms_project_options)
 # rsms_blob_extraction_bench: the smart camera firmware model vs OpenCV's blob paths on one 640 x 480 target image (LLR-CAM-007).
 add_executable(rsms_blob_extraction_bench blob_extraction_bench.cpp)
 target_link_libraries(rsms_blob_extraction_bench PRIVATE rsms_smart_camera opencv_imgproc opencv_features2d

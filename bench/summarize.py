@@ -208,6 +208,31 @@ def throughput_of(raw):
     }
 
 
+def chain_scaling_of(raw):
+    """The host chain (acquisition + estimation, one thread) per number of blades and image rate."""
+    rows = []
+    for path in sorted(raw.glob("chain_b*_r*.txt")):
+        m = re.match(r"chain_b(\d+)_r(\d+)\.txt", path.name)
+        text = path.read_text()
+
+        def grab(pattern, cast=float):
+            g = re.search(pattern, text)
+            return cast(g.group(1)) if g else None
+
+        rows.append({
+            "blades": int(m.group(1)), "rate_hz": int(m.group(2)),
+            "achieved_per_blade_hz": grab(r"-> (\d+) paired stereo frames/s per blade"),
+            "core_percent": grab(r"wall = (\d+) % of one core"),
+            "core_percent_per_blade": grab(r"per blade: ([0-9.]+) % of one core"),
+            "cpu_us_per_frame": grab(r"\(([0-9.]+) us per stereo frame\)"),
+            "missing": grab(r"MISSING (\d+)", int),
+            "valid": grab(r"(\d+) of \d+ samples VALID", int), "samples": grab(r"\d+ of (\d+) samples VALID", int),
+            "passed": "PASSED" in text,
+        })
+    rows.sort(key=lambda r: (r["blades"], r["rate_hz"]))
+    return rows
+
+
 def run(cmd, cwd=None):
     try:
         return subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, check=False).stdout.strip()
@@ -252,7 +277,7 @@ def find(stages, benchmark):
     return next((s for s in stages if s["benchmark"] == benchmark), None)
 
 
-def targets_of(stages, latency):
+def targets_of(stages, latency, chain=()):
     """The numbers of issue 9 with pass or short."""
     out = []
 
@@ -308,6 +333,12 @@ def targets_of(stages, latency):
             "rsms_e2e_latency --mode two-process")
     else:
         add("End-to-end host latency p99 <= 0.3 ms across processes", "not measured", None, "rsms_e2e_latency")
+    five = next((r for r in chain if r["blades"] == 5 and r["rate_hz"] == 35), None)
+    if five and five["core_percent_per_blade"] is not None:
+        total = 5 * five["core_percent_per_blade"]
+        add("Five blades at 35 Hz each use < 2 % of one core (acquisition + estimation)",
+            f"{total:.2f} % of one core for all five", total < 2.0 and five["passed"],
+            "rsms_acquisition_throughput --estimate --blades 5 --rate 35")
     rep = find(stages, "rsms_replay_bench/BM_Reprocess_Recording/workers:0")
     v = rep["median_ns"] if rep else None
     rate = 20000 / (v * 1e-9) if v else None  # the bench's recording holds 20,000 samples
@@ -419,6 +450,21 @@ def markdown(results, quick, wall_s, results_path):
                   f"{tp['cpu_share_percent'] or 0:.0f} % of a core ({tp['cpu_us_per_frame'] or 0:.1f} us CPU per stereo "
                   f"frame); latency last byte read -> sink p50 {us(tp['latency_p50_ns'], 1)} us, p99 "
                   f"{us(tp['latency_p99_ns'], 1)} us. Verdict: `{tp['last_line']}`."]
+    chain = results.get("chain_scaling") or []
+    if chain:
+        lines += ["", "## Scaling: the host chain vs blades and image rate", "",
+                  "`rsms_acquisition_throughput --estimate --blades B --rate R`: B stereo systems on one host, each with "
+                  "two simulated cameras on real ptys sending the virtual rig's target, acquisition and estimation of "
+                  "every blade on ONE thread (the DDS writes are not included). Rates go up per number of blades until "
+                  "a run loses frames or falls short: that rate is where it saturates.", "",
+                  "| blades | rate per blade (Hz) | achieved per blade (Hz) | one core, all blades | per blade | "
+                  "us CPU per stereo frame | MISSING | VALID | verdict |",
+                  "| ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | --- |"]
+        for r in chain:
+            lines.append(f"| {r['blades']} | {r['rate_hz']} | {r['achieved_per_blade_hz'] or 0:.0f} | "
+                         f"{r['core_percent'] or 0:.0f} % | {r['core_percent_per_blade'] or 0:.3f} % | "
+                         f"{r['cpu_us_per_frame'] or 0:.1f} | {r['missing']} | {r['valid']}/{r['samples']} | "
+                         f"{'PASSED' if r['passed'] else 'FAILED (saturated)'} |")
     for table in results["scaling"]:
         lines += ["", f"## Scaling: {table['name']}", ""]
         if table["peer"]:
@@ -472,8 +518,9 @@ def main():
         "stages": stages + latency,
         "throughput": throughput_of(args.raw),
         "scaling": scaling_of(gb),
+        "chain_scaling": chain_scaling_of(args.raw),
     }
-    results["targets"] = targets_of(stages, latency)
+    results["targets"] = targets_of(stages, latency, results["chain_scaling"])
     args.results.parent.mkdir(parents=True, exist_ok=True)
     args.results.write_text(json.dumps(results, indent=1) + "\n")
     try:
