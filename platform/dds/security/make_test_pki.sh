@@ -4,22 +4,30 @@
 # participant role, and the signed governance document, in the layout `rsms CMD --secure DIR` reads.
 # Test keys only: generated when the tests run (into a temporary or build folder), never committed.
 #
-#   platform/dds/security/make_test_pki.sh DIR [--fixtures]
+#   platform/dds/security/make_test_pki.sh DIR [--fixtures] [--payload-only]
 #
 # DIR/identity_ca.cert.pem  DIR/permissions_ca.cert.pem  DIR/governance.p7s
 # DIR/<role>.cert.pem  DIR/<role>.key.pem  DIR/<role>.permissions.p7s   for every role below
 # DIR/ca/                   the two CA keys (a deployment copies DIR without ca/)
 # --fixtures adds DIR/fixtures/ for the negative tests: an expired estimation certificate, one from another CA
 # (rogue), permissions + governance for the pai identity that allow everything, signed by the rogue CA, and
-# genuine estimation permissions whose grant has expired.
+# genuine estimation permissions whose grant has expired. --payload-only signs a governance that encrypts the
+# samples (data protection) but not the RTPS messages and submessages around them: about half the latency cost.
 set -euo pipefail
 
-usage() { echo "usage: $0 DIR [--fixtures]" >&2; exit 2; }
+usage() { echo "usage: $0 DIR [--fixtures] [--payload-only]" >&2; exit 2; }
 [[ $# -ge 1 ]] || usage
 dir=$1
+shift
 fixtures=false
-[[ ${2:-} == --fixtures ]] && fixtures=true
-[[ $# -le 2 ]] || usage
+payload_only=false
+for a in "$@"; do
+  case $a in
+    --fixtures) fixtures=true ;;
+    --payload-only) payload_only=true ;;
+    *) usage ;;
+  esac
+done
 command -v openssl >/dev/null || { echo "$0: openssl not found (scripts/setup.sh installs it)" >&2; exit 1; }
 
 here=$(cd "$(dirname "$0")" && pwd)
@@ -159,6 +167,10 @@ new_ca permissions_ca "RSMS test permissions CA"
 cp "$ca/identity_ca.cert.pem" "$dir/identity_ca.cert.pem"
 cp "$ca/permissions_ca.cert.pem" "$dir/permissions_ca.cert.pem"
 cp "$here/governance.xml" "$dir/governance.xml"
+if $payload_only; then  # the cheaper variant measured in docs/security.md: samples encrypted, RTPS headers not
+  sed -i -e 's|<rtps_protection_kind>ENCRYPT<|<rtps_protection_kind>NONE<|' \
+    -e 's|<metadata_protection_kind>ENCRYPT<|<metadata_protection_kind>NONE<|' "$dir/governance.xml"
+fi
 sign permissions_ca "$dir/governance.xml" "$dir/governance.p7s"
 
 for r in "${roles[@]}"; do

@@ -372,20 +372,26 @@ CaptureResult capture_run(const std::string& test, const std::string& pki_dir) {
 TEST(SecureProcesses, ALoopbackCaptureOfASecuredRunHoldsNoSampleInPlaintext) {
   RSMS_VERIFIES("LLR-SEC-004", "HLR-SEC-001");
   const TestPki pki;
+  const TestPki payload_only(true);
   // The unsecured run first: the capture must see the angles' bytes, or it proves nothing (the loopback profile
   // carries data over UDP only; shared memory would bypass the capture).
   const CaptureResult plain = capture_run("capture-plain", "");
   if (plain.samples < 0) GTEST_SKIP() << "an AF_PACKET socket on lo needs root (CAP_NET_RAW)";
   const CaptureResult secured = capture_run("capture-secured", pki.dir());
+  const CaptureResult payload = capture_run("capture-payload", payload_only.dir());
   std::printf(
-      "loopback capture: unsecured run %d samples, %d with an angle in plaintext, %d packets; "
-      "secured run %d samples, %d in plaintext, %d packets\n",
-      plain.samples, plain.in_plaintext, plain.packets, secured.samples, secured.in_plaintext, secured.packets);
+      "loopback capture: unsecured run %d samples, %d with an angle in plaintext, %d packets; secured run %d "
+      "samples, %d in plaintext, %d packets; payload-only governance %d samples, %d in plaintext, %d packets\n",
+      plain.samples, plain.in_plaintext, plain.packets, secured.samples, secured.in_plaintext, secured.packets,
+      payload.samples, payload.in_plaintext, payload.packets);
   EXPECT_GT(plain.samples, 50);
   EXPECT_GE(plain.in_plaintext, plain.samples * 9 / 10);
   EXPECT_GT(secured.samples, 50);
   EXPECT_GT(secured.packets, 100);
   EXPECT_EQ(secured.in_plaintext, 0);
+  // The cheaper variant (docs/security.md) still hides every sample.
+  EXPECT_GT(payload.samples, 50);
+  EXPECT_EQ(payload.in_plaintext, 0);
 }
 
 TEST(SecureProcesses, BadSecurityFilesStopTheProcessBeforeFastDdsNamingTheFile) {

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "tests/support/subprocess.hpp"
 
@@ -15,11 +16,14 @@ namespace rsms::test {
 
 class TestPki {
  public:
-  TestPki() {
+  // `payload_only`: the governance variant that encrypts the samples but not the RTPS messages around them.
+  explicit TestPki(bool payload_only = false) {
     std::string pattern = (std::filesystem::temp_directory_path() / "rsms-pki-XXXXXX").string();
     if (mkdtemp(pattern.data()) == nullptr) throw std::runtime_error("mkdtemp " + pattern);
     root_ = pattern;
-    const auto made = run_process(RSMS_PKI_SCRIPT, {dir(), "--fixtures"});
+    std::vector<std::string> args{dir(), "--fixtures"};
+    if (payload_only) args.emplace_back("--payload-only");
+    const auto made = run_process(RSMS_PKI_SCRIPT, args);
     if (made.exit_code != 0) throw std::runtime_error("make_test_pki.sh failed: " + made.output);
   }
   ~TestPki() {
