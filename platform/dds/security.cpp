@@ -154,7 +154,9 @@ void check_grant(const SecurityFiles& files, const std::string& permissions, con
                  std::time_t now) {
   const auto wanted = name_attributes(subject);
   std::vector<std::string> others;
-  std::string out_of_time;  // why the last grant for this subject did not apply
+  // The validity of the last grant for this subject that did not apply (messages are built after the loop).
+  std::string not_before, not_after;
+  bool out_of_time = false;
   std::size_t at = 0;
   for (;;) {
     std::size_t end = 0;
@@ -166,21 +168,20 @@ void check_grant(const SecurityFiles& files, const std::string& permissions, con
       continue;
     }
     const std::string validity = element(permissions, "validity", at);
-    const std::string not_before = element(validity, "not_before");
-    const std::string not_after = element(validity, "not_after");
+    not_before = element(validity, "not_before");
+    not_after = element(validity, "not_after");
     const std::time_t b = xml_time(not_before);
     const std::time_t e = xml_time(not_after);
-    if (b < 0 || e < 0) {
-      out_of_time = "permissions " + files.permissions + ": the grant for '" + subject +
-                    "' has no readable validity (not_before '" + not_before + "', not_after '" + not_after + "')";
-    } else if (now < b || now > e) {
-      out_of_time = "permissions " + files.permissions + ": the grant for '" + subject + "' is valid from " +
-                    not_before + " to " + not_after + " UTC, not now";
-    } else {
-      return;
-    }
+    if (b >= 0 && e >= 0 && now >= b && now <= e) return;
+    out_of_time = true;
   }
-  if (!out_of_time.empty()) throw SecurityError(out_of_time);
+  if (out_of_time) {
+    const bool readable = xml_time(not_before) >= 0 && xml_time(not_after) >= 0;
+    throw SecurityError(
+        "permissions " + files.permissions + ": the grant for '" + subject + "' " +
+        (readable ? "is valid from " + not_before + " to " + not_after + " UTC, not now"
+                  : "has no readable validity (not_before '" + not_before + "', not_after '" + not_after + "')"));
+  }
   std::string named;
   for (const auto& o : others) named += (named.empty() ? "" : ", ") + o;
   throw SecurityError("permissions " + files.permissions + " do not match the certificate " + files.certificate +
