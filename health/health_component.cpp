@@ -132,9 +132,13 @@ void HealthComponent::judge() {
   ++windows_;
   const WindowCounts a = acquisition_window();
   const WindowCounts e = estimation_window();
-  publish("acquisition", acquisition_, assess_window(a, options_.thresholds), a.triggers);
-  publish("estimation", estimation_, worse_of(assess_window(e, options_.thresholds), blade_state_writers_.assessment()),
-          e.triggers);
+  // Each component's last window level feeds the hysteresis of the next.
+  const Assessment acquisition = assess_window(a, options_.thresholds, acquisition_level_);
+  const Assessment estimation = assess_window(e, options_.thresholds, estimation_level_);
+  acquisition_level_ = acquisition.level;
+  estimation_level_ = estimation.level;
+  publish("acquisition", acquisition_, acquisition, a.triggers);
+  publish("estimation", estimation_, worse_of(estimation, blade_state_writers_.assessment()), e.triggers);
   acquisition_before_ = acquisition_;
   estimation_before_ = estimation_;
 }

@@ -91,6 +91,7 @@ class HealthComponent {
   std::unique_ptr<dds::TypedReader<BladeStatePubSubType>> states_;
   ComponentCounts acquisition_, estimation_;
   ComponentCounts acquisition_before_, estimation_before_;  // at the start of the window
+  HealthLevel acquisition_level_ = HealthLevel::kOk, estimation_level_ = HealthLevel::kOk;  // last windows'
   WriterLiveliness blade_state_writers_{"BladeState"};
   std::function<void(const std::string&)> on_bus_change_;
   std::uint64_t seq_ = 0;

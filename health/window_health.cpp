@@ -41,21 +41,43 @@ Assessment worse_of(const Assessment& a, const Assessment& b) {
   return {a.level, a.reason + "; " + b.reason};
 }
 
-Assessment assess_window(const WindowCounts& w, const WindowThresholds& t) {
+HealthLevel level_with_hysteresis(double value, double degraded_above, double failed_above, double hysteresis,
+                                  HealthLevel previous) {
+  const double fall = 1.0 - hysteresis;
+  if (value > failed_above || (previous == HealthLevel::kFailed && value > failed_above * fall)) {
+    return HealthLevel::kFailed;
+  }
+  const bool was_bad = previous == HealthLevel::kFailed || previous == HealthLevel::kDegraded;
+  if (value > degraded_above || (was_bad && value > degraded_above * fall)) return HealthLevel::kDegraded;
+  return HealthLevel::kOk;
+}
+
+Assessment assess_window(const WindowCounts& w, const WindowThresholds& t, HealthLevel previous) {
   if (t.degraded_loss_fraction > t.failed_loss_fraction) {
     throw std::invalid_argument("health thresholds: degraded fraction above the failed fraction");
+  }
+  if (!(t.hysteresis_fraction >= 0.0 && t.hysteresis_fraction < 1.0)) {
+    throw std::invalid_argument("health thresholds: hysteresis fraction outside [0, 1)");
   }
   if (w.triggers < t.min_triggers) {
     return {HealthLevel::kStale, "no records in the window (" + std::to_string(w.triggers) + ")"};
   }
   const double lost = static_cast<double>(w.missing + w.invalid) / static_cast<double>(w.triggers);
-  char reason[160];
+  char reason[200];
   std::snprintf(reason, sizeof reason, "%.1f %% of %llu samples lost (%llu missing, %llu invalid)", 100.0 * lost,
                 static_cast<unsigned long long>(w.triggers), static_cast<unsigned long long>(w.missing),
                 static_cast<unsigned long long>(w.invalid));
-  if (lost > t.failed_loss_fraction) return {HealthLevel::kFailed, reason};
-  if (lost > t.degraded_loss_fraction) return {HealthLevel::kDegraded, reason};
-  return {HealthLevel::kOk, ""};
+  const HealthLevel level =
+      level_with_hysteresis(lost, t.degraded_loss_fraction, t.failed_loss_fraction, t.hysteresis_fraction, previous);
+  if (level == HealthLevel::kOk) return {HealthLevel::kOk, ""};
+  const bool held =
+      level_with_hysteresis(lost, t.degraded_loss_fraction, t.failed_loss_fraction, 0.0, HealthLevel::kOk) != level;
+  if (!held) return {level, reason};
+  const double leave_at = (level == HealthLevel::kFailed ? t.failed_loss_fraction : t.degraded_loss_fraction) *
+                          (1.0 - t.hysteresis_fraction);
+  char hold[80];
+  std::snprintf(hold, sizeof hold, "; held %s until %.2f %% or less", to_string(level), 100.0 * leave_at);
+  return {level, std::string(reason) + hold};
 }
 
 }  // namespace rsms::health

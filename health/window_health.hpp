@@ -21,7 +21,16 @@ struct WindowThresholds {
   double degraded_loss_fraction = 0.01;  // MISSING + INVALID above this fraction of the window: DEGRADED
   double failed_loss_fraction = 0.5;     // above this: FAILED
   std::uint64_t min_triggers = 1;        // fewer records than this in the window: STALE (nothing to judge)
+  // A level, once entered, is left only when the loss falls to its threshold x (1 - hysteresis_fraction) or
+  // below, so that a loss hovering at a threshold does not make the state flap window after window.
+  double hysteresis_fraction = 0.0;
 };
+
+// The level of `value` against two rising thresholds with hysteresis, given the level it had (OK, DEGRADED or
+// FAILED; STALE counts as OK): a level is entered above its threshold and kept down to threshold x (1 -
+// hysteresis). Pure; shared by every threshold monitor.
+HealthLevel level_with_hysteresis(double value, double degraded_above, double failed_above, double hysteresis,
+                                  HealthLevel previous);
 
 struct Assessment {
   HealthLevel level = HealthLevel::kStale;
@@ -31,7 +40,9 @@ struct Assessment {
 // The more serious of two assessments (FAILED > STALE > DEGRADED > OK); on a tie both reasons, joined.
 Assessment worse_of(const Assessment& a, const Assessment& b);
 
-// Judges one window. Throws std::invalid_argument when degraded > failed fraction.
-Assessment assess_window(const WindowCounts& window, const WindowThresholds& thresholds = {});
+// Judges one window, `previous` being the level the last window gave (for the hysteresis). Throws
+// std::invalid_argument when degraded > failed fraction or the hysteresis is outside [0, 1).
+Assessment assess_window(const WindowCounts& window, const WindowThresholds& thresholds = {},
+                         HealthLevel previous = HealthLevel::kOk);
 
 }  // namespace rsms::health

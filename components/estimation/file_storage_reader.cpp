@@ -50,6 +50,14 @@ int FileStorageReader::read_int(const std::string& key) const {
   return static_cast<int>(n);
 }
 
+std::vector<std::string> FileStorageReader::keys() const {
+  const cv::FileNode root = storage_.root();
+  if (!root.isMap()) throw ConfigError(path_, "", "is not a map of keys", "", "");
+  std::vector<std::string> out;
+  for (const cv::FileNode& child : root) out.push_back(child.name());
+  return out;
+}
+
 double FileStorageReader::read_finite_double(const std::string& key) const {
   const cv::FileNode n = node(key);
   if (!n.isReal() && !n.isInt()) throw ConfigError(path_, key, "is not a number", "", "a finite number");

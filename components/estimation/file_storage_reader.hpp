@@ -7,6 +7,7 @@
 #include <initializer_list>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace rsms::estimation {
 
@@ -17,6 +18,8 @@ class FileStorageReader {
 
   // Throws ConfigError for any top-level key not in `allowed` (a misspelt key is a mistake, not an extra).
   void reject_unknown_keys(std::initializer_list<std::string_view> allowed) const;
+  // The top-level keys, in file order (throws ConfigError when the file is not a map).
+  std::vector<std::string> keys() const;
 
   int read_int(const std::string& key) const;
   double read_finite_double(const std::string& key) const;

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "health/health_component.hpp"
+#include "health/health_config.hpp"
 #include "platform/dds/wire_names.hpp"
 #include "platform/runtime/runtime.hpp"
 #include "tools/rsms/command_line.hpp"
@@ -62,26 +63,48 @@ struct StateCounts {
 
 int run_health(const std::vector<std::string>& args) {
   po::options_description options("Options");
-  options.add_options()("window", po::value<double>()->default_value(1.0), "assessment window, seconds (0.1..60)")(
+  options.add_options()("window", po::value<double>(),
+                        "assessment window, seconds (0.1..60; default: the configuration's window_s)")(
+      "config", po::value<std::string>(),
+      "health configuration (YAML; every key, unit, default and bound: --print-config); an unknown key or a\n"
+      "value out of bounds refuses the start")(
+      "print-config", "print every configuration key with its unit, value, default, bounds and meaning; exit")(
       "duration", po::value<double>()->default_value(0.0), "stop after S seconds (0: run until Ctrl-C)")(
       "summary-json", po::value<std::string>(), "write the summary (records seen, HealthStatus by state) to FILE")(
       "quiet", "no line per window (the summary only)");
   add_dds_options(options, "health");
   add_realtime_option(options);
   const auto parsed = parse_options(
-      "health", "[--domain N] [--secure DIR] [--partition P] [--window S] [--duration S] [--summary-json FILE]",
+      "health",
+      "[--domain N] [--secure DIR] [--partition P] [--config FILE] [--window S] [--duration S] [--summary-json FILE]\n"
+      "       rsms health --print-config [--config FILE]",
       "The health component in its own process: subscribes to StereoCentroids (acquisition) and BladeState\n"
-      "(estimation) and, once per window, judges each with the interim window assessment: OK, DEGRADED when more\n"
-      "than 1 % of the window's records are MISSING (acquisition) or INVALID (estimation), FAILED above 50 %, STALE\n"
-      "when none arrived. Publishes one HealthStatus per component per window (TRANSIENT_LOCAL) and prints a line\n"
-      "per window and a summary. SIGINT/SIGTERM stop it cleanly (exit 0).",
+      "(estimation) and, once per window, judges each with the window assessment: OK, DEGRADED when more than\n"
+      "loss_degraded_fraction (1 %) of the window's records are MISSING (acquisition) or INVALID (estimation),\n"
+      "FAILED above loss_failed_fraction (50 %), with hysteresis, STALE when none arrived; a BladeState writer that\n"
+      "loses liveliness is reported at once. Publishes HealthStatus per component (TRANSIENT_LOCAL) and prints a\n"
+      "line per window and a summary. SIGINT/SIGTERM stop it cleanly (exit 0).",
       options, args);
   if (parsed.exit_now) return *parsed.exit_now;
   const auto& vm = parsed.values;
   const double duration_s = vm["duration"].as<double>();
   if (duration_s < 0) throw UsageError{"--duration must be >= 0"};
-  const double window_s = vm["window"].as<double>();
-  if (!(window_s >= 0.1 && window_s <= 60.0)) throw UsageError{"--window must be in [0.1, 60] s"};
+  health::HealthConfig config;
+  if (vm.count("config") != 0) {
+    const std::string path = vm["config"].as<std::string>();
+    require_readable_file("--config", path);
+    config = health::load_health_config(path);
+  }
+  if (vm.count("window") != 0) {
+    const double window = vm["window"].as<double>();
+    if (!(window >= 0.1 && window <= 60.0)) throw UsageError{"--window must be in [0.1, 60] s"};
+    config.set("window_s", window, "--window");
+  }
+  if (vm.count("print-config") != 0) {
+    std::cout << health::describe_health_parameters(config);
+    return kExitOk;
+  }
+  const double window_s = config.get("window_s");
   const bool quiet = vm.count("quiet") != 0;
 
   apply_realtime_option(vm);  // before any participant or thread exists
@@ -89,8 +112,7 @@ int run_health(const std::vector<std::string>& args) {
   const dds::ParticipantOptions dds_options = dds_participant_options(vm, "rsms-health");
   dds::DdsParticipant participant(dds_options);
 
-  health::HealthComponentOptions health_options;
-  health_options.window = std::chrono::milliseconds(static_cast<std::int64_t>(window_s * 1000.0));
+  const health::HealthComponentOptions health_options = config.component_options();
   StateCounts acquisition_states, estimation_states;
   const auto started = std::chrono::steady_clock::now();
   std::string line;

@@ -16,6 +16,7 @@
 #include "components/estimation/estimation_component.hpp"
 #include "components/estimation/target_file.hpp"
 #include "health/health_component.hpp"
+#include "health/health_config.hpp"
 #include "platform/dds/participant.hpp"
 #include "platform/dds/typed_writer.hpp"
 #include "platform/runtime/runtime.hpp"
@@ -140,7 +141,8 @@ int run_run(const std::vector<std::string>& args) {
   };
   // Health, once a second (health/health_component.hpp): acquisition (MISSING records) and estimation (INVALID
   // samples) over the window, from what the two components hand it; its own strand, as in `rsms health`.
-  health::HealthComponent health(runtime.make_strand(), participant, {},
+  // The health configuration's defaults (health/health_config.hpp), as `rsms health` without --config.
+  health::HealthComponent health(runtime.make_strand(), participant, health::HealthConfig().component_options(),
                                  [&](const HealthStatus& h) { print(display.on_health(h)); });
   estimation::EstimationComponent estimation(
       runtime.make_strand(), participant,

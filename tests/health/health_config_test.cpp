@@ -1,0 +1,122 @@
+// The health configuration: one table of keys (unit, default, bounds, meaning), the same in the docs, and a
+// loader that refuses every mistake with the file, key, value and bound.
+#include "health/health_config.hpp"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <string>
+
+#include "components/estimation/config_error.hpp"
+#include "tests/support/requirement_tag.hpp"
+#include "tests/support/subprocess.hpp"
+#include "tests/support/text_files.hpp"
+
+namespace {
+
+std::string write_yaml(const std::string& name, const std::string& body) {
+  const std::string path = testing::TempDir() + "health-config-" + std::to_string(getpid()) + "-" + name + ".yaml";
+  std::ofstream(path) << "%YAML:1.0\n---\n" << body;
+  return path;
+}
+
+// The ConfigError message of loading `body`, or "" when it loads.
+std::string load_error(const std::string& name, const std::string& body) {
+  const std::string path = write_yaml(name, body);
+  try {
+    rsms::health::load_health_config(path);
+  } catch (const rsms::estimation::ConfigError& e) {
+    std::filesystem::remove(path);
+    return e.what();
+  }
+  std::filesystem::remove(path);
+  return {};
+}
+
+}  // namespace
+
+TEST(HealthConfig, DefaultsAndAFileOnTopOfThemSelectTheComponentOptions) {
+  RSMS_VERIFIES("LLR-HLT-005");
+  const rsms::health::HealthConfig defaults;
+  for (const auto& p : rsms::health::health_parameters()) {
+    EXPECT_EQ(defaults.get(p.key), p.default_value) << p.key;
+    EXPECT_LE(p.min, p.default_value) << p.key;
+    EXPECT_LE(p.default_value, p.max) << p.key;
+    EXPECT_FALSE(p.unit.empty()) << p.key;
+    EXPECT_FALSE(p.description.empty()) << p.key;
+  }
+  const std::string path = write_yaml("ok", "window_s: 0.5\nloss_degraded_fraction: 0.02\nmin_records: 3\n");
+  const auto config = rsms::health::load_health_config(path);
+  std::filesystem::remove(path);
+  const auto options = config.component_options();
+  EXPECT_EQ(options.window.count(), 500);
+  EXPECT_EQ(options.thresholds.degraded_loss_fraction, 0.02);
+  EXPECT_EQ(options.thresholds.failed_loss_fraction, 0.5);  // not in the file: the default
+  EXPECT_EQ(options.thresholds.hysteresis_fraction, 0.5);
+  EXPECT_EQ(options.thresholds.min_triggers, 3u);
+}
+
+TEST(HealthConfig, EveryMistakeIsRefusedNamingTheFileKeyValueAndBound) {
+  RSMS_VERIFIES("LLR-HLT-005", "HLR-CFG-001");
+  const std::string unknown = load_error("unknown", "windw_s: 2\n");
+  EXPECT_NE(unknown.find("windw_s"), std::string::npos) << unknown;
+  EXPECT_NE(unknown.find("health-config-"), std::string::npos) << unknown;  // the file
+  EXPECT_NE(unknown.find("window_s"), std::string::npos) << unknown;        // what it could have been
+  const std::string bounds = load_error("bounds", "window_s: 120\n");
+  EXPECT_NE(bounds.find("window_s"), std::string::npos) << bounds;
+  EXPECT_NE(bounds.find("120"), std::string::npos) << bounds;
+  EXPECT_NE(bounds.find("[0.1, 60] s"), std::string::npos) << bounds;
+  const std::string whole = load_error("whole", "min_records: 2.5\n");
+  EXPECT_NE(whole.find("whole number"), std::string::npos) << whole;
+  const std::string crossed = load_error("crossed", "loss_degraded_fraction: 0.6\nloss_failed_fraction: 0.4\n");
+  EXPECT_NE(crossed.find("loss_degraded_fraction"), std::string::npos) << crossed;
+  EXPECT_NE(crossed.find("<= 0.4"), std::string::npos) << crossed;
+  const std::string text = load_error("text", "hysteresis_fraction: lots\n");
+  EXPECT_NE(text.find("hysteresis_fraction"), std::string::npos) << text;
+  EXPECT_EQ(load_error("fine", "hysteresis_fraction: 0.25\n"), "");
+}
+
+TEST(HealthConfig, TheDocsTableIsTheCodesTable) {
+  RSMS_VERIFIES("LLR-HLT-005");
+  const std::string docs = rsms::test::read_text_file(RSMS_HEALTH_DOCS);
+  ASSERT_FALSE(docs.empty()) << RSMS_HEALTH_DOCS;
+  const auto number = [](double v) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", v);
+    return std::string(text);
+  };
+  for (const auto& p : rsms::health::health_parameters()) {
+    const std::string row = "| " + std::string(p.key) + " | " + std::string(p.unit) + " | " + number(p.default_value) +
+                            " | " + number(p.min) + " | " + number(p.max) + " | " + std::string(p.description) + " |";
+    EXPECT_NE(docs.find(row), std::string::npos) << "health/docs/README.md lacks the row\n" << row;
+  }
+  // And no row for a key the code does not have.
+  const std::regex key_row(R"(\n\| ([a-z_]+) \| (s|fraction|records) \|)");
+  for (auto it = std::sregex_iterator(docs.begin(), docs.end(), key_row); it != std::sregex_iterator(); ++it) {
+    const std::string key = (*it)[1];
+    bool known = false;
+    for (const auto& p : rsms::health::health_parameters()) known = known || p.key == key;
+    EXPECT_TRUE(known) << "the docs name a key the code does not have: " << key;
+  }
+}
+
+TEST(HealthConfig, TheCommandPrintsTheTableAndRefusesABadFile) {
+  RSMS_VERIFIES("LLR-HLT-005");
+  const auto printed = rsms::test::run_process(RSMS_CLI_PATH, {"health", "--print-config"});
+  EXPECT_EQ(printed.exit_code, 0) << printed.output;
+  for (const auto& p : rsms::health::health_parameters()) {
+    EXPECT_NE(printed.output.find(std::string(p.key)), std::string::npos) << printed.output;
+  }
+  const std::string path = write_yaml("cli", "loss_failed_fraction: 7\n");
+  const auto refused = rsms::test::run_process(RSMS_CLI_PATH, {"health", "--config", path, "--duration", "1"});
+  std::filesystem::remove(path);
+  EXPECT_EQ(refused.exit_code, 1) << refused.output;
+  EXPECT_NE(refused.output.find("loss_failed_fraction"), std::string::npos) << refused.output;
+  EXPECT_NE(refused.output.find("[0, 1] fraction"), std::string::npos) << refused.output;
+  const auto missing = rsms::test::run_process(RSMS_CLI_PATH, {"health", "--config", "/nonexistent/health.yaml"});
+  EXPECT_EQ(missing.exit_code, 2) << missing.output;
+  EXPECT_NE(missing.output.find("/nonexistent/health.yaml"), std::string::npos) << missing.output;
+}
