@@ -476,5 +476,9 @@ TEST(SecureProcesses, TheRecorderRecordsASecuredRunAndTheReplayRepublishesItInto
   rsms::dds::DdsParticipant replay_identity(participant("replay", "rsms-test-replay", pki.dir(), "replay"));
   EXPECT_THROW(rsms::dds::TypedWriter<rsms::BladeStatePubSubType>(replay_identity, rsms::dds::kBladeStateTopic),
                rsms::dds::DdsError);
-  for (const auto& path : {live, replayed, live_json, replayed_json}) std::remove(path.c_str());
+  // The replay's reader leaves SQLite's -wal and -shm files beside the recording it read.
+  for (const auto& path :
+       {live, replayed, live_json, replayed_json, live + "-wal", live + "-shm", replayed + "-wal", replayed + "-shm"}) {
+    std::remove(path.c_str());
+  }
 }
