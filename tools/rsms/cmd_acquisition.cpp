@@ -23,6 +23,7 @@
 #include "tools/rsms/dds_options.hpp"
 #include "tools/rsms/json_writer.hpp"
 #include "tools/rsms/realtime_option.hpp"
+#include "tools/run/process_memory.hpp"
 #include "tools/run/simulated_acquisition.hpp"
 
 namespace po = boost::program_options;
@@ -32,21 +33,8 @@ namespace {
 
 using namespace std::chrono_literals;
 
-// VmRSS and VmHWM (peak) of this process from /proc/self/status, kB.
-struct Memory {
-  long rss_kb = -1;
-  long peak_kb = -1;
-};
-Memory read_memory() {
-  Memory m;
-  std::ifstream in("/proc/self/status");
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.rfind("VmRSS:", 0) == 0) m.rss_kb = std::stol(line.substr(6));
-    if (line.rfind("VmHWM:", 0) == 0) m.peak_kb = std::stol(line.substr(6));
-  }
-  return m;
-}
+using Memory = tools::ProcessMemory;
+Memory read_memory() { return tools::read_process_memory(); }
 
 struct Options {
   double duration_s = 60.0;

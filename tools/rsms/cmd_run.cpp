@@ -28,6 +28,7 @@
 #include "tools/rsms/command_line.hpp"
 #include "tools/rsms/dds_options.hpp"
 #include "tools/rsms/realtime_option.hpp"
+#include "tools/run/process_memory.hpp"
 #include "tools/run/run_config.hpp"
 #include "tools/run/simulated_acquisition.hpp"
 
@@ -190,12 +191,19 @@ int run_run(const std::vector<std::string>& args) {
     }
     rig.finish([&] { estimation.finish([&] { runtime.stop(); }); });
   };
+  // Memory: 10 s into the run (warmed up: pools, DDS histories and buffers at their working size) and at the end.
+  boost::asio::steady_timer warm(runtime.context());
+  tools::ProcessMemory memory_warm, memory_end;
   settle.expires_after(kDiscoverySettle);
   settle.async_wait([&](const boost::system::error_code& ec) {
     if (ec || finishing) return;
     started = true;
     rig.start();
     health.start();
+    warm.expires_after(std::chrono::seconds(10));
+    warm.async_wait([&](const boost::system::error_code& e) {
+      if (!e) memory_warm = tools::read_process_memory();
+    });
     if (duration_s > 0) {
       end.expires_after(std::chrono::milliseconds(static_cast<std::int64_t>(duration_s * 1000)));
       end.async_wait([&](const boost::system::error_code& e) {
@@ -205,6 +213,9 @@ int run_run(const std::vector<std::string>& args) {
   });
   runtime.on_termination_signal([&](int) { finish(); });
   runtime.run();
+  warm.cancel();
+  memory_end = tools::read_process_memory();
+  const long growth_kb = memory_warm.rss_kb > 0 ? memory_end.rss_kb - memory_warm.rss_kb : 0;
 
   const auto& acq = rig.final_counters();
   const auto& est = estimation.counters();
@@ -217,6 +228,9 @@ int run_run(const std::vector<std::string>& args) {
             << ", missing " << est.missing << "), " << est.harmonics_published << " revolutions, "
             << centroids_published << " centroid samples published, corrupted frames accepted " << corrupted
             << ", counters add up: " << (adds_up ? "yes" : "NO") << "\n";
+  std::cout << "rsms run: memory: RSS " << memory_warm.rss_kb << " kB after 10 s, " << memory_end.rss_kb
+            << " kB at the end (growth " << growth_kb << " kB), peak " << memory_end.peak_kb << " kB"
+            << (memory_warm.rss_kb > 0 ? "" : " (run shorter than 10 s: no growth measured)") << "\n";
   if (vm.count("summary-json") != 0) {
     const std::string path = vm["summary-json"].as<std::string>();
     std::ofstream out(path);
@@ -225,7 +239,9 @@ int run_run(const std::vector<std::string>& args) {
         << ", \"invalid\": " << est.invalid << ", \"missing\": " << est.missing
         << "}, \"samples_published\": " << est.triggers << ", \"revolutions\": " << est.harmonics_published
         << ", \"centroids_published\": " << centroids_published << ", \"corrupted_frames_accepted\": " << corrupted
-        << ", \"counters_add_up\": " << (adds_up ? "true" : "false") << "}\n";
+        << ", \"counters_add_up\": " << (adds_up ? "true" : "false")
+        << ", \"memory_kb\": {\"rss_after_10s\": " << memory_warm.rss_kb << ", \"rss_end\": " << memory_end.rss_kb
+        << ", \"rss_growth_after_10s\": " << growth_kb << ", \"peak\": " << memory_end.peak_kb << "}}\n";
     if (!out) {
       std::cerr << "rsms run: cannot write " << path << "\n";
       return kExitFailure;

@@ -19,7 +19,7 @@ using rsms::test::read_text_file;
 }  // namespace
 
 TEST(RunProcess, TheWholeChainRunsAndThePaiSeesItsRevolutions) {
-  RSMS_VERIFIES("LLR-RUN-001", "HLR-ACT-001", "HLR-PUB-001");
+  RSMS_VERIFIES("LLR-RUN-001", "LLR-RUN-003", "HLR-ACT-001", "HLR-PUB-001");
   const std::string id = std::to_string(getpid());
   const std::string domain = std::to_string(60 + getpid() % 150);
   const std::string partition = "rsms-run-test-" + id;
@@ -45,6 +45,11 @@ TEST(RunProcess, TheWholeChainRunsAndThePaiSeesItsRevolutions) {
   EXPECT_EQ(json_integer(summary, "corrupted_frames_accepted"), 0) << summary;
   EXPECT_NE(summary.find("\"counters_add_up\": true"), std::string::npos) << summary;
   EXPECT_GE(json_integer(summary, "valid"), triggers * 9 / 10) << summary;
+  // Memory: a 6 s run has no 10 s point (no growth measured), but its end and peak RSS.
+  EXPECT_EQ(json_integer(summary, "rss_after_10s"), -1) << summary;
+  EXPECT_GT(json_integer(summary, "rss_end"), 1000) << summary;
+  EXPECT_GE(json_integer(summary, "peak"), json_integer(summary, "rss_end")) << summary;
+  EXPECT_NE(run.output.find("rsms run: memory: RSS"), std::string::npos) << run.output;
 
   ASSERT_EQ(pai_result.exit_code, 0) << pai_result.output;
   const std::string pai_summary = read_text_file(pai_json);
