@@ -11,6 +11,8 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <future>
+#include <optional>
 #include <regex>
 #include <thread>
 #include <unordered_map>
@@ -145,20 +147,28 @@ ReprocessResult reprocess_recording(RecordingReader& reader, bool keep_results, 
   const estimation::SampleEstimator estimator = estimator_from_session(reader);
 
   // What was recorded, by (blade, seq_no): status and angles, from the typed columns (a REAL column holds
-  // the double's exact bits; NULL is NaN), which is several times cheaper than decoding every BladeState.
+  // the double's exact bits; NULL is NaN), which is several times cheaper than decoding every BladeState. Read
+  // on a thread of its own while the first batches are estimated; the comparison waits for it.
   struct Recorded {
     std::string status;
     std::array<double, 3> angles;
   };
-  std::unordered_map<std::uint64_t, Recorded> recorded;
-  {
+  using RecordedMap = std::unordered_map<std::uint64_t, Recorded>;
+  std::future<RecordedMap> recorded_reading = std::async(std::launch::async, [&reader] {
+    RecordedMap out;
     Statement q(reader.database(), "SELECT blade_id, seq_no, status, lag_deg, flap_deg, pitch_deg FROM blade_state");
     auto real = [&q](int c) { return q.column_type(c) == SQLITE_NULL ? std::nan("") : q.column_double(c); };
     while (q.step()) {
-      recorded[instance_key(static_cast<std::uint16_t>(q.column_int(0)), static_cast<std::uint64_t>(q.column_int(1)))] =
+      out[instance_key(static_cast<std::uint16_t>(q.column_int(0)), static_cast<std::uint64_t>(q.column_int(1)))] =
           Recorded{q.column_text(2), {real(3), real(4), real(5)}};
     }
-  }
+    return out;
+  });
+  std::optional<RecordedMap> recorded_map;
+  const auto recorded = [&]() -> const RecordedMap& {
+    if (!recorded_map) recorded_map = recorded_reading.get();
+    return *recorded_map;
+  };
 
   // Reading and decoding run on one thread with its own read-only connection, estimation on `workers`
   // threads, and the comparison here, in the order of the rows: each estimate is a pure function of its
@@ -216,8 +226,8 @@ ReprocessResult reprocess_recording(RecordingReader& reader, bool keep_results, 
     ++result.estimated;
     ++result.by_status[static_cast<std::size_t>(out.estimate.status)];
     result.digest = digest_estimate(result.digest, out.blade_id, out.seq_no, out.estimate);
-    const auto found = recorded.find(instance_key(out.blade_id, out.seq_no));
-    if (found != recorded.end()) {
+    const auto found = recorded().find(instance_key(out.blade_id, out.seq_no));
+    if (found != recorded().end()) {
       const Recorded& r = found->second;
       ++result.compared;
       const auto& a = out.estimate.angles;
@@ -247,6 +257,7 @@ ReprocessResult reprocess_recording(RecordingReader& reader, bool keep_results, 
         for (auto& s : batch) compare(std::move(s));
       },
       workers == 0 ? std::max(1u, std::thread::hardware_concurrency()) : workers, 8);
+  recorded();  // a recording without samples: its BladeState table must still have been readable
   return result;
 }
 
