@@ -2,8 +2,8 @@
 
 Scope (certification/coverage/scope.txt): which source folders are airborne, and which files are the core.
 Justifications (certification/coverage/justifications.csv, file,match,reason): an uncovered region of the
-core is justified when a justification of its file has `match` in one of the region's source lines; matching
-by text rather than by line number keeps a justification attached to its code when lines move, and drops it
+core is justified when a justification of its file has `match` in one of the region's source lines (the first
+such row wins, so a specific row goes before a general one); matching by text rather than by line number keeps a justification attached to its code when lines move, and drops it
 (the region shows up as unjustified again) when the code it names changes.
 """
 

@@ -50,7 +50,7 @@ def main(argv):
                         help="skip steps 1-2: keep the coverage build's counters and XML of its last run (to redo "
                              "the report after a change of records or justifications)")
     args = parser.parse_args(argv)
-    src, build = args.source.resolve(), args.build.resolve()
+    src, build, rsms = args.source.resolve(), args.build.resolve(), args.rsms.resolve()
     cov = (args.coverage_build or build / "coverage").resolve()
     out = (args.out or build / "certification").resolve()
     out.mkdir(parents=True, exist_ok=True)
@@ -65,11 +65,14 @@ def main(argv):
 
     # 1-2. The instrumented build and its whole test suite. ccache shares objects across folders and clones.
     env = dict(os.environ, CCACHE_BASEDIR=str(src), CCACHE_NOHASHDIR="true")
-    tests_code = 0
+    tests_code = build_code = 0
     if not args.reuse_test_run:
         step(log, "configure coverage build", ["cmake", "-S", src, "-B", cov, "-G", "Ninja",
                                                 "-DCMAKE_BUILD_TYPE=RelWithDebInfo", "-DRSMS_COVERAGE=ON"], env=env)
-        step(log, "build coverage build", ["cmake", "--build", cov, "-j", args.jobs], env=env)
+        # -k 0: a target that fails to build is reported (its tests then fail or do not run: gaps of the
+        # package) instead of hiding the evidence of everything else.
+        build_code = step(log, "build coverage build", ["cmake", "--build", cov, "-j", args.jobs, "--", "-k", "0"],
+                          env=env, check=False)
         for gcda in cov.rglob("*.gcda"):
             gcda.unlink()
         tests_code = step(log, "test suite (coverage build)",
@@ -93,25 +96,25 @@ def main(argv):
     campaigns, plots = [], []
     for pattern in "ABC":
         f = camp / f"accuracy-centroids-{pattern}.json"
-        step(log, f"accuracy centroids {pattern}", [args.rsms, "accuracy", "--mode", "centroids", "--pattern", pattern,
+        step(log, f"accuracy centroids {pattern}", [rsms, "accuracy", "--mode", "centroids", "--pattern", pattern,
                                                     "--json", f, "--plot", camp / f"accuracy-centroids-{pattern}.svg"])
         campaigns.append(f)
         plots.append(camp / f"accuracy-centroids-{pattern}.svg")
     for fault in ("spurious", "missing"):
         f = camp / f"accuracy-centroids-C-{fault}.json"
-        step(log, f"accuracy centroids C {fault}", [args.rsms, "accuracy", "--mode", "centroids", "--pattern", "C",
+        step(log, f"accuracy centroids C {fault}", [rsms, "accuracy", "--mode", "centroids", "--pattern", "C",
                                                     "--fault", fault, "--json", f])
         campaigns.append(f)
     f = camp / "accuracy-images.json"
-    step(log, "accuracy images A,B,C", [args.rsms, "accuracy", "--mode", "images", "--pattern", "A,B,C",
+    step(log, "accuracy images A,B,C", [rsms, "accuracy", "--mode", "images", "--pattern", "A,B,C",
                                         "--json", f, "--plot", camp / "accuracy-images.svg"])
     campaigns.append(f)
     plots += [camp / f"accuracy-images.{p}.svg" for p in "ABC"]
     fault_args = []
-    has_campaign = subprocess.run([args.rsms, "campaign", "--help"], capture_output=True).returncode == 0
+    has_campaign = subprocess.run([rsms, "campaign", "--help"], capture_output=True).returncode == 0
     if has_campaign:
         f = camp / "fault-campaign.json"
-        step(log, "fault campaign", [args.rsms, "campaign", "--report", f], check=False)
+        step(log, "fault campaign", [rsms, "campaign", "--report", f], check=False)
         if f.is_file():
             fault_args = ["--fault-campaign", f]
 
@@ -132,7 +135,9 @@ def main(argv):
         print(f"certification: {entry['step']}: {entry['seconds']} s (exit {entry['exit_code']})")
     if tests_code != 0:
         print(f"certification: the test suite failed (exit {tests_code}); the report lists the failing tests")
-    return code or tests_code
+    if build_code != 0:
+        print(f"certification: the coverage build failed (exit {build_code}); see its output above")
+    return code or tests_code or build_code
 
 
 if __name__ == "__main__":
