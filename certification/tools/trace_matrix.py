@@ -82,6 +82,8 @@ class Trace:
         self.evidence = campaign_tables.requirement_evidence(self.accuracy, self.fault)
         self.tests_of = {rid: [] for rid in self.requirements}
         for name, test in sorted(self.sources.items()):
+            if test["where"] in PROBE_SOURCES:  # its tags are checked, but it verifies nothing by itself
+                continue
             for rid in dict.fromkeys(test["ids"]):
                 self.tests_of.setdefault(rid, []).append(name)
         self.verdicts = {rid: self.verdict(rid) for rid in self.requirements}
