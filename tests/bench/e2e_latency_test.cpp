@@ -39,8 +39,10 @@ void check_report(const std::string& mode) {
   const std::filesystem::path json_path =
       std::filesystem::temp_directory_path() / ("rsms-e2e-" + std::to_string(getpid()) + "-" + mode + ".json");
   const int domain = 60 + static_cast<int>((getpid() + (mode == "two-process" ? 1 : 0)) % 150);
+  // 250 Hz: a sample every 4 ms leaves room for the coverage build's -O0 estimation (at 1 kHz it fell behind
+  // and a third of the BladeState samples were MISSING there); the report's correctness is what is checked.
   const auto result = rsms::test::run_process(
-      RSMS_E2E_LATENCY_PATH, {"--samples", "300", "--warmup", "30", "--rate", "1000", "--mode", mode, "--domain",
+      RSMS_E2E_LATENCY_PATH, {"--samples", "300", "--warmup", "30", "--rate", "250", "--mode", mode, "--domain",
                               std::to_string(domain), "--json", json_path.string()});
   ASSERT_EQ(result.exit_code, 0) << result.output;
   const std::string json = read_file(json_path);
