@@ -26,7 +26,7 @@ constexpr std::array kParameters{
     HealthParameter{"hysteresis_fraction", "fraction", 0.5, 0.0, 0.95,
                     "a DEGRADED or FAILED level is left only when the loss falls to its threshold x (1 - this)"},
     HealthParameter{"min_records", "records", 1.0, 1.0, 100000.0,
-                    "fewer records than this in a window: STALE (nothing to judge); a whole number"},
+                    "fewer records than this in a window: STALE (nothing to judge); a whole number", true},
 };
 
 const HealthParameter* find(std::string_view key) {
@@ -57,7 +57,7 @@ void HealthConfig::set(std::string_view key, double value, const std::string& so
   if (!std::isfinite(value) || value < p->min || value > p->max) {
     throw ConfigError(source, std::string(key), "is out of bounds", format_number(value), bound);
   }
-  if (key == "min_records" && value != std::floor(value)) {
+  if (p->whole_number && value != std::floor(value)) {
     throw ConfigError(source, std::string(key), "is not a whole number", format_number(value), bound);
   }
   values_[std::string(key)] = value;

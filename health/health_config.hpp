@@ -20,6 +20,7 @@ struct HealthParameter {
   double min;
   double max;
   std::string_view description;
+  bool whole_number = false;  // a count: a fractional value is refused
 };
 
 std::span<const HealthParameter> health_parameters();
