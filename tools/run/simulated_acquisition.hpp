@@ -57,6 +57,8 @@ class SimulatedAcquisition {
   acquisition::AcquisitionComponent& acquisition() { return *acquisition_; }
   const simulation::AcquisitionAudit& audit() const { return *audit_; }
   const simulation::SimulatedCamera& camera(int index) const { return *cameras_[index]; }
+  // For fault injection (stall, unplug): the camera's own methods post to its strand.
+  simulation::SimulatedCamera& camera(int index) { return *cameras_[index]; }
   // The acquisition's counters as they were when it stopped (valid after finish() completed).
   const acquisition::AcquisitionCounters& final_counters() const { return final_counters_; }
 
