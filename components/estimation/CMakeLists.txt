@@ -10,6 +10,7 @@ rsms_add_library(rsms_estimation
     file_storage_reader.cpp
     harmonics.cpp
     lens_model.cpp
+    monocular_estimator.cpp
     outlier_recovery.cpp
     pose_uncertainty.cpp
     sample_estimator.cpp

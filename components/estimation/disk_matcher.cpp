@@ -108,7 +108,9 @@ Group order_column(Group g, std::span<const Eigen::Vector2d> uv, bool first_row_
 
 }  // namespace
 
-std::string to_string(MatchingMethod method) {
+std::string to_string(MatchingMethod method) { return matching_method_name(method); }
+
+const char* matching_method_name(MatchingMethod method) {
   switch (method) {
     case MatchingMethod::kSplittingLine:
       return "splitting-line";

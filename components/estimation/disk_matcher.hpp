@@ -26,7 +26,8 @@ namespace rsms::estimation {
 
 enum class MatchingMethod { kSplittingLine, kHorizontalSpacing, kLineFit };
 
-std::string to_string(MatchingMethod method);  // "splitting-line", "horizontal-spacing", "line-fit"
+std::string to_string(MatchingMethod method);             // "splitting-line", "horizontal-spacing", "line-fit"
+const char* matching_method_name(MatchingMethod method);  // the same, without an allocation
 
 // How the target looks in one image at zero blade angles.
 struct ImageLayout {

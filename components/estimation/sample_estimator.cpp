@@ -3,27 +3,16 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "components/estimation/blob_selection.hpp"
+
 namespace rsms::estimation {
 namespace {
 
-constexpr int kMaxSelected = 16;  // blobs kept per image after selection; recovery caps it lower
-
-// Blob selection by area, into a fixed buffer (no allocation on the per-sample path).
-struct Selected {
-  std::array<Eigen::Vector2d, kMaxSelected> uv{};
-  int count = 0;    // blobs kept (at most kMaxSelected)
-  int offered = 0;  // blobs within the area limits, including any past the buffer
-  std::span<const Eigen::Vector2d> span() const { return {uv.data(), static_cast<std::size_t>(count)}; }
-};
+using Selected = SelectedBlobs;
+constexpr int kMaxSelected = kMaxSelectedBlobs;
 
 Selected select_by_area(std::span<const Blob> blobs, const EstimatorParameters& p) {
-  Selected s;
-  for (const Blob& b : blobs) {
-    if (!(b.area_px >= p.min_area_px && b.area_px <= p.max_area_px) || !b.uv.allFinite()) continue;
-    ++s.offered;
-    if (s.count < kMaxSelected) s.uv[static_cast<std::size_t>(s.count++)] = b.uv;
-  }
-  return s;
+  return select_blobs_by_area(blobs, p.min_area_px, p.max_area_px);
 }
 
 bool plausible(const BladeAngles& a, double max_abs_deg) {

@@ -56,6 +56,8 @@ class SampleEstimator {
 
   const MatchingLayout& layout() const { return layout_; }
   const EstimatorParameters& parameters() const { return params_; }
+  const StereoModel& model() const { return model_; }
+  const TargetModel& target() const { return target_; }
 
  private:
   StereoModel model_;
