@@ -25,6 +25,16 @@ void set_no_measurement(rsms::BladeState& s) {
   s.sigma_pitch_deg(kNaN);
 }
 
+void set_measurement(rsms::BladeState& s, const BladeAngles& a, const Eigen::Vector3d& t_mm, const AngleSigma& sigma) {
+  s.lag_deg(a.lag_deg);
+  s.flap_deg(a.flap_deg);
+  s.pitch_deg(a.pitch_deg);
+  s.t_mm({t_mm.x(), t_mm.y(), t_mm.z()});
+  s.sigma_lag_deg(sigma.lag_deg);
+  s.sigma_flap_deg(sigma.flap_deg);
+  s.sigma_pitch_deg(sigma.pitch_deg);
+}
+
 void to_blobs(const rsms::CameraCentroids& camera, std::vector<Blob>& out) {
   out.clear();
   for (const rsms::Blob& b : camera.blobs()) {
@@ -60,8 +70,10 @@ void fill(rsms::AngleHarmonics& out, const AngleHarmonicsFit& fit) {
 
 }  // namespace
 
-EstimationStage::EstimationStage(SampleEstimator estimator, int triggers_per_rev)
-    : estimator_(std::move(estimator)), triggers_per_rev_(triggers_per_rev) {
+EstimationStage::EstimationStage(SampleEstimator estimator, int triggers_per_rev, const MonocularParameters& monocular)
+    : estimator_(std::move(estimator)),
+      monocular_(estimator_.model(), estimator_.target(), estimator_.parameters(), monocular),
+      triggers_per_rev_(triggers_per_rev) {
   if (triggers_per_rev < 3) throw std::invalid_argument("triggers per revolution must be >= 3");
 }
 
@@ -98,7 +110,27 @@ EstimationStage::Output EstimationStage::process(const rsms::StereoCentroids& in
   s.trigger_extrapolated(in.trigger_extrapolated());
   s.dropped_disk(' ');
 
-  if (!in.complete()) {
+  const bool left_only = !in.complete() && in.left().received() && !in.right().received();
+  const bool right_only = !in.complete() && in.right().received() && !in.left().received();
+  if (left_only || right_only) {
+    // One camera lost: the monocular pose from the other (DEGRADED), or INVALID when it cannot be trusted.
+    const rsms::CameraCentroids& camera = left_only ? in.left() : in.right();
+    to_blobs(camera, left_);  // the buffer of either camera (reused: no allocation once warm)
+    const MonocularEstimate e =
+        monocular_.estimate(left_only ? CameraSide::kLeft : CameraSide::kRight, left_,
+                            in.reason().size() == 0 ? std::string_view("no frame from the other camera")
+                                                    : std::string_view(in.reason().c_str(), in.reason().size()));
+    s.status(to_wire(e.status));
+    s.reason(e.reason_text.data());
+    s.disks_used(static_cast<std::uint8_t>(e.disks_used));
+    if (e.status == SampleStatus::kDegraded) {
+      set_measurement(s, e.angles, e.t_mm, e.sigma);
+      s.residual_mm(e.residual_mm);
+    } else {
+      set_no_measurement(s);
+      s.residual_mm(kNaN);
+    }
+  } else if (!in.complete()) {
     // No frames, no angles.
     s.status(ss::MISSING);
     s.reason(in.reason().size() == 0 ? std::string("no stereo frame pair for this trigger") : in.reason().to_string());
@@ -116,13 +148,7 @@ EstimationStage::Output EstimationStage::process(const rsms::StereoCentroids& in
     if (e.status == SampleStatus::kInvalid) {
       set_no_measurement(s);
     } else {
-      s.lag_deg(e.angles.lag_deg);
-      s.flap_deg(e.angles.flap_deg);
-      s.pitch_deg(e.angles.pitch_deg);
-      s.t_mm({e.t_mm.x(), e.t_mm.y(), e.t_mm.z()});
-      s.sigma_lag_deg(e.sigma.lag_deg);
-      s.sigma_flap_deg(e.sigma.flap_deg);
-      s.sigma_pitch_deg(e.sigma.pitch_deg);
+      set_measurement(s, e.angles, e.t_mm, e.sigma);
     }
     s.residual_mm(e.residual_mm);
   }

@@ -1,6 +1,6 @@
 #pragma once
 // The estimation stage of the data path on wire values: one StereoCentroids in, exactly one BladeState out
-// (VALID, RECOVERED, INVALID or MISSING, with its reason), and one RotorHarmonics per blade and revolution
+// (VALID, RECOVERED, DEGRADED, INVALID or MISSING, with its reason), and one RotorHarmonics per blade and revolution
 // when the revolution closes. Pure: no DDS, no clock (the host time is an argument), no I/O. The estimation
 // component (estimation_component.hpp) moves these values between the bus and this stage.
 #include <cstdint>
@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "components/estimation/harmonics.hpp"
+#include "components/estimation/monocular_estimator.hpp"
 #include "components/estimation/sample_estimator.hpp"
 #include "rsms_idl/BladeState.h"
 #include "rsms_idl/RotorHarmonics.h"
@@ -28,12 +29,14 @@ class EstimationStage {
     std::optional<rsms::RotorHarmonics> harmonics;  // set when this sample closed a revolution
   };
 
-  // `triggers_per_rev`: N, for the revolution bookkeeping and the harmonics (>= 3).
-  EstimationStage(SampleEstimator estimator, int triggers_per_rev);
+  // `triggers_per_rev`: N, for the revolution bookkeeping and the harmonics (>= 3). The monocular estimator
+  // (one camera lost: DEGRADED) is made from the stereo estimator's model, target and parameters.
+  EstimationStage(SampleEstimator estimator, int triggers_per_rev, const MonocularParameters& monocular = {});
 
-  // One trigger's centroids -> its BladeState. `host_time_ns` is now on the same steady clock as
-  // in.frame_bytes_time_ns(), for the host latency. A revolution closes at its last trigger (k = N-1) or when
-  // a later revolution starts; its harmonics come with the sample that closed it.
+  // One trigger's centroids -> its BladeState: both frames -> the stereo estimate; exactly one camera's frame
+  // -> the monocular estimate from that camera (DEGRADED, or INVALID with the reason); none -> MISSING. `host_time_ns`
+  // is now on the same steady clock as in.frame_bytes_time_ns(), for the host latency. A revolution closes at its last
+  // trigger (k = N-1) or when a later revolution starts; its harmonics come with the sample that closed it.
   Output process(const rsms::StereoCentroids& in, std::int64_t host_time_ns);
 
   // Closes the open revolution (end of run); nothing when none is open.
@@ -53,6 +56,7 @@ class EstimationStage {
   void count(rsms::sample_status::SampleStatus status);
 
   SampleEstimator estimator_;
+  MonocularEstimator monocular_;
   int triggers_per_rev_;
   std::optional<OpenRevolution> open_;
   SampleCounters counters_;

@@ -8,6 +8,7 @@
 #include "components/estimation/estimation_stage.hpp"
 #include "simulation/centroid_projector.hpp"
 #include "simulation/virtual_installation.hpp"
+#include "tests/support/allocation_counter.hpp"
 #include "tests/support/requirement_tag.hpp"
 #include "tests/support/wire_centroids.hpp"
 
@@ -75,7 +76,9 @@ TEST(EstimationStage, IncompleteTriggerBecomesMissingWithReasonAndNoNumbers) {
   RSMS_VERIFIES("LLR-EST-100", "HLR-ACT-001");
   Rig rig;
   auto c = rig.centroids(0, 1, 0, 0, 0);
-  c.complete(false);
+  c.complete(false);  // neither camera (one camera only is the DEGRADED mode, below)
+  c.left().received(false);
+  c.left().blobs().clear();
   c.right().received(false);
   c.right().blobs().clear();
   c.reason("camera-R: no frame 12 ms after the trigger");
@@ -157,4 +160,121 @@ TEST(EstimationStage, ALaterRevolutionClosesAnUnfinishedOneAndCountersAddUp) {
   EXPECT_EQ(c.triggers, c.valid + c.recovered + c.degraded + c.invalid + c.missing);
   EXPECT_EQ(c.missing, 1u);
   EXPECT_EQ(c.harmonics_published, 2u);
+}
+
+namespace {
+
+// The trigger as the acquisition publishes it when one camera's frame did not arrive: complete = FALSE, the
+// lost camera's part not received and empty, the assembler's reason.
+rsms::StereoCentroids one_camera_lost(rsms::StereoCentroids c, bool right_lost) {
+  c.complete(false);
+  rsms::CameraCentroids& lost = right_lost ? c.right() : c.left();
+  lost.received(false);
+  lost.blobs().clear();
+  c.reason(right_lost ? "right: no frame within the timeout" : "left: no frame within the timeout");
+  return c;
+}
+
+}  // namespace
+
+TEST(EstimationStage, OneCameraLostGivesADegradedSampleFromTheOther) {
+  RSMS_VERIFIES("LLR-EST-085", "HLR-FLT-001", "HLR-QLT-001");
+  Rig rig;
+  for (bool right_lost : {true, false}) {
+    const auto complete = rig.centroids(3, 4, -2.0, 6.0, 11.0);
+    const auto stereo = rig.stage.process(complete, 0).state;
+    const auto out = rig.stage.process(one_camera_lost(complete, right_lost), 0);
+    const auto& s = out.state;
+    ASSERT_EQ(s.status(), ss::DEGRADED) << s.reason();
+    EXPECT_EQ(s.reason(), right_lost ? "left camera only: right: no frame within the timeout"
+                                     : "right camera only: left: no frame within the timeout");
+    EXPECT_EQ(s.seq_no(), 3u * kN + 4u);
+    EXPECT_NEAR(s.lag_deg(), -2.0, 1e-3);
+    EXPECT_NEAR(s.flap_deg(), 6.0, 1e-3);
+    EXPECT_NEAR(s.pitch_deg(), 11.0, 1e-3);
+    EXPECT_NEAR(s.t_mm()[2], 0.3, 0.05);
+    EXPECT_EQ(s.disks_used(), 8);
+    EXPECT_EQ(s.dropped_disk(), ' ');
+    // Flagged with its larger sigma (the centroids are float on the wire; the stage assumes 0.05 px).
+    EXPECT_GT(s.sigma_lag_deg(), stereo.sigma_lag_deg());
+    EXPECT_GT(s.sigma_flap_deg(), stereo.sigma_flap_deg());
+    EXPECT_GT(s.sigma_pitch_deg(), stereo.sigma_pitch_deg());
+    EXPECT_TRUE(std::isfinite(s.residual_mm()));
+  }
+}
+
+TEST(EstimationStage, OneCameraWithWrongBlobsGivesInvalidAndNoCameraGivesMissing) {
+  RSMS_VERIFIES("LLR-EST-085", "HLR-ACT-001", "HLR-REC-002");
+  Rig rig;
+  auto c = one_camera_lost(rig.centroids(0, 1, 0, 0, 0), true);
+  c.left().blobs()[2].x_px(c.left().blobs()[2].x_px() + 12.0f);
+  auto out = rig.stage.process(c, 0);
+  EXPECT_EQ(out.state.status(), ss::INVALID);
+  EXPECT_EQ(out.state.reason().to_string().rfind("left camera only: reprojection RMS", 0), 0u) << out.state.reason();
+  EXPECT_TRUE(std::isnan(out.state.flap_deg()));
+  EXPECT_TRUE(std::isnan(out.state.sigma_pitch_deg()));
+  // Neither camera: MISSING as before.
+  auto none = rig.centroids(0, 2, 0, 0, 0);
+  none.complete(false);
+  none.left().received(false);
+  none.right().received(false);
+  none.left().blobs().clear();
+  none.right().blobs().clear();
+  none.reason("left: no frame within the timeout; right: no frame within the timeout");
+  out = rig.stage.process(none, 0);
+  EXPECT_EQ(out.state.status(), ss::MISSING);
+  EXPECT_EQ(out.state.disks_used(), 0);
+  EXPECT_TRUE(std::isnan(out.state.lag_deg()));
+}
+
+// A revolution with the right camera lost from k = 2 on: DEGRADED samples count and take part in the harmonics
+// like VALID ones; the counters add up.
+TEST(EstimationStage, DegradedSamplesEnterTheHarmonicsAndTheCountersAddUp) {
+  RSMS_VERIFIES("LLR-EST-085", "LLR-EST-101", "HLR-ACT-001", "HLR-HRM-001");
+  Rig rig;
+  std::optional<rsms::RotorHarmonics> h;
+  for (int k = 0; k < kN; ++k) {
+    auto c = rig.centroids(4, k, 1.0, flap_at(k), 5.0);
+    if (k >= 2 && k != 5) c = one_camera_lost(c, true);
+    if (k == 5) {  // neither camera
+      c.complete(false);
+      c.left().received(false);
+      c.right().received(false);
+    }
+    const auto out = rig.stage.process(c, 0);
+    if (out.harmonics) h = out.harmonics;
+  }
+  ASSERT_TRUE(h.has_value());
+  EXPECT_EQ(h->samples_used(), kN - 1);  // 2 VALID + 4 DEGRADED
+  EXPECT_TRUE(h->samples_missing());
+  EXPECT_NEAR(h->flap().mean_deg(), 4.0, 0.05);
+  EXPECT_NEAR(h->flap().cos_deg()[0], -1.5, 0.05);
+  EXPECT_NEAR(h->flap().sin_deg()[0], 0.8, 0.05);
+  const auto& n = rig.stage.counters();
+  EXPECT_EQ(n.triggers, 7u);
+  EXPECT_EQ(n.valid, 2u);
+  EXPECT_EQ(n.degraded, 4u);
+  EXPECT_EQ(n.missing, 1u);
+  EXPECT_EQ(n.triggers, n.valid + n.recovered + n.degraded + n.invalid + n.missing);
+}
+
+// A DEGRADED sample costs the stage no more heap allocations than a VALID one (none of its own: BladeState.reason
+// is a fixed string and the monocular core allocates nothing). The stage's only allocations are its
+// revolution bookkeeping (the list of usable samples, the harmonics), the same for both.
+TEST(EstimationStage, DegradedSamplesAllocateNoMoreThanValidOnes) {
+  RSMS_VERIFIES("LLR-EST-085", "LLR-EST-084");
+  auto allocations = [](bool with_degraded) {
+    Rig rig;
+    const auto complete = rig.centroids(1, 0, 2.0, 3.0, -4.0);
+    const auto degraded = one_camera_lost(complete, true);
+    (void)rig.stage.process(complete, 0);
+    (void)rig.stage.process(degraded, 0);
+    const std::size_t before = rsms::test::allocation_count();
+    for (int i = 0; i < 100; ++i) {
+      const auto out = rig.stage.process(with_degraded && i % 2 ? degraded : complete, 0);
+      EXPECT_EQ(out.state.status(), with_degraded && i % 2 ? ss::DEGRADED : ss::VALID);
+    }
+    return rsms::test::allocation_count() - before;
+  };
+  EXPECT_EQ(allocations(true), allocations(false)) << "100 samples, half of them DEGRADED, against 100 VALID";
 }
