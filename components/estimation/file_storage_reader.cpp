@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <utility>
 
 #include "components/estimation/config_error.hpp"
@@ -21,6 +22,9 @@ FileStorageReader::FileStorageReader(std::string path) : path_(std::move(path)) 
     storage_.open(path_, cv::FileStorage::READ | cv::FileStorage::FORMAT_YAML);
   } catch (const cv::Exception& e) {
     throw ConfigError(path_, "", "is not a valid OpenCV FileStorage YAML file", e.err, "");
+  } catch (const std::exception& e) {
+    // OpenCV's parser lets some damaged files escape as std::length_error (found by fuzz/).
+    throw ConfigError(path_, "", "is not a valid OpenCV FileStorage YAML file", e.what(), "");
   }
   if (!storage_.isOpened()) throw ConfigError(path_, "", "cannot be opened", "", "a readable YAML file");
 }
@@ -75,9 +79,21 @@ std::string FileStorageReader::read_string(const std::string& key) const {
 cv::Mat FileStorageReader::read_matrix(const std::string& key, int rows, int cols) const {
   const cv::FileNode n = node(key);
   const std::string expected = std::to_string(rows) + "x" + std::to_string(cols) + " opencv-matrix";
+  // The declared size is checked before OpenCV reads the matrix: it allocates rows x cols before it reads the
+  // data, so a damaged size would be a huge allocation (std::bad_alloc) instead of an error naming the key
+  // (found by fuzz/).
+  if (!n.isMap()) throw ConfigError(path_, key, "is not a matrix", "", expected);
+  const cv::FileNode declared_rows = n["rows"];
+  const cv::FileNode declared_cols = n["cols"];
+  if (!declared_rows.isInt() || !declared_cols.isInt()) throw ConfigError(path_, key, "is not a matrix", "", expected);
+  if (static_cast<int>(declared_rows) != rows || static_cast<int>(declared_cols) != cols) {
+    throw ConfigError(
+        path_, key, "has the wrong size",
+        std::to_string(static_cast<int>(declared_rows)) + "x" + std::to_string(static_cast<int>(declared_cols)),
+        std::to_string(rows) + "x" + std::to_string(cols));
+  }
   cv::Mat raw;
   try {
-    if (!n.isMap()) throw cv::Exception();
     n >> raw;
   } catch (const cv::Exception&) {
     throw ConfigError(path_, key, "is not a matrix", "", expected);
