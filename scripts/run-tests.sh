@@ -1,22 +1,73 @@
 #!/usr/bin/env bash
-# The README's test command: installs what is missing, builds, and runs the whole test suite with CTest.
-#   scripts/run-tests.sh            the suite on the normal build (build/)
-#   scripts/run-tests.sh --sanitize the suite on an ASan+UBSan build (build-asan/)
+# The README's test command (and CI's, through .ci/run): installs what is missing, builds, and runs in phases
+#   1. the whole test suite on the normal build (build/)
+#   2. the whole test suite again on an ASan+UBSan build (build-asan/)
+#   3. every libFuzzer target for a bounded time (fuzz/run into build-fuzz/; $RSMS_FUZZ_SECONDS each, 60)
+# Every phase runs even when an earlier one failed (CI shows everything at once); the exit status is 1 if any
+# failed. A summary with each phase's time and result comes last.
+#   scripts/run-tests.sh             all three phases (CI: about 25 minutes on 2 cores with a warm ccache)
+#   scripts/run-tests.sh --quick     phase 1 only (the developer's quick path; or RSMS_QUICK=1)
+#   scripts/run-tests.sh --sanitize  phase 2 only
+#   scripts/run-tests.sh --fuzz      phase 3 only
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
 
-build_dir=build
-cmake_options=()
-if [ "${1:-}" = "--sanitize" ]; then
-  build_dir=build-asan
-  cmake_options=(-DRSMS_SANITIZE=ON -DRSMS_BUILD_BENCH=OFF)
+phases=(suite sanitize fuzz)
+case "${1:-}" in
+  "") [ "${RSMS_QUICK:-0}" = 1 ] && phases=(suite) ;;
+  --quick) phases=(suite) ;;
+  --sanitize) phases=(sanitize) ;;
+  --fuzz) phases=(fuzz) ;;
+  *)
+    echo "usage: scripts/run-tests.sh [--quick | --sanitize | --fuzz]" >&2
+    exit 2
+    ;;
+esac
+
+# One build folder's whole CTest suite. (Called in an `if`, where set -e does not apply: hence the returns.)
+run_suite() {
+  local build_dir=$1
+  shift
+  scripts/build.sh "$build_dir" "$@" || return 1
+  # Stale Fast DDS shared-memory files of killed processes would only slow discovery; remove them first.
+  command -v fastdds >/dev/null && fastdds shm clean >/dev/null 2>&1 || true
+  ctest --test-dir "$build_dir" -j "${RSMS_JOBS:-$(nproc)}" --output-on-failure --timeout 900
+}
+
+phase_suite() { run_suite build; }
+
+phase_sanitize() {
   # new_delete_type_mismatch=0: Fast DDS 2.9's own RTPSReader/RTPSWriter destructors trip it inside libfastrtps
   # (every process that deletes a reader or writer aborted); nothing of ours does.
-  export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:new_delete_type_mismatch=0
-  export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-fi
-scripts/build.sh "$build_dir" "${cmake_options[@]}"
-# Stale Fast DDS shared-memory files of killed processes would only slow discovery; remove them first.
-command -v fastdds >/dev/null && fastdds shm clean >/dev/null 2>&1 || true
-ctest --test-dir "$build_dir" -j "${RSMS_JOBS:-$(nproc)}" --output-on-failure --timeout 900
+  ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:new_delete_type_mismatch=0 \
+    UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+    run_suite build-asan -DRSMS_SANITIZE=ON -DRSMS_BUILD_BENCH=OFF
+}
+
+phase_fuzz() { fuzz/run "${RSMS_FUZZ_SECONDS:-60}"; }
+
+declare -A title=([suite]="the test suite (build/)" [sanitize]="the test suite under ASan+UBSan (build-asan/)"
+  [fuzz]="the libFuzzer targets, ${RSMS_FUZZ_SECONDS:-60} s each (build-fuzz/)")
+declare -A took result
+start_all=$SECONDS
+n=0
+for phase in "${phases[@]}"; do
+  n=$((n + 1))
+  echo
+  echo "=== run-tests phase $n/${#phases[@]}: ${title[$phase]} ($(date -u +%H:%M:%S) UTC) ==="
+  start=$SECONDS
+  if "phase_$phase"; then result[$phase]=passed; else result[$phase]=FAILED; fi
+  took[$phase]=$((SECONDS - start))
+  echo "=== run-tests phase $n/${#phases[@]}: ${title[$phase]}: ${result[$phase]} in ${took[$phase]} s ==="
+done
+
+echo
+echo "=== run-tests summary ==="
+failed=0
+for phase in "${phases[@]}"; do
+  printf '%-8s %-7s %6d s  %s\n' "$phase" "${result[$phase]}" "${took[$phase]}" "${title[$phase]}"
+  [ "${result[$phase]}" = passed ] || failed=1
+done
+printf '%-8s %-7s %6d s\n' total "$([ $failed = 0 ] && echo passed || echo FAILED)" $((SECONDS - start_all))
+exit $failed
