@@ -1,5 +1,6 @@
 #include "components/estimation/estimation_stage.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -155,6 +156,17 @@ EstimationStage::Output EstimationStage::process(const rsms::StereoCentroids& in
   s.host_latency_ns(in.frame_bytes_time_ns() > 0 ? host_time_ns - in.frame_bytes_time_ns() : 0);
   count(s.status());
 
+  // A record of a revolution already closed comes after a later trigger's when it waited for a camera's timeout
+  // and the later trigger completed first (a camera lost or coming back). It is counted and published, but too
+  // late for that revolution's harmonics: it must not open the revolution again.
+  // Only a record a few triggers late is that (within two revolutions of the latest trigger): a restarted
+  // acquisition, counting from 0 again, is a new run, not a late record.
+  const bool late = closed_ && closed_->blade_id == in.blade_id() && in.revolution() <= closed_->revolution &&
+                    in.seq_no() < latest_seq_no_ &&
+                    latest_seq_no_ - in.seq_no() <= 2 * static_cast<std::uint64_t>(triggers_per_rev_);
+  latest_seq_no_ = std::max(latest_seq_no_, in.seq_no());
+  if (late) return out;
+
   // Revolution bookkeeping: a later revolution (or another blade) closes the open one first.
   if (open_ && (open_->revolution != in.revolution() || open_->blade_id != in.blade_id())) {
     out.harmonics = close(*open_);
@@ -186,6 +198,7 @@ std::optional<rsms::RotorHarmonics> EstimationStage::flush() {
 }
 
 rsms::RotorHarmonics EstimationStage::close(const OpenRevolution& rev) {
+  closed_ = ClosedRevolution{rev.blade_id, rev.revolution};
   const RevolutionHarmonics r = analyze_revolution(rev.usable, triggers_per_rev_);
   rsms::RotorHarmonics h;
   h.blade_id(rev.blade_id);

@@ -59,6 +59,12 @@ class EstimationStage {
   MonocularEstimator monocular_;
   int triggers_per_rev_;
   std::optional<OpenRevolution> open_;
+  struct ClosedRevolution {
+    std::uint16_t blade_id = 0;
+    std::uint32_t revolution = 0;
+  };
+  std::optional<ClosedRevolution> closed_;  // the revolution closed last
+  std::uint64_t latest_seq_no_ = 0;         // the latest trigger seen
   SampleCounters counters_;
   std::vector<Blob> left_, right_;  // reused: no allocation per sample once warm
 };

@@ -278,3 +278,38 @@ TEST(EstimationStage, DegradedSamplesAllocateNoMoreThanValidOnes) {
   };
   EXPECT_EQ(allocations(true), allocations(false)) << "100 samples, half of them DEGRADED, against 100 VALID";
 }
+
+// When a camera comes back, the trigger before the first complete one still waits for that camera's timeout
+// and reaches the stage after it (measured in the camera-loss chain). A late record of a revolution already
+// closed is counted and published, but does not open that revolution again (no second, one-sample harmonics).
+TEST(EstimationStage, ALateRecordOfAClosedRevolutionDoesNotReopenIt) {
+  RSMS_VERIFIES("LLR-EST-085", "LLR-EST-101", "HLR-ACT-001");
+  Rig rig;
+  int harmonics = 0;
+  for (int k = 0; k < kN - 1; ++k)
+    harmonics += rig.stage.process(rig.centroids(6, k, 0, flap_at(k), 0), 0).harmonics ? 1 : 0;
+  // k = 6 complete closes revolution 6; k = 5 (DEGRADED, after its timeout) comes next.
+  harmonics += rig.stage.process(rig.centroids(6, kN - 1, 0, flap_at(kN - 1), 0), 0).harmonics ? 1 : 0;
+  const auto late = rig.stage.process(one_camera_lost(rig.centroids(6, kN - 2, 0, flap_at(kN - 2), 0), true), 0);
+  EXPECT_EQ(late.state.status(), ss::DEGRADED);
+  EXPECT_FALSE(late.harmonics.has_value());
+  for (int k = 0; k < kN; ++k) {
+    const auto out = rig.stage.process(rig.centroids(7, k, 0, flap_at(k), 0), 0);
+    if (out.harmonics) {
+      ++harmonics;
+      EXPECT_EQ(out.harmonics->revolution(), 7u);
+      EXPECT_EQ(out.harmonics->samples_used(), kN);
+    }
+  }
+  EXPECT_EQ(harmonics, 2);
+  EXPECT_FALSE(rig.stage.flush().has_value());
+  EXPECT_EQ(rig.stage.counters().triggers, 2u * kN + 1u);
+  // A restarted acquisition (sequence numbers from 0 again) is a new run, not a late record.
+  Rig restarted;
+  for (int k = 0; k < kN; ++k) (void)restarted.stage.process(restarted.centroids(40, k, 0, 0, 0), 0);
+  const auto again = restarted.stage.process(restarted.centroids(0, 0, 0, 0, 0), 0);
+  EXPECT_FALSE(again.harmonics.has_value());
+  const auto flushed = restarted.stage.flush();
+  ASSERT_TRUE(flushed.has_value());
+  EXPECT_EQ(flushed->revolution(), 0u);
+}

@@ -1,0 +1,134 @@
+// The DEGRADED mode in the chain (issue 7 item 5): the virtual rig's two simulated cameras on real
+// pseudo-terminals, the real acquisition component reading them, and the estimation stage on every
+// StereoCentroids it publishes. The right camera is unplugged for a second (its pty closed, then a new one
+// behind the same path): its triggers come out DEGRADED from the left camera alone (MISSING at most for the
+// triggers in flight), and stereo is back after the replug, with no restart of anything.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <boost/asio/io_context.hpp>
+#include <boost/asio/steady_timer.hpp>
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <memory>
+#include <numbers>
+#include <vector>
+
+#include "components/estimation/estimation_stage.hpp"
+#include "simulation/rotor_model.hpp"
+#include "simulation/virtual_installation.hpp"
+#include "tests/support/requirement_tag.hpp"
+#include "tools/run/simulated_acquisition.hpp"
+
+namespace est = rsms::estimation;
+namespace ss = rsms::sample_status;
+
+namespace {
+
+std::int64_t now_ns() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+
+}  // namespace
+
+TEST(CameraLossChain, RightCameraUnpluggedForASecondIsDegradedThenStereoAgainWithoutARestart) {
+  RSMS_VERIFIES("LLR-EST-086", "HLR-FLT-001", "HLR-ACT-001", "HLR-REC-002");
+  boost::asio::io_context io;
+  rsms::tools::SimulatedAcquisitionOptions o;  // 293 rpm, 7 triggers per revolution, 0.05 px, pattern C
+  std::unique_ptr<est::EstimationStage> stage;
+  std::vector<rsms::BladeState> states;
+  std::map<std::uint32_t, int> harmonics_per_revolution;
+  rsms::tools::SimulatedAcquisition rig(io, o, [&](const rsms::StereoCentroids& c) {
+    auto out = stage->process(c, now_ns());
+    states.push_back(out.state);
+    if (out.harmonics) ++harmonics_per_revolution[out.harmonics->revolution()];
+  });
+  const auto& installation = rig.installation();
+  stage = std::make_unique<est::EstimationStage>(
+      est::SampleEstimator(installation.stereo, rsms::simulation::target_for(installation, o.pattern)), 7);
+  rig.start();
+
+  using std::chrono::milliseconds;
+  boost::asio::steady_timer unplug(io), stop(io);
+  std::size_t before_unplug = 0;
+  unplug.expires_after(milliseconds(1200));
+  unplug.async_wait([&](const boost::system::error_code&) {
+    before_unplug = states.size();
+    rig.camera(1).unplug(std::chrono::seconds(1));
+  });
+  stop.expires_after(milliseconds(4200));
+  bool done = false;
+  stop.async_wait([&](const boost::system::error_code&) { rig.finish([&] { done = true; }); });
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  while (!done && std::chrono::steady_clock::now() < deadline && io.run_one_for(std::chrono::seconds(5))) {
+  }
+  ASSERT_TRUE(done);
+
+  // Every trigger exactly one record (the acquisition publishes in completion order: a trigger waiting for its
+  // timeout can come after a later one); the counters add up.
+  ASSERT_GT(states.size(), 120u);
+  std::size_t out_of_order = 0;
+  for (std::size_t i = 1; i < states.size(); ++i) {
+    if (states[i].seq_no() < states[i - 1].seq_no()) {
+      ++out_of_order;
+    }
+  }
+  std::sort(states.begin(), states.end(), [](const auto& a, const auto& b) { return a.seq_no() < b.seq_no(); });
+  for (std::size_t i = 1; i < states.size(); ++i) ASSERT_EQ(states[i].seq_no(), states[i - 1].seq_no() + 1);
+  const auto& n = stage->counters();
+  EXPECT_EQ(n.triggers, states.size());
+  EXPECT_EQ(n.triggers, n.valid + n.recovered + n.degraded + n.invalid + n.missing);
+
+  // The sequence: stereo, then the right camera's outage (DEGRADED, MISSING only for triggers in flight), then
+  // stereo again to the end.
+  std::size_t first_off = states.size(), last_off = 0;
+  for (std::size_t i = 0; i < states.size(); ++i) {
+    if (states[i].status() != ss::VALID) {
+      first_off = std::min(first_off, i);
+      last_off = i;
+    }
+  }
+  ASSERT_LT(first_off, states.size()) << "no trigger left stereo";
+  EXPECT_GE(first_off, before_unplug > 3 ? before_unplug - 3 : 0) << "stereo failed before the unplug";
+  std::map<ss::SampleStatus, int> during;
+  for (std::size_t i = first_off; i <= last_off; ++i) ++during[states[i].status()];
+  const int degraded = during[ss::DEGRADED], missing = during[ss::MISSING];
+  std::printf("%zu records published after a later trigger's\n", out_of_order);
+  std::printf(
+      "%zu triggers: %zu VALID before the unplug, outage %zu..%zu: %d DEGRADED, %d MISSING, %d other; "
+      "%zu VALID after\n",
+      states.size(), first_off, first_off, last_off, degraded, missing,
+      static_cast<int>(last_off - first_off + 1) - degraded - missing, states.size() - 1 - last_off);
+  // A second at 34.2 triggers/s, plus the acquisition's reopen period (200 ms) after the replug.
+  EXPECT_GE(degraded, 30);
+  EXPECT_LE(degraded, 50);
+  EXPECT_LE(missing, 3) << "only the triggers in flight at the unplug may be MISSING";
+  EXPECT_EQ(degraded + missing, static_cast<int>(last_off - first_off + 1)) << "nothing but DEGRADED or MISSING";
+  // Stereo again without a restart: everything after the outage is VALID, for at least the last second.
+  EXPECT_GE(states.size() - 1 - last_off, 30u);
+  EXPECT_EQ(n.degraded, static_cast<std::uint64_t>(degraded));
+
+  // Each DEGRADED sample says which camera and why, is flagged with its larger sigma, and is right to 0.5 deg
+  // against the rotor's truth at the trigger's azimuth (as the VALID ones are).
+  double sigma_valid = 0.0, sigma_degraded = 0.0;
+  for (const auto& s : states) {
+    if (s.status() != ss::VALID && s.status() != ss::DEGRADED) continue;
+    const auto truth = rsms::simulation::blade_pose_at(o.motion, s.azimuth_deg() * std::numbers::pi / 180.0);
+    EXPECT_NEAR(s.lag_deg(), truth.lag_deg, 0.5) << s.seq_no();
+    EXPECT_NEAR(s.flap_deg(), truth.flap_deg, 0.5) << s.seq_no();
+    EXPECT_NEAR(s.pitch_deg(), truth.pitch_deg, 0.5) << s.seq_no();
+    if (s.status() == ss::DEGRADED) {
+      EXPECT_EQ(s.reason().to_string().rfind("left camera only: right: ", 0), 0u) << s.reason();
+      sigma_degraded = std::max(sigma_degraded, s.sigma_lag_deg());
+    } else {
+      sigma_valid = std::max(sigma_valid, s.sigma_lag_deg());
+    }
+  }
+  EXPECT_GT(sigma_degraded, sigma_valid);
+
+  // One RotorHarmonics per revolution, the outage's included (a late record does not reopen its revolution).
+  for (const auto& [revolution, count] : harmonics_per_revolution) EXPECT_EQ(count, 1) << "revolution " << revolution;
+  EXPECT_GE(harmonics_per_revolution.size(), 17u);
+}
