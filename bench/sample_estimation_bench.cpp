@@ -7,6 +7,7 @@
 // removed (missing). Disk matching alone: the splitting line vs the paper's earlier methods, per image. Run:
 //   build-*/bench/rsms_sample_estimation_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 // The medians and the ratio estimator/peer are printed at the end. Budget: estimate <= 5 us, recovery <= 50 us.
+// The monocular (DEGRADED) estimate of one image beside cv::solvePnP: see run_monocular below.
 #include <benchmark/benchmark.h>
 
 #include <opencv2/calib3d.hpp>
@@ -18,6 +19,7 @@
 #include <vector>
 
 #include "components/estimation/disk_matcher.hpp"
+#include "components/estimation/monocular_estimator.hpp"
 #include "components/estimation/sample_estimator.hpp"
 #include "simulation/accuracy_campaign.hpp"
 
@@ -29,6 +31,7 @@ struct Frames {
   simulation::VirtualInstallation rig = simulation::default_virtual_installation();
   estimation::TargetModel target = simulation::target_for(rig, estimation::Pattern::C);
   estimation::SampleEstimator estimator{rig.stereo, target};
+  estimation::MonocularEstimator monocular{rig.stereo, target};
   std::vector<simulation::SimulatedSample> clean, spurious, missing;
   Frames() {
     const simulation::CentroidProjector proj(rig.stereo, target);
@@ -177,6 +180,61 @@ void BM_SampleEstimate_OpenCvPeer(benchmark::State& state) {
 }
 BENCHMARK(BM_SampleEstimate_OpenCvPeer);
 
+// The DEGRADED mode (one camera lost, issue 7 item 5): MonocularEstimator::estimate on one image of the same
+// clean samples (area selection, splitting line, Levenberg-Marquardt PnP in the hub frame, gates, 1-sigma),
+// beside the stereo estimate of the same samples; the peer is cv::solvePnP (its default iterative method) on
+// the same pixels with the true labels (no matching, no checks, no sigma).
+void run_monocular(benchmark::State& state, estimation::CameraSide side) {
+  const Frames& f = frames();
+  std::size_t i = 0, unexpected = 0;
+  for (auto _ : state) {
+    const auto& s = f.clean[i];
+    const auto e = f.monocular.estimate(side, side == estimation::CameraSide::kLeft ? s.left.blobs : s.right.blobs,
+                                        "right: no frame within the timeout");
+    unexpected += e.status != estimation::SampleStatus::kDegraded ? 1 : 0;
+    benchmark::DoNotOptimize(e);
+    i = i + 1 == f.clean.size() ? 0 : i + 1;
+  }
+  if (unexpected > 0) state.SkipWithError("a sample did not come out DEGRADED");
+}
+
+void BM_MonocularEstimate_Left(benchmark::State& state) { run_monocular(state, estimation::CameraSide::kLeft); }
+BENCHMARK(BM_MonocularEstimate_Left);
+
+void BM_MonocularEstimate_Right(benchmark::State& state) { run_monocular(state, estimation::CameraSide::kRight); }
+BENCHMARK(BM_MonocularEstimate_Right);
+
+void BM_MonocularEstimate_OpenCvSolvePnP(benchmark::State& state) {
+  const Frames& f = frames();
+  const auto& cam = f.rig.stereo.left;
+  cv::Matx33d K;
+  cv::Matx<double, 1, 5> D;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) K(r, c) = cam.K(r, c);
+  for (int k = 0; k < 5; ++k) D(0, k) = cam.D(k);
+  std::vector<cv::Point3d> object(8);
+  for (std::size_t d = 0; d < 8; ++d) {
+    const auto& p = f.target.p_f0_hub[d];
+    object[d] = {p.x(), p.y(), p.z()};
+  }
+  std::vector<std::vector<cv::Point2d>> images;
+  for (const auto& s : f.clean) {
+    std::vector<cv::Point2d> uv(8);
+    for (std::size_t b = 0; b < 8; ++b) {
+      uv[static_cast<std::size_t>(s.left.disk_of_blob[b])] = {s.left.blobs[b].uv.x(), s.left.blobs[b].uv.y()};
+    }
+    images.push_back(std::move(uv));
+  }
+  std::size_t i = 0;
+  cv::Mat rvec, tvec;
+  for (auto _ : state) {
+    const bool ok = cv::solvePnP(object, images[i], K, D, rvec, tvec, false, cv::SOLVEPNP_ITERATIVE);
+    benchmark::DoNotOptimize(ok);
+    i = i + 1 == images.size() ? 0 : i + 1;
+  }
+}
+BENCHMARK(BM_MonocularEstimate_OpenCvSolvePnP);
+
 // Console output as usual, plus the medians (or the single run's time) and the ratio at the end.
 class MedianReporter : public benchmark::ConsoleReporter {
  public:
@@ -199,6 +257,9 @@ class MedianReporter : public benchmark::ConsoleReporter {
         rsms, peer, rsms > 0 ? peer / rsms : 0.0);
     std::printf("recovery: spurious %.2f us, missing %.2f us (budget 50)\n", get("BM_Recovery_Spurious"),
                 get("BM_Recovery_Missing"));
+    std::printf("monocular (DEGRADED): left %.2f us, right %.2f us, cv::solvePnP peer %.2f us\n",
+                get("BM_MonocularEstimate_Left"), get("BM_MonocularEstimate_Right"),
+                get("BM_MonocularEstimate_OpenCvSolvePnP"));
   }
 
  private:

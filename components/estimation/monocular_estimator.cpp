@@ -19,8 +19,8 @@ namespace {
 using Matrix6 = Eigen::Matrix<double, 6, 6>;
 using Vector6 = Eigen::Matrix<double, 6, 1>;
 
-// Sum of squared reprojection errors at (R, t), with J^T J and J^T r when `normal` is given. Infinity when a
-// disk is not in front of the camera (no pose there).
+// Sum of squared reprojection errors at (R, t), with J^T J and J^T r into `normal`. Infinity when a disk is
+// not in front of the camera (no pose there).
 struct Normal {
   Matrix6 JtJ = Matrix6::Zero();
   Vector6 Jtr = Vector6::Zero();
@@ -28,7 +28,7 @@ struct Normal {
 };
 double evaluate(const CameraIntrinsics& camera, const Eigen::Isometry3d& cam_T_hub,
                 std::span<const Eigen::Vector3d> p_f0, std::span<const Eigen::Vector2d> uv, const Eigen::Matrix3d& R,
-                const Eigen::Vector3d& t, Normal* normal) {
+                const Eigen::Vector3d& t, Normal& normal) {
   double cost = 0.0;
   const Eigen::Matrix3d R_ch = cam_T_hub.linear();
   for (std::size_t i = 0; i < p_f0.size(); ++i) {
@@ -38,16 +38,14 @@ double evaluate(const CameraIntrinsics& camera, const Eigen::Isometry3d& cam_T_h
     const ProjectedPoint proj = project_to_pixel(camera, p_cam);
     const Eigen::Vector2d r = proj.uv - uv[i];
     cost += r.squaredNorm();
-    if (normal) {
-      // d(p_hub)/d(dtheta) = -[R p_f0]x for R' = exp([dtheta]x) R; d(p_hub)/dt = I.
-      Eigen::Matrix<double, 2, 6> J;
-      const Eigen::Matrix<double, 2, 3> d_uv_d_hub = proj.d_uv_d_p * R_ch;
-      for (int k = 0; k < 3; ++k) J.col(k) = d_uv_d_hub * Eigen::Vector3d::Unit(k).cross(rotated);  // -[Rp]x e_k
-      J.rightCols<3>() = d_uv_d_hub;
-      normal->JtJ.noalias() += J.transpose() * J;
-      normal->Jtr.noalias() += J.transpose() * r;
-      normal->depth_sum_mm += p_cam.z();
-    }
+    // d(p_hub)/d(dtheta) = -[R p_f0]x for R' = exp([dtheta]x) R; d(p_hub)/dt = I.
+    Eigen::Matrix<double, 2, 6> J;
+    const Eigen::Matrix<double, 2, 3> d_uv_d_hub = proj.d_uv_d_p * R_ch;
+    for (int k = 0; k < 3; ++k) J.col(k) = d_uv_d_hub * Eigen::Vector3d::Unit(k).cross(rotated);  // -[Rp]x e_k
+    J.rightCols<3>() = d_uv_d_hub;
+    normal.JtJ.noalias() += J.transpose() * J;
+    normal.Jtr.noalias() += J.transpose() * r;
+    normal.depth_sum_mm += p_cam.z();
   }
   return cost;
 }
@@ -85,7 +83,7 @@ MonocularPose solve_monocular_pose(const CameraIntrinsics& camera, const Eigen::
   Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
   Eigen::Vector3d t = Eigen::Vector3d::Zero();
   Normal normal;
-  double cost = evaluate(camera, cam_T_hub, p_f0_hub, uv_distorted, R, t, &normal);
+  double cost = evaluate(camera, cam_T_hub, p_f0_hub, uv_distorted, R, t, normal);
   if (!std::isfinite(cost)) return pose;
   double lambda = 1e-3;
   bool converged = false;
@@ -97,16 +95,25 @@ MonocularPose solve_monocular_pose(const CameraIntrinsics& camera, const Eigen::
       A.diagonal() *= 1.0 + lambda;
       const Vector6 delta = -A.ldlt().solve(normal.Jtr);
       if (!delta.allFinite()) return pose;
+      // At the minimum (a step below 1e-10 rad and 1e-8 mm): rounding decides whether it lowers the cost, so do
+      // not raise the damping over it.
+      if (delta.head<3>().norm() < 1e-10 && delta.tail<3>().norm() < 1e-8) {
+        converged = stepped = true;
+        break;
+      }
       const Eigen::Matrix3d R_new = exp_so3(delta.head<3>()) * R;
       const Eigen::Vector3d t_new = t + delta.tail<3>();
-      const double cost_new = evaluate(camera, cam_T_hub, p_f0_hub, uv_distorted, R_new, t_new, nullptr);
+      // The normal equations at the trial point come with its cost: most trials are taken.
+      Normal trial;
+      const double cost_new = evaluate(camera, cam_T_hub, p_f0_hub, uv_distorted, R_new, t_new, trial);
       if (cost_new <= cost) {
-        // Converged when the step no longer moves the pose (1e-10 rad, 1e-8 mm) or the cost stalls.
-        converged = (delta.head<3>().norm() < 1e-10 && delta.tail<3>().norm() < 1e-8) ||
-                    cost - cost_new <= 1e-14 * std::max(cost, 1e-30);
+        // Converged when the cost stalls under an undamped (Gauss-Newton) step: a heavily damped step is short
+        // and lowers the cost little far from the minimum too.
+        converged = lambda <= 1e-2 && cost - cost_new <= 1e-12 * std::max(cost, 1e-30);
         R = R_new;
         t = t_new;
         cost = cost_new;
+        normal = trial;
         lambda = std::max(lambda * 0.1, 1e-12);
         stepped = true;
       } else {
@@ -117,14 +124,11 @@ MonocularPose solve_monocular_pose(const CameraIntrinsics& camera, const Eigen::
       converged = true;  // no step lowers the cost: at the minimum within rounding
       break;
     }
-    normal = Normal{};
-    evaluate(camera, cam_T_hub, p_f0_hub, uv_distorted, R, t, &normal);
   }
-  // Re-orthonormalise (the products of exp() steps drift by rounding only).
+  // Re-orthonormalise (the products of exp() steps drift by rounding only, far below anything the cost or the
+  // information matrix at (R, t) could show).
   const Eigen::JacobiSVD<Eigen::Matrix3d> svd(R, Eigen::ComputeFullU | Eigen::ComputeFullV);
   R = svd.matrixU() * svd.matrixV().transpose();
-  normal = Normal{};
-  cost = evaluate(camera, cam_T_hub, p_f0_hub, uv_distorted, R, t, &normal);
   pose.converged = converged && std::isfinite(cost);
   pose.R = R;
   pose.t_mm = t;
