@@ -2,7 +2,8 @@
 // pseudo-terminals, the real acquisition component reading them, and the estimation stage on every
 // StereoCentroids it publishes. The right camera is unplugged for a second (its pty closed, then a new one
 // behind the same path): its triggers come out DEGRADED from the left camera alone (MISSING at most for the
-// triggers in flight), and stereo is back after the replug, with no restart of anything.
+// triggers in flight), and stereo is back after the replug, with no restart of anything. The same for the left
+// camera stalled for a second (frames made but not written).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -33,8 +34,11 @@ std::int64_t now_ns() {
 
 }  // namespace
 
-TEST(CameraLossChain, RightCameraUnpluggedForASecondIsDegradedThenStereoAgainWithoutARestart) {
-  RSMS_VERIFIES("LLR-EST-086", "HLR-FLT-001", "HLR-ACT-001", "HLR-REC-002");
+namespace {
+
+// Runs the chain for 4.2 s and takes camera `lost` (0 left, 1 right) away 1.2 s in for 1 s: unplugged (pty
+// closed, a new one after the second) or stalled (frames made but not written), then checks the records.
+void run_camera_loss(int lost, bool stall) {
   boost::asio::io_context io;
   rsms::tools::SimulatedAcquisitionOptions o;  // 293 rpm, 7 triggers per revolution, 0.05 px, pattern C
   std::unique_ptr<est::EstimationStage> stage;
@@ -56,7 +60,16 @@ TEST(CameraLossChain, RightCameraUnpluggedForASecondIsDegradedThenStereoAgainWit
   unplug.expires_after(milliseconds(1200));
   unplug.async_wait([&](const boost::system::error_code&) {
     before_unplug = states.size();
-    rig.camera(1).unplug(std::chrono::seconds(1));
+    if (stall) {
+      rig.camera(lost).stall(true);
+    } else {
+      rig.camera(lost).unplug(std::chrono::seconds(1));
+    }
+  });
+  boost::asio::steady_timer unstall(io);
+  unstall.expires_after(milliseconds(2200));
+  unstall.async_wait([&](const boost::system::error_code&) {
+    if (stall) rig.camera(lost).stall(false);
   });
   stop.expires_after(milliseconds(4200));
   bool done = false;
@@ -120,7 +133,9 @@ TEST(CameraLossChain, RightCameraUnpluggedForASecondIsDegradedThenStereoAgainWit
     EXPECT_NEAR(s.flap_deg(), truth.flap_deg, 0.5) << s.seq_no();
     EXPECT_NEAR(s.pitch_deg(), truth.pitch_deg, 0.5) << s.seq_no();
     if (s.status() == ss::DEGRADED) {
-      EXPECT_EQ(s.reason().to_string().rfind("left camera only: right: ", 0), 0u) << s.reason();
+      EXPECT_EQ(s.reason().to_string().rfind(lost == 1 ? "left camera only: right: " : "right camera only: left: ", 0),
+                0u)
+          << s.reason();
       sigma_degraded = std::max(sigma_degraded, s.sigma_lag_deg());
     } else {
       sigma_valid = std::max(sigma_valid, s.sigma_lag_deg());
@@ -131,4 +146,16 @@ TEST(CameraLossChain, RightCameraUnpluggedForASecondIsDegradedThenStereoAgainWit
   // One RotorHarmonics per revolution, the outage's included (a late record does not reopen its revolution).
   for (const auto& [revolution, count] : harmonics_per_revolution) EXPECT_EQ(count, 1) << "revolution " << revolution;
   EXPECT_GE(harmonics_per_revolution.size(), 17u);
+}
+
+}  // namespace
+
+TEST(CameraLossChain, RightCameraUnpluggedForASecondIsDegradedThenStereoAgainWithoutARestart) {
+  RSMS_VERIFIES("LLR-EST-086", "HLR-FLT-001", "HLR-ACT-001", "HLR-REC-002");
+  run_camera_loss(1, false);
+}
+
+TEST(CameraLossChain, LeftCameraStalledForASecondIsDegradedThenStereoAgain) {
+  RSMS_VERIFIES("LLR-EST-086", "HLR-FLT-001", "HLR-ACT-001", "HLR-REC-002");
+  run_camera_loss(0, true);
 }
