@@ -12,7 +12,7 @@ rsms_add_library(rsms_rotor_model SOURCES rotor_model.cpp DEPS Eigen3::Eigen)
 # of the acquisition against what the cameras sent (issue 5).
 rsms_add_library(rsms_simulated_cameras
   SOURCES simulated_camera.cpp rotor_pulse_source.cpp projected_blob_source.cpp acquisition_audit.cpp
-  DEPS rsms_simulation rsms_rotor_model rsms_acquisition rsms_idl Boost::boost Threads::Threads util)
+  DEPS rsms_simulation rsms_rotor_model rsms_acquisition rsms_idl rsms_fault_plan Boost::boost Threads::Threads util)
 
 # The image renderer of the virtual rig (issue 4 items 2 and 6b): chessboard views for calibration and the
 # target at any blade pose, through the true camera models (docs/rendering.md).
@@ -21,6 +21,10 @@ rsms_add_library(rsms_image_renderer
   DEPS rsms_simulation opencv_core opencv_imgproc)
 target_compile_definitions(rsms_image_renderer PRIVATE
   RSMS_RENDER_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/config/render.yaml")
+
+# The fault campaign's plan (issue 7 item 6): faults read from a file, and the sunlight positions at centroid level.
+rsms_add_library(rsms_fault_plan SOURCES fault_plan.cpp sun_glare.cpp
+  DEPS rsms_image_renderer rsms_rotor_model rsms_simulation rsms_acquisition rsms_estimation opencv_core)
 
 # What the estimation receives from a smart camera for an image (firmware model + camera link quantisation).
 rsms_add_library(rsms_camera_blobs SOURCES camera_blobs.cpp DEPS rsms_smart_camera rsms_estimation opencv_core)

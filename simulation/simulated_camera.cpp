@@ -206,9 +206,25 @@ void SimulatedCamera::start() {
   if (running_) return;
   open_pty();  // synchronously: the path exists when start() returns
   running_ = true;
+  draw_next_error();
+}
+
+void SimulatedCamera::draw_next_error() {
   const double p = config_.faults.byte_error_rate;
   bytes_to_next_error_ =
       p > 0.0 ? std::geometric_distribution<std::uint64_t>(p)(byte_rng_) : std::numeric_limits<std::uint64_t>::max();
+}
+
+void SimulatedCamera::set_fault_rates(double byte_error_rate, double drop_rate) {
+  if (!(byte_error_rate >= 0.0 && byte_error_rate <= 1.0) || !(drop_rate >= 0.0 && drop_rate <= 1.0)) {
+    throw std::invalid_argument("SimulatedCamera: fault rates must be in [0, 1] (byte error rate " +
+                                std::to_string(byte_error_rate) + ", drop rate " + std::to_string(drop_rate) + ")");
+  }
+  asio::post(strand_, [this, byte_error_rate, drop_rate] {
+    config_.faults.byte_error_rate = byte_error_rate;
+    config_.faults.drop_rate = drop_rate;
+    draw_next_error();
+  });
 }
 
 void SimulatedCamera::stop() {

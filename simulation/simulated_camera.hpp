@@ -140,6 +140,9 @@ class SimulatedCamera {
   // Unplug: closes the pty and removes the symlink; after `replug_after` a new pty appears behind the same
   // symlink. Frames due meanwhile are kUnplugged.
   void unplug(std::chrono::nanoseconds replug_after);
+  // Changes the byte error and drop rates from the next frame on (a fault campaign's corruption and drops);
+  // throws std::invalid_argument outside [0, 1].
+  void set_fault_rates(double byte_error_rate, double drop_rate);
 
   const SentFrameLog& log() const { return log_; }
   const SimulatedCameraConfig& config() const { return config_; }
@@ -157,6 +160,7 @@ class SimulatedCamera {
   void send(const acquisition::CameraFrame& frame);
   void write_more();
   void do_unplug(std::chrono::nanoseconds replug_after);
+  void draw_next_error();  // the gap to the next flipped byte at the current byte error rate
 
   SimulatedCameraConfig config_;
   BlobSource source_;

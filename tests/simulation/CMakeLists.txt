@@ -8,3 +8,8 @@ rsms_add_test(rsms_image_renderer_tests
   SOURCES chessboard_renderer_test.cpp image_renderer_test.cpp
   DEPS rsms_image_renderer opencv_calib3d opencv_imgproc)
 rsms_add_test(rsms_rendered_blob_source_tests SOURCES rendered_blob_source_test.cpp DEPS rsms_rendered_cameras rsms_simulation)
+
+# The fault campaign's plan file and the sunlight positions at centroid level (LLR-CMP-001, LLR-CMP-003).
+rsms_add_test(rsms_fault_plan_tests SOURCES fault_plan_test.cpp sun_glare_test.cpp DEPS rsms_fault_plan rsms_simulation)
+target_compile_definitions(rsms_fault_plan_tests PRIVATE
+  RSMS_DEFAULT_FAULTS="${PROJECT_SOURCE_DIR}/simulation/config/fault_campaign.yaml")

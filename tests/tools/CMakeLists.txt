@@ -19,3 +19,4 @@ target_compile_definitions(rsms_render_cli_tests PRIVATE RSMS_CLI_PATH="$<TARGET
 rsms_add_test(rsms_accuracy_images_cli_tests SOURCES accuracy_images_cli_test.cpp DEPS rsms_simulation rsms_estimation)
 add_dependencies(rsms_accuracy_images_cli_tests rsms)
 target_compile_definitions(rsms_accuracy_images_cli_tests PRIVATE RSMS_CLI_PATH="$<TARGET_FILE:rsms>")
+add_subdirectory(campaign)

@@ -4,16 +4,10 @@ rsms_add_library(rsms_cli_framework SOURCES command_line.cpp DEPS Boost::program
 
 add_executable(rsms main.cpp subcommands.cpp cmd_help.cpp cmd_accuracy.cpp cmd_estimate.cpp
   cmd_pai.cpp cmd_estimation.cpp cmd_run.cpp)
-# The source revision goes into SessionConfiguration (what a recording was made with).
-execute_process(COMMAND git rev-parse --short HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-                OUTPUT_VARIABLE rsms_revision OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT rsms_revision)
-  set(rsms_revision unknown)
-endif()
 target_compile_definitions(rsms PRIVATE RSMS_VERSION="${PROJECT_VERSION}" RSMS_SOURCE_REVISION="${rsms_revision}")
 target_link_libraries(rsms PRIVATE rsms_cli_framework rsms_simulation rsms_estimation rsms_project_options
   rsms_pai rsms_platform_dds rsms_platform_runtime rsms_estimation_component
-  rsms_run rsms_health)
+  rsms_run rsms_session_publisher rsms_health)
 set_target_properties(rsms PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 target_sources(rsms PRIVATE cmd_record.cpp cmd_replay.cpp cmd_replay_reprocess.cpp cmd_export.cpp)  # recorder
 target_link_libraries(rsms PRIVATE rsms_recording)  # record, replay, export
@@ -29,3 +23,7 @@ target_sources(rsms PRIVATE cmd_health.cpp)  # health: the health component in i
 target_link_libraries(rsms PRIVATE rsms_health_component rsms_health_config)  # health, run
 target_sources(rsms PRIVATE dds_options.cpp)  # --domain, --partition, --secure of every command on the bus
 target_sources(rsms PRIVATE realtime_option.cpp)  # --realtime of the airborne commands
+target_sources(rsms PRIVATE cmd_campaign.cpp)  # campaign: the fault campaign on the virtual rig
+target_link_libraries(rsms PRIVATE rsms_campaign)
+target_compile_definitions(rsms PRIVATE
+  RSMS_DEFAULT_FAULTS="${PROJECT_SOURCE_DIR}/simulation/config/fault_campaign.yaml")

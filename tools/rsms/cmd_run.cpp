@@ -2,7 +2,6 @@
 // the 1/rev pulse, the trigger generator, two simulated smart cameras on pseudo-terminals, the acquisition,
 // the estimation with harmonics, and health, all in one process on one io_context, publishing everything on
 // DDS (loopback). One line per revolution; a summary at the end.
-#include <unistd.h>
 #include <boost/asio/post.hpp>
 #include <boost/asio/steady_timer.hpp>
 
@@ -10,18 +9,14 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
-#include <sstream>
 
-#include "components/estimation/calibration_file.hpp"
 #include "components/estimation/estimation_component.hpp"
-#include "components/estimation/target_file.hpp"
 #include "health/health_component.hpp"
 #include "health/health_config.hpp"
 #include "platform/dds/participant.hpp"
 #include "platform/dds/typed_writer.hpp"
 #include "platform/runtime/runtime.hpp"
 #include "rsms_idl/HealthStatusPubSubTypes.h"
-#include "rsms_idl/SessionConfigurationPubSubTypes.h"
 #include "rsms_idl/StereoCentroidsPubSubTypes.h"
 #include "simulation/virtual_installation.hpp"
 #include "tools/pai/pai_model.hpp"
@@ -30,6 +25,7 @@
 #include "tools/rsms/realtime_option.hpp"
 #include "tools/run/process_memory.hpp"
 #include "tools/run/run_config.hpp"
+#include "tools/run/session_publisher.hpp"
 #include "tools/run/simulated_acquisition.hpp"
 
 namespace po = boost::program_options;
@@ -40,33 +36,8 @@ namespace {
 
 using namespace std::chrono_literals;
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-// Writes a file with `save` into a temporary path and returns its text (the files' own format, exactly).
-template <typename Save>
-std::string file_text_of(Save save) {
-  char path[] = "/tmp/rsms-run-session-XXXXXX.yaml";
-  const int fd = mkstemps(path, 5);
-  if (fd < 0) throw std::runtime_error("cannot create a temporary file in /tmp");
-  close(fd);
-  save(path);
-  std::string text = read_text(path);
-  std::remove(path);
-  return text;
-}
-
 // How long `rsms run` lets DDS discovery settle before the first trigger (participant announcements every 1 s).
 constexpr auto kDiscoverySettle = std::chrono::milliseconds(1500);
-
-std::int64_t now_ns() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch())
-      .count();
-}
 
 }  // namespace
 
@@ -95,7 +66,7 @@ int run_run(const std::vector<std::string>& args) {
     const std::string path = vm["config"].as<std::string>();
     require_readable_file("--config", path);
     config = tools::load_run_config(path);  // a bad file stops here, naming file, key, value and bound
-    config_text = read_text(path);
+    config_text = tools::read_text_file(path);
   }
   if (vm.count("blade") != 0) {
     const int blade = vm["blade"].as<int>();
@@ -113,25 +84,7 @@ int run_run(const std::vector<std::string>& args) {
   // What this run is made of, for recorders and late joiners.
   const auto installation = simulation::default_virtual_installation();
   const auto target = simulation::target_for(installation, config.rig.pattern);
-  dds::TypedWriter<SessionConfigurationPubSubType> session_writer(participant, dds::kSessionConfigurationTopic);
-  {
-    SessionConfiguration session;
-    session.session_name("rsms-run");
-    session.start_time_ns(now_ns());
-    session.start_wall_time_ns(
-        std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch())
-            .count());
-    session.software_version(RSMS_VERSION);
-    session.source_revision(RSMS_SOURCE_REVISION);
-    session.triggers_per_rev(7);
-    session.nominal_rpm(config.rig.rpm);
-    // The calibration and target files this run's estimation uses, as the loaders read them back.
-    session.calibration_yaml(
-        file_text_of([&](const std::string& p) { estimation::save_calibration(p, installation.stereo); }));
-    session.target_yaml(file_text_of([&](const std::string& p) { estimation::save_target(p, target); }));
-    session.config_yaml(config_text);
-    session_writer.write(session);
-  }
+  const tools::SessionPublisher session(participant, "rsms-run", config, config_text, installation, target);
 
   // Estimation: its own strand; per revolution a line through the PAI's display model.
   pai::PaiModel display;

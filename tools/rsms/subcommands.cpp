@@ -15,6 +15,7 @@ int run_run(const std::vector<std::string>& args);          // cmd_run.cpp
 int run_calibrate(const std::vector<std::string>& args);    // cmd_calibrate.cpp
 int run_render(const std::vector<std::string>& args);       // cmd_render.cpp
 int run_health(const std::vector<std::string>& args);       // cmd_health.cpp
+int run_campaign(const std::vector<std::string>& args);     // cmd_campaign.cpp
 
 std::span<const Subcommand> subcommands() {
   static const Subcommand table[] = {
@@ -26,6 +27,8 @@ std::span<const Subcommand> subcommands() {
       {"pai", "the Pilot Acoustic Indicator stand-in: flap harmonics per revolution, live from DDS", run_pai},
       {"acquisition", "simulated cameras on ptys plus the acquisition alone: accounting checks", run_acquisition},
       {"health", "the health component alone: StereoCentroids and BladeState in, HealthStatus out", run_health},
+      {"campaign", "the fault campaign on the virtual rig: inject faults from a file, judge detection, JSON report",
+       run_campaign},
       {"estimate", "estimate lag, flap and pitch of frames given as centroid lists (CSV)", run_estimate},
       {"calibrate", "Zhang stereo calibration from chessboard images, then hub registration from fixture views",
        run_calibrate},

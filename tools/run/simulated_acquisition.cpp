@@ -15,9 +15,12 @@ SimulatedAcquisition::SimulatedAcquisition(boost::asio::io_context& io, const Si
   if (mkdtemp(folder) == nullptr) throw std::runtime_error("cannot create a folder for the camera ptys in /tmp");
   dir_ = folder;
   const auto t0 = acquisition::AcquisitionComponent::now();
-  const simulation::RotorSpeedProfile profile(o.rpm);
+  t0_ = t0;
+  const simulation::RotorSpeedProfile profile =
+      o.faults ? simulation::speed_profile(*o.faults, o.rpm, o.fault_horizon_s) : simulation::RotorSpeedProfile(o.rpm);
   source_ = std::make_shared<simulation::ProjectedBlobSource>(installation_, o.pattern, o.motion, profile, t0,
                                                               o.noise_px, o.seed);
+  if (o.faults) source_->set_fault_plan(o.faults);
   for (int cam = 0; cam < 2; ++cam) {
     simulation::SimulatedCameraConfig c;
     c.camera_id = static_cast<std::uint8_t>(cam);

@@ -12,6 +12,7 @@
 
 #include "components/acquisition/acquisition_component.hpp"
 #include "simulation/acquisition_audit.hpp"
+#include "simulation/fault_plan.hpp"
 #include "simulation/projected_blob_source.hpp"
 #include "simulation/rotor_pulse_source.hpp"
 #include "simulation/simulated_camera.hpp"
@@ -32,6 +33,11 @@ struct SimulatedAcquisitionOptions {
   // What the cameras see. Empty: blobs projected from the blade pose at the trigger's true azimuth
   // (ProjectedBlobSource). Else this source, e.g. a recording's blobs (recording::RecordedBlobSource).
   simulation::BlobSource blob_source;
+  // A fault campaign's plan (simulation/fault_plan.hpp), its t = 0 at construction: the rotor speed follows its
+  // rpm steps and ramps over the first `fault_horizon_s`, and the projected blobs get its blob-level faults.
+  // The camera and pulse faults are switched by the campaign through camera() and pulses().
+  std::shared_ptr<const simulation::FaultPlan> faults;
+  double fault_horizon_s = 0.0;
 };
 
 class SimulatedAcquisition {
@@ -56,6 +62,11 @@ class SimulatedAcquisition {
   std::array<std::string, 2> device_paths() const;
   acquisition::AcquisitionComponent& acquisition() { return *acquisition_; }
   const simulation::AcquisitionAudit& audit() const { return *audit_; }
+  // The projected blobs' truth (the blade's true pose at a trigger time), also with an external blob source.
+  const simulation::ProjectedBlobSource& truth() const { return *source_; }
+  simulation::RotorPulseSource& pulses() { return *pulses_; }
+  // The rig's t = 0 on the host steady clock (construction): the rotor profile's and the fault plan's origin.
+  std::chrono::nanoseconds t0() const { return t0_; }
   const simulation::SimulatedCamera& camera(int index) const { return *cameras_[index]; }
   // For fault injection (stall, unplug): the camera's own methods post to its strand.
   simulation::SimulatedCamera& camera(int index) { return *cameras_[index]; }
@@ -66,6 +77,7 @@ class SimulatedAcquisition {
   void drain(std::function<void()> done);
 
   std::filesystem::path dir_;
+  std::chrono::nanoseconds t0_{0};
   simulation::VirtualInstallation installation_;
   std::shared_ptr<simulation::ProjectedBlobSource> source_;
   std::array<std::unique_ptr<simulation::SimulatedCamera>, 2> cameras_;

@@ -1,0 +1,102 @@
+// `rsms campaign` as a real process: the chain of `rsms run` on the virtual rig with a plan of rig faults
+// injected at their times, judged from what the system reported; the JSON report has every field the issue
+// names, nothing wrong was marked usable, the counters add up and every fault was detected.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <regex>
+#include <sstream>
+
+#include "tests/support/requirement_tag.hpp"
+#include "tests/support/subprocess.hpp"
+#include "tests/support/text_files.hpp"
+
+namespace {
+
+using rsms::test::json_integer;
+using rsms::test::read_text_file;
+
+// The JSON line of the fault named `name` in the report (one fault per line).
+std::string fault_line(const std::string& report, const std::string& name) {
+  std::istringstream in(report);
+  std::string line;
+  while (std::getline(in, line))
+    if (line.find("{\"name\": \"" + name + "\"") != std::string::npos) return line;
+  return "";
+}
+
+double json_number(const std::string& json, const std::string& key) {
+  const std::regex re("\"" + key + "\": (-?[0-9.eE+-]+|null)");
+  std::smatch m;
+  if (!std::regex_search(json, m, re) || m[1] == "null") return -1.0;
+  return std::stod(m[1]);
+}
+
+constexpr double kTriggerPeriodMs = 60000.0 / 293.0 / 7.0;  // 29.3 ms at the nominal 293 rpm, N = 7
+
+}  // namespace
+
+TEST(CampaignProcess, EveryRigFaultIsInjectedAndDetectedAndNothingWrongIsMarkedUsable) {
+  RSMS_VERIFIES("LLR-CMP-002", "LLR-CMP-005", "HLR-FLT-001", "HLR-REC-002", "HLR-ACT-001");
+  const std::string id = std::to_string(getpid());
+  const std::string plan = "/tmp/rsms-campaign-plan-" + id + ".yaml";
+  const std::string report_path = "/tmp/rsms-campaign-report-" + id + ".json";
+  rsms::test::write_text_file(plan, R"(%YAML:1.0
+period_s: 30
+faults:
+  - {name: stall, kind: camera_stall, camera: left, start_s: 1.0, duration_s: 1.0}
+  - {name: unplug, kind: camera_unplug, camera: right, start_s: 3.0, duration_s: 1.0}
+  - {name: corruption, kind: byte_corruption, camera: left, start_s: 5.5, duration_s: 1.5, rate: 0.003}
+  - {name: drops, kind: frame_drops, camera: right, start_s: 8.0, duration_s: 1.5, rate: 0.3}
+  - {name: sun, kind: sun, position: lower, start_s: 10.5, duration_s: 2.0}
+  - {name: spurious, kind: spurious_blobs, start_s: 13.5, duration_s: 1.0}
+  - {name: missing, kind: missing_disk, start_s: 15.5, duration_s: 1.0}
+  - {name: step, kind: rpm_step, rpm_percent: 150, start_s: 17.5, duration_s: 2.0}
+  - {name: ramp, kind: rpm_ramp, rpm_percent: 50, start_s: 20.5, duration_s: 3.0}
+  - {name: pulses, kind: lost_pulses, start_s: 24.5, duration_s: 0.6}
+)");
+  const std::string domain = std::to_string(60 + getpid() % 150);
+  const auto run = rsms::test::run_process(
+      RSMS_CLI_PATH, {"campaign", "--faults", plan, "--duration", "27", "--report", report_path, "--domain", domain,
+                      "--partition", "rsms-campaign-test-" + id, "--quiet"});
+  std::remove(plan.c_str());
+  const std::string report = read_text_file(report_path);
+  std::remove(report_path.c_str());
+  EXPECT_EQ(run.exit_code, 0) << run.output << report;
+  EXPECT_NE(report.find("\"counters_add_up\": true"), std::string::npos) << report;
+  EXPECT_EQ(json_integer(report, "wrong"), 0) << report;
+  EXPECT_EQ(json_integer(report, "corrupted_frames_accepted"), 0) << report;
+  const long long samples = json_integer(report, "samples");
+  EXPECT_GT(samples, 700) << "27 s at 35 Hz, slower and faster in the speed faults";
+  EXPECT_EQ(samples, json_integer(report, "triggers"));
+  for (const char* name :
+       {"stall", "unplug", "corruption", "drops", "sun", "spurious", "missing", "step", "ramp", "pulses"}) {
+    const std::string line = fault_line(report, name);
+    ASSERT_FALSE(line.empty()) << name << "\n" << report;
+    EXPECT_NE(line.find("\"injected\": true"), std::string::npos) << line;
+    EXPECT_NE(line.find("\"detected\": true"), std::string::npos) << line;
+    for (const char* key : {"time_to_detect_ms", "outcome", "samples_affected"})
+      EXPECT_NE(line.find(std::string("\"") + key + "\""), std::string::npos) << key << ": " << line;
+  }
+  // The sunlight of the lower position loses at most one sample per revolution (paper §5.1.4): 2 s at 293 rpm
+  // is 9.8 revolutions, and each lost sample is a record with its reason.
+  const std::string sun = fault_line(report, "sun");
+  EXPECT_LE(json_integer(sun, "invalid") + json_integer(sun, "missing"), 11) << sun;
+  // Issue 7: a camera stall detected within two trigger periods.
+  const double stall_ms = json_number(fault_line(report, "stall"), "time_to_detect_ms");
+  EXPECT_GE(stall_ms, 0.0);
+  EXPECT_LE(stall_ms, 2.0 * kTriggerPeriodMs) << fault_line(report, "stall");
+}
+
+TEST(CampaignProcess, ABadFaultPlanStopsTheCampaignBeforeItStarts) {
+  RSMS_VERIFIES("LLR-CMP-001", "LLR-CMP-005", "HLR-CFG-001");
+  const std::string plan = "/tmp/rsms-campaign-bad-" + std::to_string(getpid()) + ".yaml";
+  rsms::test::write_text_file(plan, "%YAML:1.0\nfaults:\n  - {kind: frame_drops, rate: 2}\n");
+  const auto run = rsms::test::run_process(RSMS_CLI_PATH, {"campaign", "--faults", plan, "--duration", "5"});
+  std::remove(plan.c_str());
+  EXPECT_EQ(run.exit_code, 1) << run.output;
+  EXPECT_NE(run.output.find(plan), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("faults[0].rate"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("[0, 1]"), std::string::npos) << run.output;
+  EXPECT_EQ(run.output.find("inject"), std::string::npos) << "nothing ran";
+}

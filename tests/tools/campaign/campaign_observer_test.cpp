@@ -1,0 +1,129 @@
+// The fault campaign's judge on made-up event streams: what counts as detection for each kind of fault, the
+// time to detect, the samples affected, a wrong number marked usable, and counters that add up.
+#include "tools/campaign/campaign_observer.hpp"
+
+#include <gtest/gtest.h>
+
+#include "tests/support/requirement_tag.hpp"
+
+namespace {
+
+using rsms::campaign::CampaignObserver;
+using rsms::simulation::Fault;
+using rsms::simulation::FaultKind;
+using rsms::simulation::FaultPlan;
+namespace ss = rsms::sample_status;
+
+rsms::BladeState sample(std::uint64_t seq, ss::SampleStatus status, const std::string& reason = "") {
+  rsms::BladeState s;
+  s.seq_no(seq);
+  s.status(status);
+  s.reason(reason);
+  return s;
+}
+
+FaultPlan plan_of(std::vector<Fault> faults, double period_s = 100.0) {
+  FaultPlan p;
+  p.faults = std::move(faults);
+  p.period_s = period_s;
+  return p;
+}
+
+Fault fault(FaultKind kind, double start, double duration, int camera = 0) {
+  Fault f;
+  f.name = std::string(rsms::simulation::fault_kind_name(kind));
+  f.kind = kind;
+  f.start_s = start;
+  f.duration_s = duration;
+  f.camera = camera;
+  return f;
+}
+
+}  // namespace
+
+TEST(CampaignObserver, ACameraFaultIsDetectedByTheFirstReportNamingThatCamera) {
+  RSMS_VERIFIES("LLR-CMP-004", "HLR-FLT-001");
+  const FaultPlan plan = plan_of({fault(FaultKind::kCameraStall, 1.0, 1.0, 0)});
+  CampaignObserver judge(plan, 10.0, 293.0);
+  judge.injected(0, 1.0);
+  judge.on_sample(sample(0, ss::VALID), 1.01, 1.05, {});
+  judge.on_sample(sample(1, ss::MISSING, "right: no frame within the timeout"), 1.03, 1.07, {});  // other camera
+  rsms::HealthStatus h;
+  h.component_name("acquisition");
+  h.unit_name("camera-L");
+  h.state(rsms::health_state::FAILED);
+  h.reason("no frame for 43 ms");
+  judge.on_health(h, 1.045);
+  judge.on_sample(sample(2, ss::DEGRADED, "right camera only: left: no frame within the timeout"), 1.06, 1.12, {});
+  judge.lifted(0, 2.0);
+  judge.on_sample(sample(3, ss::VALID), 2.03, 2.05, {});
+  const auto r = judge.report(4);
+  ASSERT_EQ(r.faults.size(), 1U);
+  const auto& f = r.faults[0];
+  EXPECT_EQ(f.injected, 1U);
+  EXPECT_EQ(f.detected, 1U);
+  ASSERT_TRUE(f.time_to_detect_ms.has_value());
+  EXPECT_NEAR(*f.time_to_detect_ms, 45.0, 1e-6);
+  EXPECT_NE(f.detected_by.find("camera-L FAILED"), std::string::npos) << f.detected_by;
+  EXPECT_EQ(f.samples_affected, 2U);  // the MISSING and the DEGRADED samples triggered during the fault
+  ASSERT_TRUE(f.restored_after_ms.has_value());
+  EXPECT_NEAR(*f.restored_after_ms, 30.0, 1e-6);
+  EXPECT_TRUE(r.counters_add_up);
+  EXPECT_EQ(r.wrong, 0U);
+}
+
+TEST(CampaignObserver, AFaultNobodyReportedIsNotDetected) {
+  RSMS_VERIFIES("LLR-CMP-004");
+  const FaultPlan plan = plan_of({fault(FaultKind::kLostPulses, 1.0, 1.0), fault(FaultKind::kSpuriousBlobs, 3.0, 1.0)});
+  CampaignObserver judge(plan, 10.0, 293.0);
+  judge.injected(0, 1.0);
+  judge.on_sample(sample(0, ss::VALID), 1.5, 1.52, {});  // not flagged trigger_extrapolated
+  judge.lifted(0, 2.0);
+  judge.on_sample(sample(1, ss::VALID), 2.5, 3.5, {});  // evidence after end + 1 s does not count either
+  judge.injected(1, 3.0, 10);
+  judge.lifted(1, 4.0, 10);  // the rig damaged no frame: nothing to detect
+  const auto r = judge.report(2);
+  EXPECT_EQ(r.faults[0].detected, 0U);
+  EXPECT_FALSE(r.faults[0].time_to_detect_ms.has_value());
+  EXPECT_EQ(r.faults[1].detected, 1U);
+  EXPECT_EQ(r.faults[1].detected_by, "nothing to detect: no frame damaged");
+}
+
+TEST(CampaignObserver, AUsableSampleOffByMoreThanHalfADegreeIsWrongAndGapsBreakTheCount) {
+  RSMS_VERIFIES("LLR-CMP-004", "HLR-REC-002", "HLR-ACT-001");
+  const FaultPlan plan = plan_of({fault(FaultKind::kMissingDisk, 1.0, 1.0)});
+  CampaignObserver judge(plan, 10.0, 293.0);
+  judge.on_sample(sample(0, ss::VALID), 0.1, 0.2, {0.1, -0.2, 0.3});
+  judge.on_sample(sample(1, ss::RECOVERED), 0.2, 0.3, {0.0, 0.6, 0.0});  // wrong
+  judge.on_sample(sample(2, ss::INVALID), 0.3, 0.4, {5.0, 5.0, 5.0});    // marked: not wrong
+  judge.on_sample(sample(4, ss::VALID), 0.5, 0.6, {0.0, 0.0, 0.0});      // seq 3 never came
+  auto r = judge.report(5);
+  EXPECT_EQ(r.wrong, 1U);
+  EXPECT_NEAR(r.max_usable_error_deg, 0.6, 1e-12);
+  EXPECT_EQ(r.gaps, 1U);
+  EXPECT_FALSE(r.counters_add_up);
+  judge.on_sample(sample(3, ss::MISSING), 0.4, 0.7, {});
+  r = judge.report(5);
+  EXPECT_EQ(r.gaps, 0U);
+  EXPECT_TRUE(r.counters_add_up);
+  judge.on_sample(sample(3, ss::MISSING), 0.4, 0.8, {});  // twice
+  r = judge.report(5);
+  EXPECT_EQ(r.duplicates, 1U);
+  EXPECT_FALSE(r.counters_add_up);
+  EXPECT_FALSE(judge.report(7).counters_add_up) << "two triggers without a sample";
+}
+
+TEST(CampaignObserver, ASpeedFaultIsDetectedWhenTheMeasuredRpmFollows) {
+  RSMS_VERIFIES("LLR-CMP-004", "HLR-TRG-001");
+  const FaultPlan plan = plan_of({fault(FaultKind::kRpmStep, 1.0, 3.0)});
+  CampaignObserver judge(plan, 10.0, 300.0);
+  judge.injected(0, 1.0);
+  rsms::RotorHarmonics h;
+  h.rpm(303.0);  // within 2 %: not yet
+  judge.on_harmonics(h, 1.2);
+  h.rpm(440.0);
+  judge.on_harmonics(h, 1.4);
+  const auto r = judge.report(0);
+  ASSERT_TRUE(r.faults[0].time_to_detect_ms.has_value());
+  EXPECT_NEAR(*r.faults[0].time_to_detect_ms, 400.0, 1e-6);
+}

@@ -1,0 +1,283 @@
+#include "tools/campaign/campaign_observer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace rsms::campaign {
+
+namespace {
+
+using simulation::FaultKind;
+namespace ss = rsms::sample_status;
+namespace hs = rsms::health_state;
+
+bool is_camera_fault(FaultKind k) {
+  return k == FaultKind::kCameraStall || k == FaultKind::kCameraUnplug || k == FaultKind::kByteCorruption ||
+         k == FaultKind::kFrameDrops;
+}
+bool is_blob_fault(FaultKind k) {
+  return k == FaultKind::kSpuriousBlobs || k == FaultKind::kMissingDisk || k == FaultKind::kSun;
+}
+bool is_speed_fault(FaultKind k) { return k == FaultKind::kRpmStep || k == FaultKind::kRpmRamp; }
+
+void count(StatusCounts& c, ss::SampleStatus s) {
+  switch (s) {
+    case ss::VALID:
+      ++c.valid;
+      break;
+    case ss::RECOVERED:
+      ++c.recovered;
+      break;
+    case ss::DEGRADED:
+      ++c.degraded;
+      break;
+    case ss::INVALID:
+      ++c.invalid;
+      break;
+    case ss::MISSING:
+      ++c.missing;
+      break;
+  }
+}
+
+const char* status_name(ss::SampleStatus s) {
+  switch (s) {
+    case ss::VALID:
+      return "VALID";
+    case ss::RECOVERED:
+      return "RECOVERED";
+    case ss::DEGRADED:
+      return "DEGRADED";
+    case ss::INVALID:
+      return "INVALID";
+    case ss::MISSING:
+      return "MISSING";
+  }
+  return "?";
+}
+
+const char* state_name(hs::HealthState s) {
+  switch (s) {
+    case hs::OK:
+      return "OK";
+    case hs::DEGRADED:
+      return "DEGRADED";
+    case hs::FAILED:
+      return "FAILED";
+    case hs::STALE:
+      return "STALE";
+  }
+  return "?";
+}
+
+std::string ms_text(double ms) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.0f ms", ms);
+  return text;
+}
+
+std::string counts_text(const StatusCounts& c) {
+  std::string s;
+  auto add = [&](const char* name, std::uint64_t n) {
+    if (n > 0) s += (s.empty() ? "" : ", ") + std::string(name) + " " + std::to_string(n);
+  };
+  add("valid", c.valid);
+  add("recovered", c.recovered);
+  add("degraded", c.degraded);
+  add("invalid", c.invalid);
+  add("missing", c.missing);
+  return s.empty() ? "none" : s;
+}
+
+}  // namespace
+
+const char* side_name(int camera) { return camera == 0 ? "left" : "right"; }
+const char* camera_unit(int camera) { return camera == 0 ? "camera-L" : "camera-R"; }
+
+CampaignObserver::CampaignObserver(const simulation::FaultPlan& plan, double until_s, double nominal_rpm)
+    : plan_(plan),
+      nominal_rpm_(nominal_rpm),
+      occurrences_(simulation::occurrences_until(plan, until_s)),
+      tracks_(occurrences_.size()) {}
+
+void CampaignObserver::injected(std::size_t i, double t_s, std::uint64_t frames_damaged_before) {
+  Track& t = tracks_.at(i);
+  t.injected = true;
+  t.injected_s = t_s;
+  t.damaged_before = frames_damaged_before;
+}
+
+void CampaignObserver::lifted(std::size_t i, double t_s, std::uint64_t frames_damaged_after) {
+  Track& t = tracks_.at(i);
+  t.lifted = true;
+  t.lifted_s = t_s;
+  t.damaged_after = frames_damaged_after;
+}
+
+bool CampaignObserver::open_for_evidence(const Track& t, std::size_t i, double seen_s) const {
+  if (!t.injected || t.detected || seen_s < t.injected_s) return false;
+  const double end = t.lifted ? t.lifted_s : occurrences_[i].end_s;
+  return seen_s <= end + kSettleAfterFaultS;
+}
+
+void CampaignObserver::evidence(std::size_t i, double seen_s, const std::string& what) {
+  Track& t = tracks_[i];
+  t.detected = true;
+  t.detect_s = seen_s;
+  t.evidence = what;
+}
+
+void CampaignObserver::on_sample(const rsms::BladeState& s, double trigger_s, double seen_s,
+                                 const std::array<double, 3>& error_deg) {
+  ++totals_.samples;
+  count(totals_.statuses, s.status());
+  const bool usable = s.status() == ss::VALID || s.status() == ss::RECOVERED || s.status() == ss::DEGRADED;
+  if (usable) {
+    const double worst = std::max({std::abs(error_deg[0]), std::abs(error_deg[1]), std::abs(error_deg[2])});
+    totals_.max_usable_error_deg = std::max(totals_.max_usable_error_deg, worst);
+    if (!(worst <= kWrongThresholdDeg)) ++totals_.wrong;  // NaN is wrong too
+  }
+  // Every seq no exactly once.
+  const std::uint64_t seq = s.seq_no();
+  if (seq < next_seq_ || !ahead_.insert(seq).second) {
+    ++totals_.duplicates;
+  } else {
+    while (!ahead_.empty() && *ahead_.begin() == next_seq_) {
+      ahead_.erase(ahead_.begin());
+      ++next_seq_;
+    }
+  }
+
+  const std::string reason = s.reason().to_string();
+  for (std::size_t i = 0; i < occurrences_.size(); ++i) {
+    Track& t = tracks_[i];
+    if (!t.injected) continue;
+    const auto& o = occurrences_[i];
+    const double end = t.lifted ? t.lifted_s : o.end_s;
+    if (trigger_s >= t.injected_s && trigger_s <= end + kSettleAfterFaultS) count(t.during, s.status());
+    if (trigger_s >= end && s.status() == ss::VALID && !t.restored_s) t.restored_s = trigger_s;
+    if (!open_for_evidence(t, i, seen_s)) continue;
+    const simulation::Fault& f = plan_.faults[o.index];
+    std::string what;
+    if (is_camera_fault(f.kind)) {
+      const std::string named = std::string(side_name(f.camera)) + ": ";
+      if (s.status() != ss::VALID && reason.find(named) != std::string::npos) what = status_name(s.status());
+    } else if (is_blob_fault(f.kind)) {
+      if (s.status() == ss::RECOVERED || s.status() == ss::DEGRADED || s.status() == ss::INVALID)
+        what = status_name(s.status());
+    } else if (f.kind == FaultKind::kLostPulses) {
+      if (s.trigger_extrapolated()) what = "trigger_extrapolated";
+    }
+    if (!what.empty()) evidence(i, seen_s, "sample " + std::to_string(seq) + " " + what + ": " + reason);
+  }
+}
+
+void CampaignObserver::on_health(const rsms::HealthStatus& h, double seen_s) {
+  if (h.state() == hs::OK) return;
+  const std::string component = h.component_name().to_string(), unit = h.unit_name().to_string();
+  for (std::size_t i = 0; i < occurrences_.size(); ++i) {
+    if (!open_for_evidence(tracks_[i], i, seen_s)) continue;
+    const simulation::Fault& f = plan_.faults[occurrences_[i].index];
+    bool match = false;
+    if (is_camera_fault(f.kind)) {
+      match = unit == camera_unit(f.camera) || (component == "acquisition" && unit.empty());
+    } else if (is_blob_fault(f.kind)) {
+      match = component == "estimation";
+    } else if (f.kind == FaultKind::kLostPulses) {
+      match = unit == "trigger";
+    }
+    if (match) {
+      evidence(i, seen_s,
+               "HealthStatus " + component + (unit.empty() ? "" : "/" + unit) + " " + state_name(h.state()) + ": " +
+                   h.reason().to_string());
+    }
+  }
+}
+
+void CampaignObserver::on_link(int camera, bool up, const std::string& detail, double seen_s) {
+  if (up) return;
+  for (std::size_t i = 0; i < occurrences_.size(); ++i) {
+    if (!open_for_evidence(tracks_[i], i, seen_s)) continue;
+    const simulation::Fault& f = plan_.faults[occurrences_[i].index];
+    if (is_camera_fault(f.kind) && f.camera == camera)
+      evidence(i, seen_s, std::string(side_name(camera)) + " camera link down: " + detail);
+  }
+}
+
+void CampaignObserver::on_harmonics(const rsms::RotorHarmonics& h, double seen_s) {
+  if (!(std::abs(h.rpm() - nominal_rpm_) > 0.02 * nominal_rpm_)) return;
+  for (std::size_t i = 0; i < occurrences_.size(); ++i) {
+    if (!open_for_evidence(tracks_[i], i, seen_s)) continue;
+    const simulation::Fault& f = plan_.faults[occurrences_[i].index];
+    if (is_speed_fault(f.kind)) {
+      char text[96];
+      std::snprintf(text, sizeof text, "RotorHarmonics rpm %.1f (nominal %.1f)", h.rpm(), nominal_rpm_);
+      evidence(i, seen_s, text);
+    }
+  }
+}
+
+CampaignReport CampaignObserver::report(std::uint64_t triggers) const {
+  CampaignReport r = totals_;
+  r.triggers = triggers;
+  r.gaps = ahead_.empty() ? 0 : *ahead_.rbegin() + 1 - next_seq_ - ahead_.size();
+  r.counters_add_up = r.samples == triggers && r.statuses.total() == r.samples && r.duplicates == 0 && r.gaps == 0 &&
+                      next_seq_ + ahead_.size() == r.samples;
+
+  // One result per fault of the plan, over its occurrences.
+  r.faults.resize(plan_.faults.size());
+  for (std::size_t f = 0; f < plan_.faults.size(); ++f) {
+    r.faults[f].name = plan_.faults[f].name;
+    r.faults[f].kind = std::string(simulation::fault_kind_name(plan_.faults[f].kind));
+  }
+  std::vector<bool> first_seen(plan_.faults.size(), false);
+  for (std::size_t i = 0; i < occurrences_.size(); ++i) {
+    const Track& t = tracks_[i];
+    const std::size_t f = occurrences_[i].index;
+    FaultResult& res = r.faults[f];
+    const simulation::Fault& fault = plan_.faults[f];
+    ++res.occurrences;
+    if (!t.injected) continue;
+    ++res.injected;
+    const std::uint64_t damaged =
+        t.lifted && t.damaged_after >= t.damaged_before ? t.damaged_after - t.damaged_before : 0;
+    res.frames_damaged += damaged;
+    res.during.valid += t.during.valid;
+    res.during.recovered += t.during.recovered;
+    res.during.degraded += t.during.degraded;
+    res.during.invalid += t.during.invalid;
+    res.during.missing += t.during.missing;
+    res.samples_affected += t.during.total() - t.during.valid;
+    const bool nothing_to_detect = is_blob_fault(fault.kind) && t.lifted && damaged == 0 && !t.detected;
+    if (t.detected || nothing_to_detect) ++res.detected;
+    if (t.detected) {
+      const double ms = (*t.detect_s - t.injected_s) * 1000.0;
+      res.time_to_detect_ms = std::max(res.time_to_detect_ms.value_or(0.0), ms);
+      if (!first_seen[f]) res.detected_by = t.evidence;
+      first_seen[f] = true;
+    } else if (nothing_to_detect && !first_seen[f]) {
+      res.detected_by = "nothing to detect: no frame damaged";
+    }
+    const double end = t.lifted ? t.lifted_s : occurrences_[i].end_s;
+    if (t.restored_s)
+      res.restored_after_ms = std::max(res.restored_after_ms.value_or(0.0), (*t.restored_s - end) * 1000.0);
+  }
+  for (auto& res : r.faults) {
+    std::string o;
+    if (res.injected == 0) {
+      o = res.occurrences == 0 ? "not scheduled within the run's duration" : "not injected";
+    } else {
+      o = std::to_string(res.detected) + " of " + std::to_string(res.injected) + " occurrences detected";
+      if (res.time_to_detect_ms) o += " (worst " + ms_text(*res.time_to_detect_ms) + ")";
+      o += "; samples " + counts_text(res.during);
+      if (res.frames_damaged > 0) o += "; frames damaged " + std::to_string(res.frames_damaged);
+      o += res.restored_after_ms ? "; VALID again " + ms_text(*res.restored_after_ms) + " after the end"
+                                 : "; no VALID sample after the end";
+    }
+    res.outcome = o;
+  }
+  return r;
+}
+
+}  // namespace rsms::campaign

@@ -1,0 +1,117 @@
+#pragma once
+// CampaignObserver: the fault campaign's judge (issue 7 item 6; ground side). It is told when each fault
+// occurrence was injected and sees what the system reported: every BladeState (with its error against the
+// rig's truth), every HealthStatus, the camera link changes and the RotorHarmonics. From those alone it
+// decides, per fault, whether the system detected it, how fast, what became of the samples meanwhile, and
+// whether the stream came back; and over the whole run whether any wrong number was marked usable and whether
+// the counters add up. Pure: values and times in (seconds from the rig's start), a report out; no I/O.
+//
+// What counts as detection, per kind (the first such report after the injection, until 1 s after the end):
+//  - camera faults (stall, unplug, corruption, drops): a HealthStatus not OK for that camera (unit
+//    "camera-L"/"camera-R") or for the acquisition, a link of that camera going down, or a sample whose reason
+//    names that camera ("left: ..."/"right: ...");
+//  - blob-level faults (spurious blobs, missing disks, sunlight): a sample RECOVERED, DEGRADED or INVALID, or a
+//    HealthStatus not OK for the estimation; when the fault damaged no frame (the rig's ground truth says so),
+//    there is nothing to detect and it counts as detected with no time;
+//  - rpm steps and ramps: a RotorHarmonics whose measured rpm is more than 2 % off nominal (the system tracks
+//    the new speed);
+//  - lost 1/rev pulses: a sample flagged trigger_extrapolated, or a HealthStatus not OK for the "trigger" unit.
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "rsms_idl/BladeState.h"
+#include "rsms_idl/HealthStatus.h"
+#include "rsms_idl/RotorHarmonics.h"
+#include "simulation/fault_plan.hpp"
+
+namespace rsms::campaign {
+
+// An output not marked INVALID or MISSING further than this from the truth on any angle is wrong (HLR-ACC-001).
+inline constexpr double kWrongThresholdDeg = 0.5;
+// Effects are attributed to a fault until this long after its end (reconnects, the assembler's timeout).
+inline constexpr double kSettleAfterFaultS = 1.0;
+
+struct StatusCounts {
+  std::uint64_t valid = 0, recovered = 0, degraded = 0, invalid = 0, missing = 0;
+  std::uint64_t total() const { return valid + recovered + degraded + invalid + missing; }
+};
+
+struct FaultResult {
+  std::string name;
+  std::string kind;
+  std::uint64_t occurrences = 0;            // scheduled in the run
+  std::uint64_t injected = 0;               // of those, injected
+  std::uint64_t detected = 0;               // of those injected, detected
+  std::optional<double> time_to_detect_ms;  // the worst over the occurrences detected with a time
+  std::string detected_by;                  // the first occurrence's first evidence
+  std::uint64_t samples_affected = 0;       // not VALID, triggered from the start to kSettleAfterFaultS after
+  StatusCounts during;                      // every sample triggered in that span, by status
+  std::uint64_t frames_damaged = 0;         // blob-level faults: frames the rig changed (ground truth)
+  std::optional<double> restored_after_ms;  // the worst: fault end -> the next VALID sample's trigger
+  std::string outcome;
+};
+
+struct CampaignReport {
+  std::uint64_t samples = 0;  // BladeStates observed
+  StatusCounts statuses;
+  std::uint64_t wrong = 0;  // usable samples off by more than kWrongThresholdDeg
+  double max_usable_error_deg = 0.0;
+  std::uint64_t duplicates = 0, gaps = 0;  // seq nos seen twice, or never (at the end)
+  std::uint64_t triggers = 0;              // as the acquisition counted them (set by the shell)
+  bool counters_add_up = false;
+  std::vector<FaultResult> faults;
+};
+
+class CampaignObserver {
+ public:
+  // Every occurrence of `plan` that starts before `until_s` is expected.
+  CampaignObserver(const simulation::FaultPlan& plan, double until_s, double nominal_rpm);
+
+  const std::vector<simulation::FaultOccurrence>& occurrences() const { return occurrences_; }
+
+  // Occurrence i (index into occurrences()) was injected at t_s; `frames_damaged_before`: the rig's count of
+  // frames changed by blob-level faults at that moment (blob faults only, else 0).
+  void injected(std::size_t i, double t_s, std::uint64_t frames_damaged_before = 0);
+  // Occurrence i ended (was lifted) at t_s, with the rig's count of damaged frames then.
+  void lifted(std::size_t i, double t_s, std::uint64_t frames_damaged_after = 0);
+
+  // A sample, triggered at trigger_s and observed at seen_s; error_deg = estimate - truth (lag, flap, pitch).
+  void on_sample(const rsms::BladeState& s, double trigger_s, double seen_s, const std::array<double, 3>& error_deg);
+  void on_health(const rsms::HealthStatus& h, double seen_s);
+  void on_link(int camera, bool up, const std::string& detail, double seen_s);
+  void on_harmonics(const rsms::RotorHarmonics& h, double seen_s);
+
+  // The report; `triggers` is the acquisition's count of triggers issued.
+  CampaignReport report(std::uint64_t triggers) const;
+
+ private:
+  struct Track {
+    bool injected = false, lifted = false, detected = false;
+    double injected_s = 0.0, lifted_s = 0.0;
+    std::optional<double> detect_s;
+    std::string evidence;
+    std::uint64_t damaged_before = 0, damaged_after = 0;
+    StatusCounts during;
+    std::optional<double> restored_s;
+  };
+  void evidence(std::size_t i, double seen_s, const std::string& what);
+  bool open_for_evidence(const Track& t, std::size_t i, double seen_s) const;
+
+  const simulation::FaultPlan& plan_;
+  double nominal_rpm_;
+  std::vector<simulation::FaultOccurrence> occurrences_;
+  std::vector<Track> tracks_;
+  CampaignReport totals_;
+  std::uint64_t next_seq_ = 0;
+  std::set<std::uint64_t> ahead_;  // seen seq nos above next_seq_ (bounded by the reordering window)
+};
+
+// "left" / "right" for camera 0 / 1, and the HealthStatus unit name of the camera.
+const char* side_name(int camera);
+const char* camera_unit(int camera);
+
+}  // namespace rsms::campaign

@@ -1,0 +1,62 @@
+#include "tools/campaign/campaign_report.hpp"
+
+#include <sstream>
+
+#include "tools/rsms/json_writer.hpp"
+
+namespace rsms::campaign {
+
+namespace {
+
+namespace json = cli::json;
+
+std::string optional_number(const std::optional<double>& v) { return v ? json::number(*v) : "null"; }
+
+std::string counts(const StatusCounts& c) {
+  std::ostringstream s;
+  s << "{\"valid\": " << c.valid << ", \"recovered\": " << c.recovered << ", \"degraded\": " << c.degraded
+    << ", \"invalid\": " << c.invalid << ", \"missing\": " << c.missing << "}";
+  return s.str();
+}
+
+bool all_injected(const FaultResult& f) { return f.occurrences > 0 && f.injected == f.occurrences; }
+bool all_detected(const FaultResult& f) { return f.injected > 0 && f.detected == f.injected; }
+
+}  // namespace
+
+bool passed(const CampaignReport& r, const RunFacts& facts) {
+  bool ok = r.wrong == 0 && r.counters_add_up && facts.corrupted_frames_accepted == 0 && r.samples > 0;
+  for (const auto& f : r.faults) ok = ok && f.detected == f.injected;
+  return ok;
+}
+
+std::string to_json(const CampaignReport& r, const RunFacts& facts) {
+  std::ostringstream s;
+  s << "{\n  \"faults_file\": " << json::string(facts.faults_file)
+    << ",\n  \"duration_s\": " << json::number(facts.duration_s)
+    << ",\n  \"nominal_rpm\": " << json::number(facts.nominal_rpm) << ",\n  \"triggers\": " << r.triggers
+    << ",\n  \"samples\": " << r.samples << ",\n  \"statuses\": " << counts(r.statuses) << ",\n  \"wrong\": " << r.wrong
+    << ",\n  \"wrong_threshold_deg\": " << json::number(kWrongThresholdDeg)
+    << ",\n  \"max_usable_error_deg\": " << json::number(r.max_usable_error_deg)
+    << ",\n  \"duplicates\": " << r.duplicates << ",\n  \"gaps\": " << r.gaps
+    << ",\n  \"corrupted_frames_accepted\": " << facts.corrupted_frames_accepted
+    << ",\n  \"counters_add_up\": " << (r.counters_add_up ? "true" : "false")
+    << ",\n  \"memory_kb\": {\"rss_growth_after_10s\": " << facts.rss_growth_kb << ", \"peak\": " << facts.rss_peak_kb
+    << "},\n  \"passed\": " << (passed(r, facts) ? "true" : "false") << ",\n  \"faults\": [";
+  for (std::size_t i = 0; i < r.faults.size(); ++i) {
+    const FaultResult& f = r.faults[i];
+    s << (i == 0 ? "\n" : ",\n") << "    {\"name\": " << json::string(f.name) << ", \"kind\": " << json::string(f.kind)
+      << ", \"occurrences\": " << f.occurrences << ", \"injected\": " << (all_injected(f) ? "true" : "false")
+      << ", \"occurrences_injected\": " << f.injected << ", \"detected\": " << (all_detected(f) ? "true" : "false")
+      << ", \"occurrences_detected\": " << f.detected
+      << ", \"time_to_detect_ms\": " << optional_number(f.time_to_detect_ms)
+      << ", \"detected_by\": " << json::string(f.detected_by) << ", \"outcome\": " << json::string(f.outcome)
+      << ", \"samples_affected\": " << f.samples_affected << ", \"samples_during\": " << counts(f.during)
+      << ", \"frames_damaged\": " << f.frames_damaged
+      << ", \"restored_after_ms\": " << optional_number(f.restored_after_ms) << "}";
+  }
+  s << "\n  ]\n}\n";
+  return s.str();
+}
+
+}  // namespace rsms::campaign

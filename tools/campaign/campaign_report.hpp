@@ -1,0 +1,26 @@
+#pragma once
+// The fault campaign's report as JSON (the format in tools/docs/campaign.md): the totals (samples, statuses,
+// wrong, counters_add_up, ...) and one entry per fault with name, kind, injected, detected, time_to_detect_ms,
+// outcome and samples_affected. `injected` and `detected` are true when every occurrence was.
+#include <string>
+
+#include "tools/campaign/campaign_observer.hpp"
+
+namespace rsms::campaign {
+
+struct RunFacts {
+  std::string faults_file;
+  double duration_s = 0.0;
+  double nominal_rpm = 0.0;
+  std::uint64_t corrupted_frames_accepted = 0;  // the acquisition audit's (must be 0)
+  long rss_growth_kb = 0;                       // after the first 10 s
+  long rss_peak_kb = 0;
+};
+
+std::string to_json(const CampaignReport& report, const RunFacts& facts);
+
+// True when the run passed: nothing wrong, every sample accounted for, every injected fault detected, no
+// corrupted frame accepted.
+bool passed(const CampaignReport& report, const RunFacts& facts);
+
+}  // namespace rsms::campaign

@@ -1,0 +1,293 @@
+// rsms campaign: the fault campaign on the virtual rig (issue 7 item 6). The whole chain of `rsms run` (rig,
+// acquisition, estimation, health, on DDS) with the faults of a plan file injected at their times; every
+// BladeState is checked against the rig's truth, and a judge (tools/campaign/campaign_observer.hpp) decides
+// from what the system reported whether each fault was detected, how fast, and what became of the samples.
+// A JSON report at the end; exit 0 only when nothing wrong was marked usable, the counters add up and every
+// injected fault was detected.
+#include <boost/asio/steady_timer.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+
+#include "components/estimation/config_error.hpp"
+#include "components/estimation/estimation_component.hpp"
+#include "health/health_component.hpp"
+#include "health/health_config.hpp"
+#include "platform/dds/participant.hpp"
+#include "platform/dds/typed_writer.hpp"
+#include "platform/runtime/runtime.hpp"
+#include "rsms_idl/StereoCentroidsPubSubTypes.h"
+#include "tools/campaign/campaign_observer.hpp"
+#include "tools/campaign/campaign_report.hpp"
+#include "tools/rsms/command_line.hpp"
+#include "tools/rsms/dds_options.hpp"
+#include "tools/run/process_memory.hpp"
+#include "tools/run/run_config.hpp"
+#include "tools/run/session_publisher.hpp"
+#include "tools/run/simulated_acquisition.hpp"
+
+namespace po = boost::program_options;
+
+namespace rsms::cli {
+
+namespace {
+
+using namespace std::chrono_literals;
+using simulation::FaultKind;
+
+constexpr auto kDiscoverySettle = std::chrono::milliseconds(1500);
+constexpr double kProgressEveryS = 10.0;
+
+// One switch of a fault: on at its start, off at its end.
+struct FaultSwitch {
+  double t_s;
+  std::size_t occurrence;
+  bool on;
+};
+
+std::vector<FaultSwitch> switches_of(const campaign::CampaignObserver& judge, const simulation::FaultPlan& plan) {
+  std::vector<FaultSwitch> out;
+  const auto& occ = judge.occurrences();
+  for (std::size_t i = 0; i < occ.size(); ++i) {
+    if (!simulation::is_rig_fault(plan.faults[occ[i].index].kind)) continue;
+    out.push_back({occ[i].start_s, i, true});
+    out.push_back({occ[i].end_s, i, false});
+  }
+  std::stable_sort(out.begin(), out.end(), [](const FaultSwitch& a, const FaultSwitch& b) { return a.t_s < b.t_s; });
+  return out;
+}
+
+}  // namespace
+
+int run_campaign(const std::vector<std::string>& args) {
+  po::options_description options("Options");
+  options.add_options()("faults", po::value<std::string>()->default_value(RSMS_DEFAULT_FAULTS),
+                        "fault plan YAML (keys in simulation/docs/faults.md)")(
+      "duration", po::value<double>(), "run for S seconds (default: one period of the plan; longer repeats it)")(
+      "report", po::value<std::string>(), "write the JSON report to FILE")(
+      "config", po::value<std::string>(), "run configuration YAML of the rig (keys in tools/docs/run.md)")(
+      "quiet", "no progress lines (the summary only)");
+  add_dds_options(options, "campaign");
+  const auto parsed = parse_options(
+      "campaign", "[--faults FILE] [--duration S] [--report FILE.json] [--config FILE] [--domain N]",
+      "The fault campaign: the chain of `rsms run` on the virtual rig with the faults of a plan file injected at\n"
+      "their times (camera stall, unplug, corruption, drops, sunlight, spurious blobs, missing disks, rpm steps\n"
+      "and ramps, lost 1/rev pulses). Every BladeState is checked against the rig's truth; per fault the report\n"
+      "says whether it was injected and detected, how fast, and what became of the samples. Exit 0 when nothing\n"
+      "wrong was marked usable, the counters add up and every injected fault was detected; else 1.",
+      options, args);
+  if (parsed.exit_now) return *parsed.exit_now;
+  const auto& vm = parsed.values;
+
+  const std::string faults_path = vm["faults"].as<std::string>();
+  require_readable_file("--faults", faults_path);
+  const auto plan = std::make_shared<const simulation::FaultPlan>(simulation::load_fault_plan(faults_path));
+  const double duration_s = vm.count("duration") != 0 ? vm["duration"].as<double>() : plan->period_s;
+  if (!(duration_s > 0.0 && duration_s <= 86400.0))
+    throw UsageError{"--duration must be in (0, 86400] s (got " + std::to_string(duration_s) + ")"};
+  tools::RunConfig config = tools::default_run_config();
+  std::string config_text;
+  if (vm.count("config") != 0) {
+    const std::string path = vm["config"].as<std::string>();
+    require_readable_file("--config", path);
+    config = tools::load_run_config(path);
+    config_text = tools::read_text_file(path);
+  }
+  if (config_text.empty()) config_text = tools::to_yaml(config);
+  const bool quiet = vm.count("quiet") != 0;
+  config.rig.faults = plan;
+  config.rig.fault_horizon_s = duration_s + 10.0;
+
+  campaign::CampaignObserver judge(*plan, duration_s, config.rig.rpm);
+  std::vector<std::string> not_injected;
+  for (const auto& f : plan->faults)
+    if (!simulation::is_rig_fault(f.kind)) not_injected.push_back(f.name);
+
+  platform::Runtime runtime(1);  // one thread: the judge is only touched from the strands of this context
+  const dds::ParticipantOptions dds_options = dds_participant_options(vm, "rsms-campaign");
+  dds::DdsParticipant participant(dds_options);
+  const auto installation = simulation::default_virtual_installation();
+  const auto target = simulation::target_for(installation, config.rig.pattern);
+  const tools::SessionPublisher session(participant, "rsms-campaign", config, config_text, installation, target);
+
+  std::unique_ptr<tools::SimulatedAcquisition> rig;  // made when discovery has settled: its t0 is the plan's
+  auto seconds_since_t0 = [&](std::int64_t host_ns) {
+    return rig ? static_cast<double>(host_ns - rig->t0().count()) * 1e-9 : 0.0;
+  };
+  auto now_s = [&] { return seconds_since_t0(acquisition::AcquisitionComponent::now().count()); };
+
+  health::HealthComponent health(runtime.make_strand(), participant, health::HealthConfig().component_options(),
+                                 [&](const HealthStatus& h) { judge.on_health(h, now_s()); });
+  estimation::EstimationComponent estimation(
+      runtime.make_strand(), participant,
+      estimation::EstimationStage(estimation::SampleEstimator(installation.stereo, target), 7),
+      estimation::EstimationRole::kPrimary,
+      {[&](const BladeState& s) {
+         health.post(s);
+         const simulation::BladePose truth = rig->truth().true_pose_at(std::chrono::nanoseconds(s.trigger_time_ns()));
+         judge.on_sample(s, seconds_since_t0(s.trigger_time_ns()), now_s(),
+                         {s.lag_deg() - truth.lag_deg, s.flap_deg() - truth.flap_deg, s.pitch_deg() - truth.pitch_deg});
+       },
+       [&](const RotorHarmonics& h) { judge.on_harmonics(h, now_s()); }});
+  dds::TypedWriter<StereoCentroidsPubSubType> centroids_writer(participant, dds::kStereoCentroidsTopic);
+
+  std::cout << "rsms campaign: " << faults_path << ": " << plan->faults.size() << " faults, period " << plan->period_s
+            << " s, " << duration_s << " s on the virtual rig at " << config.rig.rpm << " rpm, DDS domain "
+            << dds_options.domain_id << security_note(dds_options) << "\n";
+  if (!not_injected.empty()) {
+    std::cout << "rsms campaign: not injected by the in-process campaign (process-level faults):";
+    for (const auto& n : not_injected) std::cout << " '" << n << "'";
+    std::cout << "\n";
+  }
+  std::cout << std::flush;
+
+  // The fault switches, one timer walking the sorted list.
+  const std::vector<FaultSwitch> switches = switches_of(judge, *plan);
+  std::size_t next_switch = 0;
+  boost::asio::steady_timer switch_timer(runtime.context());
+  auto apply = [&](const FaultSwitch& sw) {
+    const auto& occ = judge.occurrences()[sw.occurrence];
+    const simulation::Fault& f = plan->faults[occ.index];
+    auto& cam = rig->camera(f.camera);
+    switch (f.kind) {
+      case FaultKind::kCameraStall:
+        cam.stall(sw.on);
+        break;
+      case FaultKind::kCameraUnplug:
+        if (sw.on) cam.unplug(std::chrono::nanoseconds(static_cast<std::int64_t>(f.duration_s * 1e9)));
+        break;
+      case FaultKind::kByteCorruption:
+        cam.set_fault_rates(sw.on ? f.rate : config.rig.byte_error_rate, config.rig.drop_rate);
+        break;
+      case FaultKind::kFrameDrops:
+        cam.set_fault_rates(config.rig.byte_error_rate, sw.on ? f.rate : config.rig.drop_rate);
+        break;
+      case FaultKind::kLostPulses:
+        rig->pulses().lose_pulses(sw.on);
+        break;
+      default:  // blob-level and speed faults follow the plan by time inside the rig
+        break;
+    }
+    const std::uint64_t damaged = rig->truth().frames_faulted();
+    if (sw.on) {
+      judge.injected(sw.occurrence, now_s(), damaged);
+      if (!quiet) std::cout << "t = " << now_s() << " s: inject '" << f.name << "'\n" << std::flush;
+    } else {
+      judge.lifted(sw.occurrence, now_s(), damaged);
+    }
+  };
+  std::function<void()> arm_switch = [&] {
+    if (next_switch >= switches.size()) return;
+    const auto due = rig->t0() + std::chrono::nanoseconds(static_cast<std::int64_t>(switches[next_switch].t_s * 1e9));
+    switch_timer.expires_at(std::chrono::steady_clock::time_point(due));
+    switch_timer.async_wait([&](const boost::system::error_code& ec) {
+      if (ec) return;
+      while (next_switch < switches.size() && switches[next_switch].t_s <= now_s()) apply(switches[next_switch++]);
+      arm_switch();
+    });
+  };
+
+  boost::asio::steady_timer settle(runtime.context()), end(runtime.context()), progress(runtime.context()),
+      warm(runtime.context());
+  tools::ProcessMemory memory_warm;
+  bool finishing = false;
+  auto finish = [&] {
+    if (finishing) return;
+    finishing = true;
+    settle.cancel();
+    switch_timer.cancel();
+    progress.cancel();
+    warm.cancel();
+    health.stop();
+    if (!rig) {
+      runtime.stop();
+      return;
+    }
+    rig->finish([&] { estimation.finish([&] { runtime.stop(); }); });
+  };
+  std::function<void()> arm_progress = [&] {
+    progress.expires_after(std::chrono::milliseconds(static_cast<int>(kProgressEveryS * 1000)));
+    progress.async_wait([&](const boost::system::error_code& ec) {
+      if (ec) return;
+      const auto r = judge.report(0);
+      std::cout << "t = " << static_cast<int>(now_s()) << " s: " << r.samples << " samples (valid " << r.statuses.valid
+                << ", recovered " << r.statuses.recovered << ", degraded " << r.statuses.degraded << ", invalid "
+                << r.statuses.invalid << ", missing " << r.statuses.missing << "), wrong " << r.wrong << ", faults "
+                << next_switch / 2 << "/" << switches.size() / 2 << " switched\n"
+                << std::flush;
+      arm_progress();
+    });
+  };
+  settle.expires_after(kDiscoverySettle);
+  settle.async_wait([&](const boost::system::error_code& ec) {
+    if (ec || finishing) return;
+    rig = std::make_unique<tools::SimulatedAcquisition>(
+        runtime.context(), config.rig,
+        [&](const StereoCentroids& s) {
+          centroids_writer.write(s);
+          estimation.post(s);
+          health.post(s);
+        },
+        [&](int camera, platform::LinkState state, const std::string& detail) {
+          judge.on_link(camera, state == platform::LinkState::kOpen, detail, now_s());
+        });
+    rig->start();
+    health.start();
+    arm_switch();
+    if (!quiet) arm_progress();
+    warm.expires_after(10s);
+    warm.async_wait([&](const boost::system::error_code& e) {
+      if (!e) memory_warm = tools::read_process_memory();
+    });
+    end.expires_after(std::chrono::milliseconds(static_cast<std::int64_t>(duration_s * 1000)));
+    end.async_wait([&](const boost::system::error_code& e) {
+      if (!e) finish();
+    });
+  });
+  runtime.on_termination_signal([&](int) { finish(); });
+  runtime.run();
+  if (!rig) return kExitFailure;  // stopped before the rig started: nothing was judged
+
+  const tools::ProcessMemory memory_end = tools::read_process_memory();
+  const auto& audit = rig->audit().counters();
+  campaign::RunFacts facts;
+  facts.faults_file = faults_path;
+  facts.duration_s = duration_s;
+  facts.nominal_rpm = config.rig.rpm;
+  facts.corrupted_frames_accepted = audit.camera[0].corrupted_accepted + audit.camera[1].corrupted_accepted;
+  facts.rss_growth_kb = memory_warm.rss_kb > 0 ? memory_end.rss_kb - memory_warm.rss_kb : 0;
+  facts.rss_peak_kb = memory_end.peak_kb;
+  const campaign::CampaignReport report = judge.report(rig->final_counters().triggers);
+  const bool ok = campaign::passed(report, facts);
+
+  for (const auto& f : report.faults) {
+    std::printf("  %-28s %-18s %s\n", f.name.c_str(), f.kind.c_str(), f.outcome.c_str());
+  }
+  std::printf(
+      "rsms campaign: %llu triggers, %llu samples (valid %llu, recovered %llu, degraded %llu, invalid %llu, missing "
+      "%llu), wrong %llu (max usable error %.3f deg), counters add up: %s, corrupted frames accepted %llu: %s\n",
+      static_cast<unsigned long long>(report.triggers), static_cast<unsigned long long>(report.samples),
+      static_cast<unsigned long long>(report.statuses.valid),
+      static_cast<unsigned long long>(report.statuses.recovered),
+      static_cast<unsigned long long>(report.statuses.degraded),
+      static_cast<unsigned long long>(report.statuses.invalid),
+      static_cast<unsigned long long>(report.statuses.missing), static_cast<unsigned long long>(report.wrong),
+      report.max_usable_error_deg, report.counters_add_up ? "yes" : "NO",
+      static_cast<unsigned long long>(facts.corrupted_frames_accepted), ok ? "PASSED" : "FAILED");
+  std::fflush(stdout);
+  if (vm.count("report") != 0) {
+    const std::string path = vm["report"].as<std::string>();
+    std::ofstream out(path);
+    out << campaign::to_json(report, facts);
+    if (!out) {
+      std::cerr << "rsms campaign: cannot write " << path << "\n";
+      return kExitFailure;
+    }
+  }
+  return ok ? kExitOk : kExitFailure;
+}
+
+}  // namespace rsms::cli
