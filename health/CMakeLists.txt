@@ -1,8 +1,13 @@
-# health: watchdogs and monitors (airborne). Today: the interim window assessment and the component that runs it
-# on a strand and publishes HealthStatus (`rsms run`, `rsms health`).
-rsms_add_library(rsms_health SOURCES window_health.cpp writer_liveliness.cpp DEPS)
+# health: watchdogs and monitors (airborne). The pure parts (window assessment with hysteresis, keyed pings,
+# arrival watchdogs, rate monitors, bus monitors, the event log) and the component that runs them on a strand
+# and publishes HealthStatus (`rsms run`, `rsms health`).
+rsms_add_library(rsms_health SOURCES window_health.cpp writer_liveliness.cpp ping_watchdog.cpp arrival_watchdog.cpp
+                 rate_monitors.cpp bus_monitor.cpp event_log.cpp external_watchdog.cpp DEPS)
 rsms_add_library(rsms_health_component SOURCES health_component.cpp
                  DEPS rsms_health rsms_platform_dds rsms_platform_runtime)
 # The configuration of the health monitoring: every key with unit, default, bounds (YAML through the estimation
 # library's FileStorage reader: one way to report a bad key in every configuration file).
 rsms_add_library(rsms_health_config SOURCES health_config.cpp DEPS rsms_health_component rsms_estimation)
+# The acquisition component's counters as the health component's fast signal (rsms run, rsms acquisition).
+rsms_add_library(rsms_health_acquisition SOURCES acquisition_reader.cpp
+                 DEPS rsms_health_component rsms_acquisition_component)

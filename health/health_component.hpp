@@ -1,19 +1,37 @@
 #pragma once
-// The interim health component: the imperative shell around the window assessment (window_health.hpp). It owns
-// a strand of the process's io_context; it counts the StereoCentroids records (acquisition) and the BladeState
-// samples (estimation) handed to it, from the bus or directly by the components of the same process, and once
-// per window judges each component over the window's records and publishes one HealthStatus per component
-// (TRANSIENT_LOCAL: a late joiner sees the last state). `rsms run` and `rsms health` both use it.
-// When it takes BladeState from the bus it also follows the liveliness of every BladeState writer (primary and
-// backup estimation): a writer lost is published at once, with the writer named, and keeps estimation at least
-// DEGRADED until as many writers are alive again (writer_liveliness.hpp).
+// The health component: the imperative shell around the health monitoring's pure parts. It owns a strand of
+// the process's io_context and runs two loops on it:
+//  - the window loop (window_health.hpp): once per window it judges acquisition (MISSING records) and
+//    estimation (INVALID samples) over the window and publishes every HealthStatus it keeps (the periodic
+//    publication; TRANSIENT_LOCAL: a late joiner sees the last state);
+//  - the watchdog loop, every `tick`: the keyed pings of the watched strands and of its own (ping_watchdog.hpp),
+//    the per-camera frame watchdogs and the trigger watchdog (arrival_watchdog.hpp), the per-camera and
+//    estimation rate monitors over a sliding window (rate_monitors.hpp), the bus monitors (bus_monitor.hpp); a
+//    HealthStatus whose state or reason (numbers aside) changed is published at once; the external watchdog
+//    is stroked from here, only while every ping is answered within its fatal threshold.
+// The HealthStatus it keeps: component "acquisition" and "estimation" (unit ""), "health" (its own loop), and
+// units "camera-L", "camera-R" and "trigger" of "acquisition".
+// It counts the StereoCentroids records (acquisition) and BladeState samples (estimation) handed to it, from the
+// bus or directly by the components of the same process. When it takes BladeState from the bus it also follows
+// the liveliness of every BladeState writer (writer_liveliness.hpp) and the bus's deadline-missed and
+// sample-lost reports on BladeState and StereoCentroids, the writer named.
 #include <boost/asio/steady_timer.hpp>
 
+#include <array>
 #include <chrono>
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <string>
+#include <vector>
 
+#include "health/arrival_watchdog.hpp"
+#include "health/bus_monitor.hpp"
+#include "health/event_log.hpp"
+#include "health/external_watchdog.hpp"
+#include "health/ping_watchdog.hpp"
+#include "health/rate_monitors.hpp"
+#include "health/sliding_window.hpp"
 #include "health/window_health.hpp"
 #include "health/writer_liveliness.hpp"
 #include "platform/dds/participant.hpp"
@@ -37,32 +55,88 @@ struct ComponentCounts {
   std::uint64_t paired = 0;   // acquisition only: complete records
 };
 
+// What one camera's channel has done so far, as the acquisition component counts it (cumulative).
+struct CameraActivity {
+  std::uint64_t frames = 0;       // valid frames decoded
+  std::uint64_t crc_rejects = 0;  // frames rejected by their CRC
+  std::uint64_t rejects = 0;      // frames rejected for any reason (CRC, length, count, truncated)
+};
+// A snapshot of the acquisition's counters taken on its strand at `time` (host steady clock): the fastest
+// signal of frame and trigger arrival in the same process (a record of a lost frame closes only at the
+// assembler timeout, 60 ms after its trigger).
+struct AcquisitionSnapshot {
+  std::chrono::nanoseconds time{0};
+  std::uint64_t triggers = 0;  // triggers issued
+  std::array<CameraActivity, 2> cameras{};
+};
+// Takes a snapshot (on the acquisition's strand) and hands it to the callback, from any thread.
+using AcquisitionReader = std::function<void(std::function<void(const AcquisitionSnapshot&)>)>;
+
+struct WatchdogOptions {
+  std::chrono::milliseconds tick{5};          // the watchdog loop's period
+  std::chrono::milliseconds ping_period{10};  // a ping to each strand at most this often
+  PingThresholds acquisition_ping{std::chrono::milliseconds(20), std::chrono::milliseconds(100)};
+  PingThresholds estimation_ping{std::chrono::milliseconds(50), std::chrono::milliseconds(200)};
+  PingThresholds health_ping{std::chrono::milliseconds(20), std::chrono::milliseconds(100)};
+  // 1.5 trigger periods at 35 Hz: a stall is reported within 2 trigger periods (57 ms) of the last frame.
+  std::chrono::nanoseconds frame_timeout{std::chrono::microseconds(43000)};
+  std::chrono::nanoseconds trigger_timeout{std::chrono::milliseconds(100)};
+  std::chrono::milliseconds stroke_period{100};  // the external watchdog's stroke period
+};
+
 struct HealthComponentOptions {
-  std::chrono::milliseconds window{1000};  // > 0
+  std::chrono::milliseconds window{1000};  // > 0; also the span of the sliding-window monitors
   WindowThresholds thresholds;
+  WatchdogOptions watchdogs;
+  CameraThresholds cameras;
+  EstimationThresholds estimation;
 };
 
 rsms::health_state::HealthState to_wire(HealthLevel level);
 
 class HealthComponent {
  public:
-  // Called on the component's strand after each HealthStatus it wrote (one per component per window).
+  // Called on the component's strand after each HealthStatus it wrote.
   using Observer = std::function<void(const rsms::HealthStatus&)>;
+  // One line of the health log (a new event, an event's end with its count "(x12)", a repeat count), on the
+  // strand.
+  using EventLine = std::function<void(const std::string&)>;
 
-  // Throws std::invalid_argument on a window <= 0 or degraded > failed thresholds; dds::DdsError from DDS.
+  // Throws std::invalid_argument on a window <= 0, crossed thresholds (degraded above failed, warn above
+  // fatal: the message names the keys and values) or a timeout <= 0; dds::DdsError from DDS.
   HealthComponent(platform::Strand strand, dds::DdsParticipant& participant, HealthComponentOptions options = {},
                   Observer observer = {});
+  ~HealthComponent();
+  HealthComponent(const HealthComponent&) = delete;
+  HealthComponent& operator=(const HealthComponent&) = delete;
 
   // Hand one record over from another component of this process; counted on this component's strand.
   void post(rsms::StereoCentroids record);
   void post(rsms::BladeState state);
+  // A snapshot of the acquisition's counters (any thread).
+  void post(const AcquisitionSnapshot& snapshot);
   // Also take StereoCentroids and BladeState from the bus (health in its own process), and follow the
-  // BladeState writers' liveliness. Reader callbacks only post to the strand. `on_bus_change` (optional) is
-  // called on the strand with one line per change of a writer's liveliness, before the HealthStatus it causes.
+  // BladeState writers' liveliness and both topics' deadlines and lost samples. Reader callbacks only post to
+  // the strand. `on_bus_change` (optional) is called on the strand with one line per change of a writer's
+  // liveliness, before the HealthStatus it causes.
   void subscribe(dds::DdsParticipant& participant, std::function<void(const std::string&)> on_bus_change = {});
 
-  // Starts the window timer (the first HealthStatus one window from now); stop() cancels it. Both are posted
-  // to the strand; `done` (optional) runs on the strand once the timer is cancelled.
+  // Before start(). Ping `strand` (the strand of component "acquisition" or "estimation": the thresholds of
+  // the options of that name; any other name takes the estimation's) every ping period; the delay of the
+  // answer judges that component.
+  void watch_strand(const std::string& component, platform::Strand strand);
+  void watch_strand(const std::string& component, platform::Strand strand, PingThresholds thresholds);
+  // Before start(). Read the acquisition's counters every tick (the per-camera frame watchdogs' and the trigger
+  // watchdog's fast signal, and the CRC rejects); a read not answered is not repeated until it is.
+  void watch_acquisition(AcquisitionReader reader);
+  // Before start(). Stroked every stroke period from the watchdog loop while every ping is answered within
+  // its fatal threshold.
+  void set_external_watchdog(std::unique_ptr<ExternalWatchdog> watchdog);
+  // Before start(). The health log's lines.
+  void set_event_log(EventLine line);
+
+  // Starts both loops (the first periodic HealthStatus one window from now); stop() cancels them. Both are
+  // posted to the strand; `done` (optional) runs on the strand once the timers are cancelled.
   void start();
   void stop(std::function<void()> done = {});
 
@@ -72,29 +146,81 @@ class HealthComponent {
   std::uint64_t windows() const { return windows_; }
   std::uint64_t published() const { return published_; }
   const WriterLiveliness& blade_state_writers() const { return blade_state_writers_; }
+  std::uint64_t strokes() const { return strokes_; }
+  const std::vector<PingWatchdog>& pings() const { return pings_; }
+  const BusMonitor& blade_state_bus() const { return blade_state_bus_; }
+  const BusMonitor& centroids_bus() const { return centroids_bus_; }
 
  private:
+  struct Unit;
+  struct CameraCounts {
+    std::uint64_t triggers = 0, frames = 0, missing = 0, crc_rejects = 0;
+  };
+  struct EstimationCounts {
+    std::uint64_t samples = 0, recovered = 0;
+  };
+
   void schedule();
+  void schedule_tick();
   void judge();
+  void tick();
+  void send_pings(std::chrono::nanoseconds now);
+  void stroke(std::chrono::nanoseconds now);
+  void count(const rsms::StereoCentroids& record, std::chrono::nanoseconds now);
+  void snapshot(const AcquisitionSnapshot& s);
   void bus_event(const dds::BusEvent& event, const std::string& writer_name);
   WindowCounts acquisition_window() const;
   WindowCounts estimation_window() const;
-  void publish(const char* component, const ComponentCounts& now, const Assessment& assessment,
-               std::uint64_t records_in_window);
+  Assessment ping_assessment(const std::string& component, std::chrono::nanoseconds now) const;
+  // Every unit's assessment at `now`; published when changed, or all of them when `periodic`.
+  void evaluate(std::chrono::nanoseconds now, bool periodic);
+  void publish(Unit& unit, const Assessment& assessment, std::chrono::nanoseconds now);
 
   platform::Strand strand_;
   HealthComponentOptions options_;
   Observer observer_;
   boost::asio::steady_timer timer_;
+  boost::asio::steady_timer tick_timer_;
   dds::TypedWriter<HealthStatusPubSubType> writer_;
   std::unique_ptr<dds::TypedReader<StereoCentroidsPubSubType>> centroids_;
   std::unique_ptr<dds::TypedReader<BladeStatePubSubType>> states_;
   ComponentCounts acquisition_, estimation_;
   ComponentCounts acquisition_before_, estimation_before_;  // at the start of the window
   HealthLevel acquisition_level_ = HealthLevel::kOk, estimation_level_ = HealthLevel::kOk;  // last windows'
+  Assessment acquisition_window_{HealthLevel::kOk, ""}, estimation_window_{HealthLevel::kOk, ""};
+  std::uint64_t acquisition_window_records_ = 0, estimation_window_records_ = 0;
   WriterLiveliness blade_state_writers_{"BladeState"};
   std::function<void(const std::string&)> on_bus_change_;
-  std::uint64_t seq_ = 0;
+  EventLine event_line_;
+  EventLog event_log_;
+
+  // Watchdogs.
+  std::vector<PingWatchdog> pings_;  // [0] the health loop's own
+  std::vector<platform::Strand> ping_strands_;
+  AcquisitionReader acquisition_reader_;
+  bool read_outstanding_ = false;
+  std::chrono::nanoseconds read_posted_{0};
+  std::optional<AcquisitionSnapshot> last_snapshot_;
+  ArrivalWatchdog trigger_watchdog_;
+  std::array<ArrivalWatchdog, 2> camera_watchdogs_;
+  std::unique_ptr<ExternalWatchdog> external_;
+  std::chrono::nanoseconds last_stroke_{0};
+  std::uint64_t strokes_ = 0;
+  std::uint64_t stroke_failures_ = 0;
+  std::string stroke_error_;
+  BusMonitor blade_state_bus_, centroids_bus_;
+
+  // Monitors over the sliding window.
+  std::array<CameraCounts, 2> camera_counts_{};
+  std::array<SlidingWindow<CameraCounts>, 2> camera_windows_;
+  std::array<CameraLevels, 2> camera_levels_{};
+  EstimationCounts estimation_counts_{};
+  SlidingWindow<EstimationCounts> estimation_sliding_;
+  EstimationLevels estimation_levels_{};
+  double latency_max_ms_ = 0.0;  // the worst host latency since the last tick
+
+  std::vector<std::unique_ptr<Unit>> units_;  // acquisition, estimation, health, camera-L, camera-R, trigger
+  std::chrono::nanoseconds started_at_{0};
   std::uint64_t windows_ = 0;
   std::uint64_t published_ = 0;
   bool running_ = false;

@@ -3,7 +3,7 @@
 // (health_parameters()), which the loader validates against, `rsms health --print-config` prints and
 // health/docs/README.md shows (a test keeps the docs equal to the table). A file names only the keys it
 // changes; an unknown key, a value out of bounds or thresholds that cross refuse the start with the file, key,
-// value and bound (HLR-CFG-001).
+// value and bound (HLR-CFG-001). A key set on the command line goes through set() and check_ordered().
 #include <map>
 #include <span>
 #include <string>
@@ -36,6 +36,10 @@ class HealthConfig {
  private:
   std::map<std::string, double, std::less<>> values_;
 };
+
+// Throws estimation::ConfigError naming `source` and the pair when a warn (or lower) key is above its fatal (or
+// upper) key: loss_degraded_fraction / loss_failed_fraction, ping_*_warn_s / ping_*_fatal_s, ...
+void check_ordered(const HealthConfig& config, const std::string& source);
 
 // Reads `path` (OpenCV FileStorage YAML, keys of health_parameters()), on top of the defaults. Throws
 // estimation::ConfigError naming the file, key, value and bound.

@@ -16,8 +16,11 @@ struct BusEvent {
   };
   Kind kind;
   std::string topic;
-  std::string writer;      // the writer's GUID, or the instance handle for deadlines
+  // The writer's GUID. Deadline missed: the writer that last wrote the instance (the instance handle when none
+  // did yet); sample lost: the writer that last delivered a sample (empty when none did yet).
+  std::string writer;
   std::int32_t count = 0;  // the status's total or current count, as stated per kind
+  std::string instance;    // deadline missed: the instance handle
 };
 
 const char* to_string(BusEvent::Kind kind);

@@ -94,11 +94,14 @@
       <topic><historyQos><kind>KEEP_LAST</kind><depth>32</depth></historyQos></topic>
     </data_reader>
 
-    <!-- StereoCentroids: acquisition -> estimation, one per trigger, every one counts. -->
+    <!-- StereoCentroids: acquisition -> estimation, one per trigger, every one counts. Deadline 100 ms: a
+         record of a lost frame closes only at the assembler timeout (60 ms after its trigger), so the gap
+         between two records reaches 67 ms when a camera stalls; 100 ms is a stream that stopped (health). -->
     <data_writer profile_name="rsms.StereoCentroids.writer">
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
+        <deadline><period><sec>0</sec><nanosec>100000000</nanosec></period></deadline>
       </qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>32</depth></historyQos></topic>
     </data_writer>
@@ -106,6 +109,7 @@
       <qos>
         <reliability><kind>RELIABLE</kind></reliability>
         <durability><kind>VOLATILE</kind></durability>
+        <deadline><period><sec>0</sec><nanosec>100000000</nanosec></period></deadline>
       </qos>
       <topic><historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos></topic>
     </data_reader>

@@ -6,8 +6,10 @@
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 
+#include <array>
 #include <cstdio>
 #include <functional>
+#include <mutex>
 #include <string>
 
 #include "platform/dds/bus_event.hpp"
@@ -74,6 +76,7 @@ class TypedReader {
       eprosima::fastdds::dds::SampleInfo info;
       Sample sample;
       while (reader->take_next_sample(&sample, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+        if (info.valid_data) note_writer(info.instance_handle, info.publication_handle);
         if (info.valid_data && handlers_.on_sample) handlers_.on_sample(std::move(sample));
         sample = Sample();
       }
@@ -85,7 +88,9 @@ class TypedReader {
     }
     void on_requested_deadline_missed(eprosima::fastdds::dds::DataReader*,
                                       const eprosima::fastdds::dds::RequestedDeadlineMissedStatus& status) override {
-      emit(BusEvent::Kind::kDeadlineMissed, handle_to_string(status.last_instance_handle), status.total_count);
+      const std::string instance = handle_to_string(status.last_instance_handle);
+      const std::string writer = writer_of(status.last_instance_handle);
+      emit(BusEvent::Kind::kDeadlineMissed, writer.empty() ? instance : writer, status.total_count, instance);
     }
     void on_liveliness_changed(eprosima::fastdds::dds::DataReader*,
                                const eprosima::fastdds::dds::LivelinessChangedStatus& status) override {
@@ -95,15 +100,51 @@ class TypedReader {
     }
     void on_sample_lost(eprosima::fastdds::dds::DataReader*,
                         const eprosima::fastdds::dds::SampleLostStatus& status) override {
-      emit(BusEvent::Kind::kSampleLost, "", status.total_count);
+      emit(BusEvent::Kind::kSampleLost, writer_of({}), status.total_count);
     }
 
    private:
-    void emit(BusEvent::Kind kind, std::string writer, std::int32_t count) {
-      if (handlers_.on_event) handlers_.on_event(BusEvent{kind, topic_, std::move(writer), count});
+    using Handle = eprosima::fastrtps::rtps::InstanceHandle_t;
+    void emit(BusEvent::Kind kind, std::string writer, std::int32_t count, std::string instance = {}) {
+      if (handlers_.on_event) handlers_.on_event(BusEvent{kind, topic_, std::move(writer), count, std::move(instance)});
     }
+    // Which writer last wrote each instance (a few instances: one per blade), so that a deadline missed on an
+    // instance names its writer. Fixed slots, no allocation per sample; the deadline callback runs on another
+    // Fast DDS thread than the data.
+    void note_writer(const Handle& instance, const Handle& writer) {
+      const std::lock_guard lock(writers_mutex_);
+      last_writer_ = writer;
+      for (auto& slot : writers_) {
+        if (slot.used && slot.instance == instance) {
+          slot.writer = writer;
+          return;
+        }
+      }
+      for (auto& slot : writers_) {
+        if (!slot.used) {
+          slot = {true, instance, writer};
+          return;
+        }
+      }
+    }
+    // The last writer of `instance`; with no instance given (sample lost), the last writer of any.
+    std::string writer_of(const Handle& instance) const {
+      const std::lock_guard lock(writers_mutex_);
+      if (!instance.isDefined()) return last_writer_.isDefined() ? handle_to_string(last_writer_) : std::string();
+      for (const auto& slot : writers_) {
+        if (slot.used && slot.instance == instance) return handle_to_string(slot.writer);
+      }
+      return {};
+    }
+    struct Slot {
+      bool used = false;
+      Handle instance, writer;
+    };
     std::string topic_;
     Handlers handlers_;
+    mutable std::mutex writers_mutex_;
+    std::array<Slot, 16> writers_{};
+    Handle last_writer_;
   };
 
   eprosima::fastdds::dds::Subscriber* subscriber_;

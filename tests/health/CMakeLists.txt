@@ -1,5 +1,7 @@
-rsms_add_test(rsms_health_tests SOURCES window_health_test.cpp writer_liveliness_test.cpp DEPS rsms_health)
-rsms_add_test(rsms_health_component_tests SOURCES health_component_test.cpp DEPS rsms_health_component)
+rsms_add_test(rsms_health_tests SOURCES window_health_test.cpp writer_liveliness_test.cpp watchdog_parts_test.cpp
+              monitors_test.cpp DEPS rsms_health)
+rsms_add_test(rsms_health_component_tests SOURCES health_component_test.cpp health_watchdogs_test.cpp
+              DEPS rsms_health_component)
 rsms_add_test(rsms_health_config_tests SOURCES health_config_test.cpp DEPS rsms_health_config)
 add_dependencies(rsms_health_config_tests rsms)
 target_compile_definitions(rsms_health_config_tests PRIVATE RSMS_CLI_PATH="$<TARGET_FILE:rsms>"

@@ -40,10 +40,13 @@ TEST(HealthComponent, JudgesEachComponentPerWindowFromTheRecordsHandedToIt) {
   RSMS_VERIFIES("LLR-HLT-002", "HLR-FLT-001");
   rsms::platform::Runtime runtime(1);
   rsms::dds::DdsParticipant participant(unique_bus());
-  std::vector<rsms::HealthStatus> published;
+  std::vector<rsms::HealthStatus> published;  // the components' own (unit "") acquisition and estimation status
+  std::uint64_t all = 0;
   rsms::health::HealthComponentOptions options;
   options.window = 200ms;
   rsms::health::HealthComponent health(runtime.make_strand(), participant, options, [&](const rsms::HealthStatus& h) {
+    ++all;
+    if (!std::string(h.unit_name()).empty() || h.component_name() == "health") return;
     published.push_back(h);
     if (published.size() == 4) health.stop([&] { runtime.stop(); });
   });
@@ -71,7 +74,9 @@ TEST(HealthComponent, JudgesEachComponentPerWindowFromTheRecordsHandedToIt) {
   EXPECT_EQ(published[3].state(), rsms::health_state::STALE);
   EXPECT_EQ(published[3].triggers(), 20u);  // cumulative counts carry on
   EXPECT_LT(published[0].seq_no(), published[3].seq_no());
-  EXPECT_EQ(health.published(), 4u);
+  // Every window also publishes the health loop's own status and the units camera-L, camera-R and trigger.
+  EXPECT_EQ(health.published(), all);
+  EXPECT_GE(all, 2u * 6u);
   EXPECT_EQ(health.windows(), 2u);
 }
 

@@ -94,7 +94,7 @@ TEST(HealthConfig, TheDocsTableIsTheCodesTable) {
     EXPECT_NE(docs.find(row), std::string::npos) << "health/docs/README.md lacks the row\n" << row;
   }
   // And no row for a key the code does not have.
-  const std::regex key_row(R"(\n\| ([a-z_]+) \| (s|fraction|records) \|)");
+  const std::regex key_row(R"(\n\| ([a-z_]+) \| (s|ms|Hz|fraction|records) \|)");
   for (auto it = std::sregex_iterator(docs.begin(), docs.end(), key_row); it != std::sregex_iterator(); ++it) {
     const std::string key = (*it)[1];
     bool known = false;

@@ -1,15 +1,21 @@
 // rsms health: the health component in its own process. It takes StereoCentroids and BladeState from the bus
-// (reader callbacks post to its strand), judges acquisition and estimation once per window with the interim
-// window assessment, publishes HealthStatus per component (TRANSIENT_LOCAL) and prints a line per window.
+// (reader callbacks post to its strand), judges acquisition and estimation once per window with the window
+// assessment, runs the watchdogs (its own ping, the per-camera frame watchdogs and the trigger watchdog fed by
+// the records, the bus's deadline and lost-sample reports) and publishes HealthStatus per component and unit
+// (TRANSIENT_LOCAL): on change and once per window. It prints a line per window with every unit's state, and
+// the health log's events (a repeated event counted, not re-logged). It can stroke an external watchdog.
 #include <boost/asio/steady_timer.hpp>
 
 #include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "health/external_watchdog.hpp"
 #include "health/health_component.hpp"
 #include "health/health_config.hpp"
 #include "platform/dds/wire_names.hpp"
@@ -71,19 +77,26 @@ int run_health(const std::vector<std::string>& args) {
       "print-config", "print every configuration key with its unit, value, default, bounds and meaning; exit")(
       "duration", po::value<double>()->default_value(0.0), "stop after S seconds (0: run until Ctrl-C)")(
       "summary-json", po::value<std::string>(), "write the summary (records seen, HealthStatus by state) to FILE")(
-      "quiet", "no line per window (the summary only)");
+      "external-watchdog", po::value<std::string>(),
+      "stroke the external watchdog at PATH (a watchdog device, a file or a fifo with a reader): one byte every\n"
+      "external_watchdog_period_s while every ping is answered within its fatal threshold")(
+      "quiet", "no line per window (the summary and the events only)");
   add_dds_options(options, "health");
   add_realtime_option(options);
   const auto parsed = parse_options(
       "health",
       "[--domain N] [--secure DIR] [--partition P] [--config FILE] [--window S] [--duration S] [--summary-json FILE]\n"
+      "       [--external-watchdog PATH]\n"
       "       rsms health --print-config [--config FILE]",
       "The health component in its own process: subscribes to StereoCentroids (acquisition) and BladeState\n"
       "(estimation) and, once per window, judges each with the window assessment: OK, DEGRADED when more than\n"
       "loss_degraded_fraction (1 %) of the window's records are MISSING (acquisition) or INVALID (estimation),\n"
       "FAILED above loss_failed_fraction (50 %), with hysteresis, STALE when none arrived; a BladeState writer that\n"
-      "loses liveliness is reported at once. Publishes HealthStatus per component (TRANSIENT_LOCAL) and prints a\n"
-      "line per window and a summary. SIGINT/SIGTERM stop it cleanly (exit 0).",
+      "loses liveliness is reported at once. Per camera (camera-L, camera-R) and for the trigger: a frame watchdog\n"
+      "(frame_timeout_s), a trigger watchdog (trigger_timeout_s) and rate monitors over a sliding window; the bus's\n"
+      "deadline-missed and lost-sample reports on both topics, the writer named; its own loop pinged. Publishes\n"
+      "HealthStatus per component and unit (TRANSIENT_LOCAL) on change and once per window, and prints a line per\n"
+      "window, the events and a summary. SIGINT/SIGTERM stop it cleanly (exit 0).",
       options, args);
   if (parsed.exit_now) return *parsed.exit_now;
   const auto& vm = parsed.values;
@@ -100,6 +113,7 @@ int run_health(const std::vector<std::string>& args) {
     if (!(window >= 0.1 && window <= 60.0)) throw UsageError{"--window must be in [0.1, 60] s"};
     config.set("window_s", window, "--window");
   }
+  health::check_ordered(config, vm.count("config") != 0 ? vm["config"].as<std::string>() : "the defaults");
   if (vm.count("print-config") != 0) {
     std::cout << health::describe_health_parameters(config);
     return kExitOk;
@@ -114,8 +128,9 @@ int run_health(const std::vector<std::string>& args) {
 
   const health::HealthComponentOptions health_options = config.component_options();
   StateCounts acquisition_states, estimation_states;
+  std::map<std::string, StateCounts> unit_states;  // "acquisition/camera-L", "health", ...
+  std::map<std::string, rsms::HealthStatus> latest;
   const auto started = std::chrono::steady_clock::now();
-  std::string line;
   auto elapsed = [&] {
     char head[32];
     std::snprintf(head, sizeof head, "t = %6.1f s  ",
@@ -126,33 +141,57 @@ int run_health(const std::vector<std::string>& args) {
     const std::string reason = h.reason().to_string();
     return reason.empty() ? std::string() : " (" + reason + ")";
   };
-  // One line per window: the acquisition part waits for the estimation part. A HealthStatus published between
-  // windows (a BladeState writer lost or back) gets a line of its own.
+  health::HealthComponent* running = nullptr;
+  std::uint64_t printed_windows = 0;
+  // One line per window, when the window's last HealthStatus (the trigger unit's) has been published: the
+  // components with their counts, then every unit's state. Changes between windows come as events.
   auto on_status = [&](const rsms::HealthStatus& h) {  // on the health strand
-    const bool is_acq = h.component_name() == "acquisition";
-    (is_acq ? acquisition_states : estimation_states).add(h.state());
-    char part[320];
-    if (is_acq) {
-      std::snprintf(part, sizeof part, "acquisition %-8s %3llu records (missing %llu total)", dds::to_string(h.state()),
-                    static_cast<unsigned long long>(counter(h, "window_records")),
-                    static_cast<unsigned long long>(h.missing()));
-      line = elapsed() + part + with_reason(h);
-      return;
+    const std::string source =
+        h.component_name().to_string() + (h.unit_name().to_string().empty() ? "" : "/" + h.unit_name().to_string());
+    latest[source] = h;
+    if (h.unit_name().to_string().empty() && h.component_name() == "acquisition") acquisition_states.add(h.state());
+    if (h.unit_name().to_string().empty() && h.component_name() == "estimation") estimation_states.add(h.state());
+    if (source != "acquisition" && source != "estimation") unit_states[source].add(h.state());
+    if (running == nullptr || running->windows() == printed_windows || source != "acquisition/trigger") return;
+    printed_windows = running->windows();
+    if (quiet) return;
+    const rsms::HealthStatus& a = latest["acquisition"];
+    const rsms::HealthStatus& e = latest["estimation"];
+    char part[400];
+    std::snprintf(part, sizeof part,
+                  "acquisition %-8s %3llu records (missing %llu total)%s | estimation %-8s %3llu samples (invalid "
+                  "%llu total)%s",
+                  dds::to_string(a.state()), static_cast<unsigned long long>(counter(a, "window_records")),
+                  static_cast<unsigned long long>(a.missing()), with_reason(a).c_str(), dds::to_string(e.state()),
+                  static_cast<unsigned long long>(counter(e, "window_records")),
+                  static_cast<unsigned long long>(e.invalid()), with_reason(e).c_str());
+    std::string units;
+    for (const char* u : {"acquisition/camera-L", "acquisition/camera-R", "acquisition/trigger", "health"}) {
+      const auto found = latest.find(u);
+      if (found == latest.end()) continue;
+      units += std::string(units.empty() ? "" : ", ") + (std::string(u).substr(std::string(u).find('/') + 1)) + " " +
+               dds::to_string(found->second.state());
     }
-    std::snprintf(part, sizeof part, "estimation %-8s %3llu samples (invalid %llu total)", dds::to_string(h.state()),
-                  static_cast<unsigned long long>(counter(h, "window_records")),
-                  static_cast<unsigned long long>(h.invalid()));
-    const std::string text = (line.empty() ? elapsed() : line + " | ") + part + with_reason(h);
-    line.clear();
-    if (!quiet) std::cout << text << "\n" << std::flush;
+    std::cout << elapsed() << part << "\n" << std::string(13, ' ') << units << "\n" << std::flush;
   };
   std::vector<std::string> bus_changes;
   auto on_bus_change = [&](const std::string& change) {  // on the health strand
     bus_changes.push_back(elapsed() + change);
     std::cout << elapsed() << "bus: " << change << "\n" << std::flush;  // printed even when --quiet: an event
   };
+  std::vector<std::string> events;
+  auto on_event = [&](const std::string& line) {  // on the health strand; printed even when --quiet
+    if (events.size() < 1000) events.push_back(elapsed() + line);
+    std::cout << elapsed() << "health: " << line << "\n" << std::flush;
+  };
   health::HealthComponent component(runtime.make_strand(), participant, health_options, on_status);
+  running = &component;
   component.subscribe(participant, on_bus_change);
+  component.set_event_log(on_event);
+  if (vm.count("external-watchdog") != 0) {
+    component.set_external_watchdog(
+        std::make_unique<health::DeviceWatchdog>(vm["external-watchdog"].as<std::string>()));
+  }
   std::cout << "rsms health: on DDS domain " << dds_options.domain_id << security_note(dds_options) << ", window "
             << window_s << " s"
             << (duration_s > 0 ? ", " + std::to_string(duration_s) + " s" : std::string(" (Ctrl-C to stop)")) << "\n"
@@ -193,7 +232,19 @@ int run_health(const std::vector<std::string>& args) {
     for (std::size_t i = 0; i < bus_changes.size(); ++i) {
       out << (i == 0 ? "" : ", ") << json::string(bus_changes[i]);
     }
-    out << "]}}\n";
+    out << "]}, \"units\": {";
+    bool first = true;
+    for (const auto& [source, states] : unit_states) {
+      out << (first ? "" : ", ") << json::string(source) << ": " << states.json();
+      first = false;
+    }
+    out << "}, \"bus\": {\"blade_state_deadlines_missed\": " << component.blade_state_bus().deadlines_missed()
+        << ", \"blade_state_samples_lost\": " << component.blade_state_bus().samples_lost()
+        << ", \"centroids_deadlines_missed\": " << component.centroids_bus().deadlines_missed()
+        << ", \"centroids_samples_lost\": " << component.centroids_bus().samples_lost()
+        << "}, \"external_watchdog_strokes\": " << component.strokes() << ", \"events\": [";
+    for (std::size_t i = 0; i < events.size(); ++i) out << (i == 0 ? "" : ", ") << json::string(events[i]);
+    out << "]}\n";
     if (!out) {
       std::cerr << "rsms health: cannot write " << path << "\n";
       return kExitFailure;
