@@ -30,6 +30,12 @@ run_suite() {
   local build_dir=$1
   shift
   scripts/build.sh "$build_dir" "$@" || return 1
+  # A fresh build folder has no test times: borrow the normal build's, so that CTest starts the longest tests
+  # first (under ASan the image tests take minutes; started last, they would run alone at the end).
+  local costs=Testing/Temporary/CTestCostData.txt
+  if [ ! -f "$build_dir/$costs" ] && [ -f "build/$costs" ]; then
+    mkdir -p "$build_dir/Testing/Temporary" && cp "build/$costs" "$build_dir/$costs"
+  fi
   # Stale Fast DDS shared-memory files of killed processes would only slow discovery; remove them first.
   command -v fastdds >/dev/null && fastdds shm clean >/dev/null 2>&1 || true
   ctest --test-dir "$build_dir" -j "${RSMS_JOBS:-$(nproc)}" --output-on-failure --timeout 900
