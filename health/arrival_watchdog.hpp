@@ -31,6 +31,7 @@ class ArrivalWatchdog {
   std::chrono::nanoseconds silent_for(std::chrono::nanoseconds now) const;
   std::chrono::nanoseconds timeout() const { return timeout_; }
   std::uint64_t arrivals() const { return arrivals_; }
+  std::optional<std::chrono::nanoseconds> last_arrival() const { return last_arrival_; }
 
  private:
   std::string what_;

@@ -35,7 +35,7 @@ std::vector<std::string> EventLog::record(const std::string& source, HealthLevel
     c.text = line(source, level, reason);
     return lines;
   }
-  if (c.unlogged > 0) lines.push_back(c.text + " (x" + std::to_string(c.count) + ")");
+  if (c.unlogged > 0 && c.level != HealthLevel::kOk) lines.push_back(c.text + " (x" + std::to_string(c.count) + ")");
   const bool quiet = level == HealthLevel::kOk && (c.count == 0 || c.level == HealthLevel::kOk);
   c = {level, signature, line(source, level, reason), 1, 0};
   if (!quiet) lines.push_back(c.text);

@@ -125,6 +125,7 @@ void HealthComponent::count(const rsms::StereoCentroids& record, nanoseconds now
   const nanoseconds trigger_time = plausible(record.trigger_time_ns(), now);
   const nanoseconds frame_time = plausible(record.frame_bytes_time_ns(), now);
   trigger_watchdog_.arrived(trigger_time);
+  if (!first_trigger_at_) first_trigger_at_ = now;
   const rsms::CameraCentroids* cameras[2] = {&record.left(), &record.right()};
   for (int c = 0; c < 2; ++c) {
     CameraCounts& counts = camera_counts_[c];
@@ -178,6 +179,7 @@ void HealthComponent::snapshot(const AcquisitionSnapshot& s) {
   if (last_snapshot_) {
     if (s.triggers > last_snapshot_->triggers) {
       trigger_watchdog_.arrived(s.time);
+      if (!first_trigger_at_) first_trigger_at_ = s.time;
       for (auto& camera : camera_watchdogs_) camera.demanded(s.time);
     }
     for (int c = 0; c < 2; ++c) {
@@ -185,7 +187,10 @@ void HealthComponent::snapshot(const AcquisitionSnapshot& s) {
       camera_counts_[c].crc_rejects = s.cameras[c].crc_rejects;
     }
   } else {  // the first snapshot: what has arrived so far arrived now
-    if (s.triggers > 0) trigger_watchdog_.arrived(s.time);
+    if (s.triggers > 0) {
+      trigger_watchdog_.arrived(s.time);
+      if (!first_trigger_at_) first_trigger_at_ = s.time;
+    }
     for (int c = 0; c < 2; ++c) {
       if (s.cameras[c].frames > 0) camera_watchdogs_[c].arrived(s.time);
       camera_counts_[c].crc_rejects = s.cameras[c].crc_rejects;
@@ -374,6 +379,26 @@ Assessment HealthComponent::ping_assessment(const std::string& component, nanose
   return out;
 }
 
+// A camera's frame watchdog, confirmed by the other camera: one camera is stalled when the other has delivered
+// a frame since (by more than a third of the frame timeout: frames of one trigger come together); both silent is
+// a host that reads late (a loaded machine delays both links alike) until twice the timeout, then both cameras
+// are reported.
+Assessment HealthComponent::camera_stall(int c, nanoseconds now) const {
+  const ArrivalWatchdog& mine = camera_watchdogs_[c];
+  const ArrivalWatchdog& other = camera_watchdogs_[1 - c];
+  Assessment a = mine.assess(now);
+  if (a.level == HealthLevel::kOk) return a;
+  const auto my_last = mine.last_arrival();
+  const auto other_last = other.last_arrival();
+  const bool other_since = other_last && (!my_last || *other_last > *my_last + options_.watchdogs.frame_timeout / 3);
+  if (other_since) return a;
+  if (mine.silent_for(now) > 2 * options_.watchdogs.frame_timeout &&
+      other.silent_for(now) > 2 * options_.watchdogs.frame_timeout) {
+    return {a.level, a.reason + ", nor from the other camera"};
+  }
+  return {HealthLevel::kOk, ""};
+}
+
 // --- publication --------------------------------------------------------------------------------------------
 
 void HealthComponent::evaluate(nanoseconds now, bool periodic) {
@@ -457,9 +482,11 @@ void HealthComponent::evaluate(nanoseconds now, bool periodic) {
     w.frames = now_counts.frames - base.frames;
     w.missing = now_counts.missing - base.missing;
     w.crc_rejects = now_counts.crc_rejects >= base.crc_rejects ? now_counts.crc_rejects - base.crc_rejects : 0;
-    w.full = span * 10 >= options_.window * 9;
-    Assessment a = worse_of(camera_watchdogs_[c].assess(now),
-                            assess_camera(w, options_.cameras, hysteresis, min_records, camera_levels_[c]));
+    // Full: the window has seen triggers over its whole span (not at the start of a run, or a rotor that just
+    // started), so that a rate over it means something.
+    w.full = span * 10 >= options_.window * 9 && first_trigger_at_ && now - *first_trigger_at_ >= options_.window;
+    Assessment a =
+        worse_of(camera_stall(c, now), assess_camera(w, options_.cameras, hysteresis, min_records, camera_levels_[c]));
     if (a.level != HealthLevel::kFailed) {
       if (counters_stale) {
         a = {HealthLevel::kStale,

@@ -22,6 +22,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -172,6 +173,7 @@ class HealthComponent {
   WindowCounts acquisition_window() const;
   WindowCounts estimation_window() const;
   Assessment ping_assessment(const std::string& component, std::chrono::nanoseconds now) const;
+  Assessment camera_stall(int camera, std::chrono::nanoseconds now) const;
   // Every unit's assessment at `now`; published when changed, or all of them when `periodic`.
   void evaluate(std::chrono::nanoseconds now, bool periodic);
   void publish(Unit& unit, const Assessment& assessment, std::chrono::nanoseconds now);
@@ -221,6 +223,7 @@ class HealthComponent {
 
   std::vector<std::unique_ptr<Unit>> units_;  // acquisition, estimation, health, camera-L, camera-R, trigger
   std::chrono::nanoseconds started_at_{0};
+  std::optional<std::chrono::nanoseconds> first_trigger_at_;  // the first trigger (or record) seen
   std::uint64_t windows_ = 0;
   std::uint64_t published_ = 0;
   bool running_ = false;

@@ -1,8 +1,10 @@
 rsms_add_test(rsms_health_tests SOURCES window_health_test.cpp writer_liveliness_test.cpp watchdog_parts_test.cpp
               monitors_test.cpp DEPS rsms_health)
 rsms_add_test(rsms_health_component_tests SOURCES health_component_test.cpp health_watchdogs_test.cpp
-              DEPS rsms_health_component)
+              health_bus_test.cpp DEPS rsms_health_component)
 rsms_add_test(rsms_health_config_tests SOURCES health_config_test.cpp DEPS rsms_health_config)
 add_dependencies(rsms_health_config_tests rsms)
 target_compile_definitions(rsms_health_config_tests PRIVATE RSMS_CLI_PATH="$<TARGET_FILE:rsms>"
   RSMS_HEALTH_DOCS="${PROJECT_SOURCE_DIR}/health/docs/README.md")
+# The health component on the virtual rig (real acquisition component, simulated cameras on ptys).
+rsms_add_test(rsms_health_rig_tests SOURCES health_rig_test.cpp DEPS rsms_health_acquisition rsms_run)
