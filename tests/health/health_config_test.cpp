@@ -120,3 +120,24 @@ TEST(HealthConfig, TheCommandPrintsTheTableAndRefusesABadFile) {
   EXPECT_EQ(missing.exit_code, 2) << missing.output;
   EXPECT_NE(missing.output.find("/nonexistent/health.yaml"), std::string::npos) << missing.output;
 }
+
+TEST(HealthConfig, TheCommandStrokesAnExternalWatchdogAndRefusesAPathItCannotOpen) {
+  RSMS_VERIFIES("LLR-HLT-009");
+  const std::string path = testing::TempDir() + "rsms-health-strokes-" + std::to_string(getpid());
+  std::filesystem::remove(path);
+  const std::string domain = std::to_string(60 + (getpid() + 131) % 150);
+  const std::string partition = "rsms-health-cli-" + std::to_string(getpid());
+  const auto ran = rsms::test::run_process(RSMS_CLI_PATH, {"health", "--duration", "1", "--quiet", "--domain", domain,
+                                                           "--partition", partition, "--external-watchdog", path});
+  EXPECT_EQ(ran.exit_code, 0) << ran.output;
+  ASSERT_TRUE(std::filesystem::exists(path)) << ran.output;
+  // Every external_watchdog_period_s (0.1 s) for a second: about 10 strokes.
+  EXPECT_GE(std::filesystem::file_size(path), 5u);
+  EXPECT_LE(std::filesystem::file_size(path), 12u);
+  std::filesystem::remove(path);
+  const auto refused =
+      rsms::test::run_process(RSMS_CLI_PATH, {"health", "--duration", "1", "--domain", domain, "--partition", partition,
+                                              "--external-watchdog", "/nonexistent/dir/watchdog"});
+  EXPECT_NE(refused.exit_code, 0) << refused.output;
+  EXPECT_NE(refused.output.find("/nonexistent/dir/watchdog"), std::string::npos) << refused.output;
+}
