@@ -171,6 +171,7 @@ struct SimulatedCounters {
   std::chrono::nanoseconds delay{20ms};
   std::atomic<std::int64_t> stall_from{std::numeric_limits<std::int64_t>::max()};
   std::atomic<std::int64_t> stall_until{std::numeric_limits<std::int64_t>::max()};
+  bool both = false;           // camera R stalls with L
   std::uint64_t frames_l = 0;  // on the health strand (the reader runs there)
   std::uint64_t last_counted_trigger = 0;
 
@@ -189,6 +190,7 @@ struct SimulatedCounters {
       if (frame_time < stall_from || frame_time >= stall_until) ++frames_l;
     }
     s.cameras[0].frames = frames_l;
+    if (both) s.cameras[1].frames = frames_l;
     return s;
   }
 };
@@ -255,4 +257,25 @@ TEST(HealthWatchdogs, TriggersThatStopMakeTheTriggerStaleAndNotTheCamerasFailed)
       << stale->reason << " at " << ms(stale->at - counters.start);
   EXPECT_FALSE(seen.any("acquisition/camera-L", rsms::health_state::FAILED));
   EXPECT_TRUE(seen.any("acquisition/camera-L", rsms::health_state::STALE));
+}
+
+TEST(HealthWatchdogs, BothCamerasSilentAreReportedAfterTwiceTheFrameTimeout) {
+  RSMS_VERIFIES("LLR-HLT-007");
+  Seen seen;
+  SimulatedCounters counters;
+  counters.both = true;
+  counters.start = now_ns();
+  const std::chrono::nanoseconds stall_at = counters.start + counters.delay + counters.period * 10 + 1ms;
+  counters.stall_from = stall_at.count();
+  run_on_counters(counters, seen, 800ms);
+  for (const char* camera : {"acquisition/camera-L", "acquisition/camera-R"}) {
+    const auto failed = seen.first(camera, rsms::health_state::FAILED, counters.start);
+    ASSERT_TRUE(failed.has_value()) << camera;
+    const double detect_ms = ms(failed->at - stall_at);
+    std::printf("both cameras stalled: %s FAILED %.1f ms after the last frames: %s\n", camera, detect_ms,
+                failed->reason.c_str());
+    EXPECT_GE(detect_ms, 86.0);
+    EXPECT_LE(detect_ms, 86.0 + 15.0);
+    EXPECT_NE(failed->reason.find("nor from the other camera"), std::string::npos) << failed->reason;
+  }
 }
