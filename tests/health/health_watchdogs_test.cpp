@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <boost/asio/post.hpp>
+#include <boost/asio/steady_timer.hpp>
 
 #include <atomic>
 #include <chrono>
@@ -145,6 +146,48 @@ TEST(HealthWatchdogs, AHungStrandIsFailedWithinItsFatalThresholdAndStopsTheExter
   EXPECT_TRUE(seen.first_without("acquisition", "strand", released_at).has_value());
   // The health loop's own ping stayed answered.
   EXPECT_FALSE(seen.any("health", rsms::health_state::FAILED));
+}
+
+// Health on an io_context (and thread) of its own: a component that hangs the only thread of the process's main
+// io_context is still reported (the way to run it when the main context has one thread).
+TEST(HealthWatchdogs, HealthOnItsOwnContextReportsAComponentThatHangsTheMainContext) {
+  RSMS_VERIFIES("LLR-HLT-006");
+  rsms::platform::Runtime main_runtime(1);
+  rsms::platform::Runtime health_runtime(1);
+  rsms::dds::DdsParticipant participant(unique_bus("health-watchdogs-test"));
+  Seen seen;
+  rsms::health::HealthComponentOptions options;
+  options.watchdogs.estimation_ping = {50ms, 200ms};
+  rsms::health::HealthComponent health(health_runtime.make_strand(), participant, options,
+                                       [&](const rsms::HealthStatus& h) { seen.add(h); });
+  rsms::platform::Strand estimation = main_runtime.make_strand();
+  health.watch_strand("estimation", estimation);
+  health.start();
+  std::atomic<bool> release{false};
+  std::atomic<std::int64_t> hang_start{0};
+  boost::asio::steady_timer hang(main_runtime.context());
+  hang.expires_after(200ms);
+  hang.async_wait([&](const boost::system::error_code&) {
+    boost::asio::post(estimation, [&] {
+      hang_start = now_ns().count();
+      while (!release) std::this_thread::sleep_for(1ms);
+    });
+  });
+  std::thread main_thread([&] { main_runtime.run(5s); });
+  std::thread health_thread([&] { health_runtime.run(5s); });
+  std::this_thread::sleep_for(700ms);
+  release = true;
+  main_runtime.stop();
+  main_thread.join();
+  health.stop([&] { health_runtime.stop(); });
+  health_thread.join();
+  const auto failed = seen.first("estimation", rsms::health_state::FAILED, std::chrono::nanoseconds(hang_start.load()));
+  ASSERT_TRUE(failed.has_value());
+  const double detect_ms = ms(failed->at - std::chrono::nanoseconds(hang_start.load()));
+  std::printf("hung estimation strand (main context, 1 thread; health on its own): FAILED %.1f ms after the hang: %s\n",
+              detect_ms, failed->reason.c_str());
+  EXPECT_GE(detect_ms, 200.0);
+  EXPECT_LE(detect_ms, 200.0 + 10.0 + 5.0 + 25.0);
 }
 
 TEST(HealthWatchdogs, WarnAboveFatalIsRefusedNamingTheKeys) {
