@@ -20,6 +20,7 @@ bool is_blob_fault(FaultKind k) {
   return k == FaultKind::kSpuriousBlobs || k == FaultKind::kMissingDisk || k == FaultKind::kSun;
 }
 bool is_speed_fault(FaultKind k) { return k == FaultKind::kRpmStep || k == FaultKind::kRpmRamp; }
+bool is_kill(const simulation::Fault& f) { return f.kind == FaultKind::kEstimationKilled; }
 
 void count(StatusCounts& c, ss::SampleStatus s) {
   switch (s) {
@@ -128,8 +129,20 @@ void CampaignObserver::evidence(std::size_t i, double seen_s, const std::string&
   t.evidence = what;
 }
 
+void CampaignObserver::on_trigger(std::uint64_t seq, double trigger_s) { pending_[seq] = trigger_s; }
+
 void CampaignObserver::on_sample(const rsms::BladeState& s, double trigger_s, double seen_s,
                                  const std::array<double, 3>& error_deg) {
+  // Every trigger exactly once; the same answer again (an ownership handover) is not a second sample.
+  const std::uint64_t seq = s.seq_no();
+  Answer& slot = recent_[seq % recent_.size()];
+  if (pending_.erase(seq) == 0) {
+    const bool same = slot.used && slot.seq == seq && slot.status == s.status() && slot.lag == s.lag_deg() &&
+                      slot.flap == s.flap_deg() && slot.pitch == s.pitch_deg();
+    ++(same ? totals_.repeated : totals_.duplicates);
+    if (same) return;
+  }
+  slot = {seq, s.status(), s.lag_deg(), s.flap_deg(), s.pitch_deg(), true};
   ++totals_.samples;
   count(totals_.statuses, s.status());
   const bool usable = s.status() == ss::VALID || s.status() == ss::RECOVERED || s.status() == ss::DEGRADED;
@@ -137,16 +150,6 @@ void CampaignObserver::on_sample(const rsms::BladeState& s, double trigger_s, do
     const double worst = std::max({std::abs(error_deg[0]), std::abs(error_deg[1]), std::abs(error_deg[2])});
     totals_.max_usable_error_deg = std::max(totals_.max_usable_error_deg, worst);
     if (!(worst <= kWrongThresholdDeg)) ++totals_.wrong;  // NaN is wrong too
-  }
-  // Every seq no exactly once.
-  const std::uint64_t seq = s.seq_no();
-  if (seq < next_seq_ || !ahead_.insert(seq).second) {
-    ++totals_.duplicates;
-  } else {
-    while (!ahead_.empty() && *ahead_.begin() == next_seq_) {
-      ahead_.erase(ahead_.begin());
-      ++next_seq_;
-    }
   }
 
   const std::string reason = s.reason().to_string();
@@ -157,6 +160,7 @@ void CampaignObserver::on_sample(const rsms::BladeState& s, double trigger_s, do
     const double end = t.lifted ? t.lifted_s : o.end_s;
     if (trigger_s >= t.injected_s && trigger_s <= end + kSettleAfterFaultS) count(t.during, s.status());
     if (trigger_s >= end && s.status() == ss::VALID && !t.restored_s) t.restored_s = trigger_s;
+    if (trigger_s >= t.injected_s && !t.resumed_trigger_s) t.resumed_trigger_s = trigger_s;
     if (!open_for_evidence(t, i, seen_s)) continue;
     const simulation::Fault& f = plan_.faults[o.index];
     std::string what;
@@ -179,13 +183,15 @@ void CampaignObserver::on_health(const rsms::HealthStatus& h, double seen_s) {
   for (std::size_t i = 0; i < occurrences_.size(); ++i) {
     if (!open_for_evidence(tracks_[i], i, seen_s)) continue;
     const simulation::Fault& f = plan_.faults[occurrences_[i].index];
+    // Only a status that names the fault's subject counts: a component's state may still be DEGRADED from
+    // an earlier fault, and that is no evidence of this one.
     bool match = false;
     if (is_camera_fault(f.kind)) {
-      match = unit == camera_unit(f.camera) || (component == "acquisition" && unit.empty());
-    } else if (is_blob_fault(f.kind)) {
-      match = component == "estimation";
+      match = unit == camera_unit(f.camera);
     } else if (f.kind == FaultKind::kLostPulses) {
       match = unit == "trigger";
+    } else if (f.kind == FaultKind::kEstimationKilled) {
+      match = component == "estimation" && h.reason().to_string().find("BladeState writer") != std::string::npos;
     }
     if (match) {
       evidence(i, seen_s,
@@ -221,9 +227,25 @@ void CampaignObserver::on_harmonics(const rsms::RotorHarmonics& h, double seen_s
 CampaignReport CampaignObserver::report(std::uint64_t triggers) const {
   CampaignReport r = totals_;
   r.triggers = triggers;
-  r.gaps = ahead_.empty() ? 0 : *ahead_.rbegin() + 1 - next_seq_ - ahead_.size();
-  r.counters_add_up = r.samples == triggers && r.statuses.total() == r.samples && r.duplicates == 0 && r.gaps == 0 &&
-                      next_seq_ + ahead_.size() == r.samples;
+  // A trigger never answered is lost with the process when it came between a kill (less the triggers in flight)
+  // and the first trigger answered after it: without a backup until the restarted process answers, with one during the
+  // handover (the backup's samples count only once the primary's liveliness is lost); anything else is unaccounted.
+  std::vector<Track> tracks = tracks_;
+  for (const auto& [seq, trigger_s] : pending_) {
+    bool explained = false;
+    for (std::size_t i = 0; i < occurrences_.size() && !explained; ++i) {
+      Track& t = tracks[i];
+      if (!t.injected || !is_kill(plan_.faults[occurrences_[i].index])) continue;
+      if (trigger_s >= t.injected_s - kInFlightAtKillS && (!t.resumed_trigger_s || trigger_s < *t.resumed_trigger_s)) {
+        ++t.lost;
+        explained = true;
+      }
+    }
+    ++(explained ? r.lost_with_process : r.unaccounted);
+    if (!explained && r.unaccounted_trigger_s.size() < 20) r.unaccounted_trigger_s.push_back(trigger_s);
+  }
+  r.counters_add_up = r.samples + r.lost_with_process == triggers && r.statuses.total() == r.samples &&
+                      r.duplicates == 0 && r.unaccounted == 0;
 
   // One result per fault of the plan, over its occurrences.
   r.faults.resize(plan_.faults.size());
@@ -233,7 +255,7 @@ CampaignReport CampaignObserver::report(std::uint64_t triggers) const {
   }
   std::vector<bool> first_seen(plan_.faults.size(), false);
   for (std::size_t i = 0; i < occurrences_.size(); ++i) {
-    const Track& t = tracks_[i];
+    const Track& t = tracks[i];
     const std::size_t f = occurrences_[i].index;
     FaultResult& res = r.faults[f];
     const simulation::Fault& fault = plan_.faults[f];
@@ -248,7 +270,8 @@ CampaignReport CampaignObserver::report(std::uint64_t triggers) const {
     res.during.degraded += t.during.degraded;
     res.during.invalid += t.during.invalid;
     res.during.missing += t.during.missing;
-    res.samples_affected += t.during.total() - t.during.valid;
+    res.samples_affected += t.during.total() - t.during.valid + t.lost;
+    res.lost_with_process += t.lost;
     const bool nothing_to_detect = is_blob_fault(fault.kind) && t.lifted && damaged == 0 && !t.detected;
     if (t.detected || nothing_to_detect) ++res.detected;
     if (t.detected) {
@@ -272,6 +295,9 @@ CampaignReport CampaignObserver::report(std::uint64_t triggers) const {
       if (res.time_to_detect_ms) o += " (worst " + ms_text(*res.time_to_detect_ms) + ")";
       o += "; samples " + counts_text(res.during);
       if (res.frames_damaged > 0) o += "; frames damaged " + std::to_string(res.frames_damaged);
+      if (res.lost_with_process > 0)
+        o += "; " + std::to_string(res.lost_with_process) +
+             " triggers without a BladeState (in the killed process, or while no estimation was alive)";
       o += res.restored_after_ms ? "; VALID again " + ms_text(*res.restored_after_ms) + " after the end"
                                  : "; no VALID sample after the end";
     }

@@ -8,18 +8,24 @@
 //
 // What counts as detection, per kind (the first such report after the injection, until 1 s after the end):
 //  - camera faults (stall, unplug, corruption, drops): a HealthStatus not OK for that camera (unit
-//    "camera-L"/"camera-R") or for the acquisition, a link of that camera going down, or a sample whose reason
-//    names that camera ("left: ..."/"right: ...");
-//  - blob-level faults (spurious blobs, missing disks, sunlight): a sample RECOVERED, DEGRADED or INVALID, or a
-//    HealthStatus not OK for the estimation; when the fault damaged no frame (the rig's ground truth says so),
-//    there is nothing to detect and it counts as detected with no time;
+//    "camera-L"/"camera-R"), a link of that camera going down, or a sample whose reason names that camera
+//    ("left: ..."/"right: ...");
+//  - blob-level faults (spurious blobs, missing disks, sunlight): a sample RECOVERED, DEGRADED or INVALID; when
+//    the fault damaged no frame (the rig's ground truth says so), there is nothing to detect and it counts as
+//    detected with no time;
 //  - rpm steps and ramps: a RotorHarmonics whose measured rpm is more than 2 % off nominal (the system tracks
 //    the new speed);
-//  - lost 1/rev pulses: a sample flagged trigger_extrapolated, or a HealthStatus not OK for the "trigger" unit.
+//  - lost 1/rev pulses: a sample flagged trigger_extrapolated, or a HealthStatus not OK for the "trigger" unit;
+//  - estimation killed: a HealthStatus of the estimation about its BladeState writers (the health component
+//    follows their liveliness). The triggers between the kill and the first one answered after it get no
+//    BladeState (without a backup until the restarted process answers, with one during the handover): they are
+//    counted as lost with the process, never silently.
+// A HealthStatus counts only when it names the fault's subject (a unit, the writers): a component may still be
+// DEGRADED from an earlier fault.
 #include <array>
 #include <cstdint>
+#include <map>
 #include <optional>
-#include <set>
 #include <string>
 #include <vector>
 
@@ -34,6 +40,9 @@ namespace rsms::campaign {
 inline constexpr double kWrongThresholdDeg = 0.5;
 // Effects are attributed to a fault until this long after its end (reconnects, the assembler's timeout).
 inline constexpr double kSettleAfterFaultS = 1.0;
+// A trigger's record leaves the acquisition at most the assembler's timeout (60 ms) after the trigger: the
+// triggers of the last 100 ms before a kill may be inside the killed process.
+inline constexpr double kInFlightAtKillS = 0.1;
 
 struct StatusCounts {
   std::uint64_t valid = 0, recovered = 0, degraded = 0, invalid = 0, missing = 0;
@@ -51,6 +60,7 @@ struct FaultResult {
   std::uint64_t samples_affected = 0;       // not VALID, triggered from the start to kSettleAfterFaultS after
   StatusCounts during;                      // every sample triggered in that span, by status
   std::uint64_t frames_damaged = 0;         // blob-level faults: frames the rig changed (ground truth)
+  std::uint64_t lost_with_process = 0;      // estimation killed without a backup: triggers never answered
   std::optional<double> restored_after_ms;  // the worst: fault end -> the next VALID sample's trigger
   std::string outcome;
 };
@@ -60,8 +70,14 @@ struct CampaignReport {
   StatusCounts statuses;
   std::uint64_t wrong = 0;  // usable samples off by more than kWrongThresholdDeg
   double max_usable_error_deg = 0.0;
-  std::uint64_t duplicates = 0, gaps = 0;  // seq nos seen twice, or never (at the end)
-  std::uint64_t triggers = 0;              // as the acquisition counted them (set by the shell)
+  std::uint64_t duplicates = 0;  // BladeStates for a seq no already answered with other values, or never triggered
+  // The same BladeState again, bit for bit: a writer taking the ownership over re-delivers a sample the previous
+  // owner had already delivered (a restarted primary). Harmless to the numbers, reported, not counted twice.
+  std::uint64_t repeated = 0;
+  std::uint64_t lost_with_process = 0;        // triggers without a BladeState while no estimation process was alive
+  std::uint64_t unaccounted = 0;              // triggers without a BladeState, and no fault explains it
+  std::vector<double> unaccounted_trigger_s;  // the first 20 of them: their trigger times, for the diagnosis
+  std::uint64_t triggers = 0;                 // as the acquisition counted them (set by the shell)
   bool counters_add_up = false;
   std::vector<FaultResult> faults;
 };
@@ -79,6 +95,8 @@ class CampaignObserver {
   // Occurrence i ended (was lifted) at t_s, with the rig's count of damaged frames then.
   void lifted(std::size_t i, double t_s, std::uint64_t frames_damaged_after = 0);
 
+  // A trigger the acquisition closed (its StereoCentroids), before any BladeState for it can arrive.
+  void on_trigger(std::uint64_t seq, double trigger_s);
   // A sample, triggered at trigger_s and observed at seen_s; error_deg = estimate - truth (lag, flap, pitch).
   void on_sample(const rsms::BladeState& s, double trigger_s, double seen_s, const std::array<double, 3>& error_deg);
   void on_health(const rsms::HealthStatus& h, double seen_s);
@@ -97,6 +115,8 @@ class CampaignObserver {
     std::uint64_t damaged_before = 0, damaged_after = 0;
     StatusCounts during;
     std::optional<double> restored_s;
+    std::optional<double> resumed_trigger_s;  // the first answered trigger at or after the injection
+    std::uint64_t lost = 0;                   // set by report(): triggers lost with the process
   };
   void evidence(std::size_t i, double seen_s, const std::string& what);
   bool open_for_evidence(const Track& t, std::size_t i, double seen_s) const;
@@ -106,8 +126,14 @@ class CampaignObserver {
   std::vector<simulation::FaultOccurrence> occurrences_;
   std::vector<Track> tracks_;
   CampaignReport totals_;
-  std::uint64_t next_seq_ = 0;
-  std::set<std::uint64_t> ahead_;  // seen seq nos above next_seq_ (bounded by the reordering window)
+  std::map<std::uint64_t, double> pending_;  // triggers not answered yet: seq no -> trigger time
+  struct Answer {
+    std::uint64_t seq = 0;
+    rsms::sample_status::SampleStatus status{};
+    double lag = 0, flap = 0, pitch = 0;
+    bool used = false;
+  };
+  std::array<Answer, 256> recent_{};  // the last answers, by seq no modulo 256: repeats are told from duplicates
 };
 
 // "left" / "right" for camera 0 / 1, and the HealthStatus unit name of the camera.

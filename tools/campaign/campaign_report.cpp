@@ -38,7 +38,12 @@ std::string to_json(const CampaignReport& r, const RunFacts& facts) {
     << ",\n  \"samples\": " << r.samples << ",\n  \"statuses\": " << counts(r.statuses) << ",\n  \"wrong\": " << r.wrong
     << ",\n  \"wrong_threshold_deg\": " << json::number(kWrongThresholdDeg)
     << ",\n  \"max_usable_error_deg\": " << json::number(r.max_usable_error_deg)
-    << ",\n  \"duplicates\": " << r.duplicates << ",\n  \"gaps\": " << r.gaps
+    << ",\n  \"duplicates\": " << r.duplicates << ",\n  \"repeated_at_handover\": " << r.repeated
+    << ",\n  \"lost_with_process\": " << r.lost_with_process << ",\n  \"unaccounted\": " << r.unaccounted
+    << ",\n  \"unaccounted_trigger_s\": [";
+  for (std::size_t i = 0; i < r.unaccounted_trigger_s.size(); ++i)
+    s << (i ? ", " : "") << json::number(r.unaccounted_trigger_s[i]);
+  s << "]"
     << ",\n  \"corrupted_frames_accepted\": " << facts.corrupted_frames_accepted
     << ",\n  \"counters_add_up\": " << (r.counters_add_up ? "true" : "false")
     << ",\n  \"memory_kb\": {\"rss_growth_after_10s\": " << facts.rss_growth_kb << ", \"peak\": " << facts.rss_peak_kb
@@ -52,7 +57,7 @@ std::string to_json(const CampaignReport& r, const RunFacts& facts) {
       << ", \"time_to_detect_ms\": " << optional_number(f.time_to_detect_ms)
       << ", \"detected_by\": " << json::string(f.detected_by) << ", \"outcome\": " << json::string(f.outcome)
       << ", \"samples_affected\": " << f.samples_affected << ", \"samples_during\": " << counts(f.during)
-      << ", \"frames_damaged\": " << f.frames_damaged
+      << ", \"frames_damaged\": " << f.frames_damaged << ", \"lost_with_process\": " << f.lost_with_process
       << ", \"restored_after_ms\": " << optional_number(f.restored_after_ms) << "}";
   }
   s << "\n  ]\n}\n";

@@ -3,12 +3,18 @@
 // BladeState is checked against the rig's truth, and a judge (tools/campaign/campaign_observer.hpp) decides
 // from what the system reported whether each fault was detected, how fast, and what became of the samples.
 // A JSON report at the end; exit 0 only when nothing wrong was marked usable, the counters add up and every
-// injected fault was detected.
+// injected fault was detected. With "estimation killed" faults in the plan the estimation runs as processes of
+// its own (`rsms estimation --role primary`/`backup`, children of the campaign) that the campaign SIGKILLs and
+// restarts, and the judge and health take the BladeStates from the bus as any subscriber would.
 #include <boost/asio/steady_timer.hpp>
+
+#include <unistd.h>
+#include <boost/asio/post.hpp>
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 
@@ -17,11 +23,15 @@
 #include "health/health_component.hpp"
 #include "health/health_config.hpp"
 #include "platform/dds/participant.hpp"
+#include "platform/dds/typed_reader.hpp"
 #include "platform/dds/typed_writer.hpp"
 #include "platform/runtime/runtime.hpp"
+#include "rsms_idl/BladeStatePubSubTypes.h"
+#include "rsms_idl/RotorHarmonicsPubSubTypes.h"
 #include "rsms_idl/StereoCentroidsPubSubTypes.h"
 #include "tools/campaign/campaign_observer.hpp"
 #include "tools/campaign/campaign_report.hpp"
+#include "tools/campaign/estimation_processes.hpp"
 #include "tools/rsms/command_line.hpp"
 #include "tools/rsms/dds_options.hpp"
 #include "tools/run/process_memory.hpp"
@@ -39,6 +49,10 @@ using namespace std::chrono_literals;
 using simulation::FaultKind;
 
 constexpr auto kDiscoverySettle = std::chrono::milliseconds(1500);
+// With estimation processes: their start and discovery before the first trigger, and the bus's last samples
+// after the last one.
+constexpr auto kProcessSettle = std::chrono::milliseconds(3000);
+constexpr auto kProcessDrain = std::chrono::milliseconds(500);
 constexpr double kProgressEveryS = 10.0;
 
 // One switch of a fault: on at its start, off at its end.
@@ -48,11 +62,17 @@ struct FaultSwitch {
   bool on;
 };
 
-std::vector<FaultSwitch> switches_of(const campaign::CampaignObserver& judge, const simulation::FaultPlan& plan) {
+// Faults this campaign can inject: the rig's, and the estimation kills when estimation runs in processes.
+bool injectable(FaultKind kind, bool estimation_processes) {
+  return simulation::is_rig_fault(kind) || (estimation_processes && kind == FaultKind::kEstimationKilled);
+}
+
+std::vector<FaultSwitch> switches_of(const campaign::CampaignObserver& judge, const simulation::FaultPlan& plan,
+                                     bool estimation_processes) {
   std::vector<FaultSwitch> out;
   const auto& occ = judge.occurrences();
   for (std::size_t i = 0; i < occ.size(); ++i) {
-    if (!simulation::is_rig_fault(plan.faults[occ[i].index].kind)) continue;
+    if (!injectable(plan.faults[occ[i].index].kind, estimation_processes)) continue;
     out.push_back({occ[i].start_s, i, true});
     out.push_back({occ[i].end_s, i, false});
   }
@@ -102,9 +122,17 @@ int run_campaign(const std::vector<std::string>& args) {
   config.rig.fault_horizon_s = duration_s + 10.0;
 
   campaign::CampaignObserver judge(*plan, duration_s, config.rig.rpm);
+  bool estimation_processes = false, backup_needed = false;
+  for (const auto& f : plan->faults) {
+    if (f.kind != FaultKind::kEstimationKilled) continue;
+    estimation_processes = true;
+    backup_needed = backup_needed || f.with_backup;
+  }
   std::vector<std::string> not_injected;
   for (const auto& f : plan->faults)
-    if (!simulation::is_rig_fault(f.kind)) not_injected.push_back(f.name);
+    if (!injectable(f.kind, estimation_processes)) not_injected.push_back(f.name);
+  if (estimation_processes && vm.count("secure") != 0)
+    throw UsageError{"--secure with estimation processes (an estimation_killed fault) is not supported"};
 
   platform::Runtime runtime(1);  // one thread: the judge is only touched from the strands of this context
   const dds::ParticipantOptions dds_options = dds_participant_options(vm, "rsms-campaign");
@@ -121,31 +149,72 @@ int run_campaign(const std::vector<std::string>& args) {
 
   health::HealthComponent health(runtime.make_strand(), participant, health::HealthConfig().component_options(),
                                  [&](const HealthStatus& h) { judge.on_health(h, now_s()); });
-  estimation::EstimationComponent estimation(
-      runtime.make_strand(), participant,
-      estimation::EstimationStage(estimation::SampleEstimator(installation.stereo, target), 7),
-      estimation::EstimationRole::kPrimary,
-      {[&](const BladeState& s) {
-         health.post(s);
-         const simulation::BladePose truth = rig->truth().true_pose_at(std::chrono::nanoseconds(s.trigger_time_ns()));
-         judge.on_sample(s, seconds_since_t0(s.trigger_time_ns()), now_s(),
-                         {s.lag_deg() - truth.lag_deg, s.flap_deg() - truth.flap_deg, s.pitch_deg() - truth.pitch_deg});
-       },
-       [&](const RotorHarmonics& h) { judge.on_harmonics(h, now_s()); }});
+  auto judge_sample = [&](const BladeState& s) {
+    if (!rig) return;
+    const simulation::BladePose truth = rig->truth().true_pose_at(std::chrono::nanoseconds(s.trigger_time_ns()));
+    judge.on_sample(s, seconds_since_t0(s.trigger_time_ns()), now_s(),
+                    {s.lag_deg() - truth.lag_deg, s.flap_deg() - truth.flap_deg, s.pitch_deg() - truth.pitch_deg});
+  };
+  // In this process: the estimation component hands its samples over directly. In processes: the bus.
+  std::unique_ptr<estimation::EstimationComponent> estimation;
+  std::unique_ptr<campaign::EstimationProcesses> processes;
+  std::unique_ptr<dds::TypedReader<BladeStatePubSubType>> states;
+  std::unique_ptr<dds::TypedReader<RotorHarmonicsPubSubType>> harmonics;
+  platform::Strand judge_strand = runtime.make_strand();
+  if (!estimation_processes) {
+    estimation = std::make_unique<estimation::EstimationComponent>(
+        runtime.make_strand(), participant,
+        estimation::EstimationStage(estimation::SampleEstimator(installation.stereo, target), 7),
+        estimation::EstimationRole::kPrimary,
+        estimation::EstimationComponent::Observers{[&](const BladeState& s) {
+                                                     health.post(s);
+                                                     judge_sample(s);
+                                                   },
+                                                   [&](const RotorHarmonics& h) { judge.on_harmonics(h, now_s()); }});
+  } else {
+    std::vector<std::string> bus{"--domain", std::to_string(dds_options.domain_id)};
+    if (!dds_options.partition.empty()) bus.insert(bus.end(), {"--partition", dds_options.partition});
+    processes =
+        std::make_unique<campaign::EstimationProcesses>(std::filesystem::read_symlink("/proc/self/exe").string(), bus,
+                                                        "/tmp/rsms-campaign-" + std::to_string(getpid()));
+    // Reader callbacks only post to the judge's strand (DDS threads do no work).
+    states = std::make_unique<dds::TypedReader<BladeStatePubSubType>>(
+        participant, dds::kBladeStateTopic,
+        dds::TypedReader<BladeStatePubSubType>::Handlers{
+            [&](BladeState&& s) { boost::asio::post(judge_strand, [&, s = std::move(s)] { judge_sample(s); }); }, {}});
+    harmonics = std::make_unique<dds::TypedReader<RotorHarmonicsPubSubType>>(
+        participant, dds::kRotorHarmonicsTopic,
+        dds::TypedReader<RotorHarmonicsPubSubType>::Handlers{[&](RotorHarmonics&& h) {
+                                                               boost::asio::post(judge_strand, [&, h = std::move(h)] {
+                                                                 judge.on_harmonics(h, now_s());
+                                                               });
+                                                             },
+                                                             {}});
+    health.subscribe(participant, [&](const std::string& line) {
+      if (!quiet) std::cout << "t = " << now_s() << " s: bus: " << line << "\n" << std::flush;
+    });
+    processes->start("primary");
+    if (backup_needed) processes->start("backup");
+  }
   dds::TypedWriter<StereoCentroidsPubSubType> centroids_writer(participant, dds::kStereoCentroidsTopic);
 
   std::cout << "rsms campaign: " << faults_path << ": " << plan->faults.size() << " faults, period " << plan->period_s
             << " s, " << duration_s << " s on the virtual rig at " << config.rig.rpm << " rpm, DDS domain "
             << dds_options.domain_id << security_note(dds_options) << "\n";
+  if (processes) {
+    std::cout << "rsms campaign: estimation in processes of its own ("
+              << (backup_needed ? "primary and backup" : "primary") << "), their output in " << processes->log_dir()
+              << "\n";
+  }
   if (!not_injected.empty()) {
-    std::cout << "rsms campaign: not injected by the in-process campaign (process-level faults):";
+    std::cout << "rsms campaign: not injected by this campaign (process-level faults):";
     for (const auto& n : not_injected) std::cout << " '" << n << "'";
     std::cout << "\n";
   }
   std::cout << std::flush;
 
   // The fault switches, one timer walking the sorted list.
-  const std::vector<FaultSwitch> switches = switches_of(judge, *plan);
+  const std::vector<FaultSwitch> switches = switches_of(judge, *plan, estimation_processes);
   std::size_t next_switch = 0;
   boost::asio::steady_timer switch_timer(runtime.context());
   auto apply = [&](const FaultSwitch& sw) {
@@ -167,6 +236,15 @@ int run_campaign(const std::vector<std::string>& args) {
         break;
       case FaultKind::kLostPulses:
         rig->pulses().lose_pulses(sw.on);
+        break;
+      case FaultKind::kEstimationKilled:  // the primary; without a backup every estimation process
+        if (sw.on) {
+          processes->kill("primary");
+          if (!f.with_backup) processes->kill("backup");
+        } else {
+          processes->start("primary");
+          if (backup_needed) processes->start("backup");
+        }
         break;
       default:  // blob-level and speed faults follow the plan by time inside the rig
         break;
@@ -206,7 +284,18 @@ int run_campaign(const std::vector<std::string>& args) {
       runtime.stop();
       return;
     }
-    rig->finish([&] { estimation.finish([&] { runtime.stop(); }); });
+    rig->finish([&] {
+      if (estimation) {
+        estimation->finish([&] { runtime.stop(); });
+        return;
+      }
+      // The last BladeStates are still on the bus; then the estimation processes stop (SIGTERM: clean DDS).
+      end.expires_after(kProcessDrain);
+      end.async_wait([&](const boost::system::error_code&) {
+        processes->stop_all();
+        runtime.stop();
+      });
+    });
   };
   std::function<void()> arm_progress = [&] {
     progress.expires_after(std::chrono::milliseconds(static_cast<int>(kProgressEveryS * 1000)));
@@ -221,15 +310,18 @@ int run_campaign(const std::vector<std::string>& args) {
       arm_progress();
     });
   };
-  settle.expires_after(kDiscoverySettle);
+  settle.expires_after(processes ? kProcessSettle : kDiscoverySettle);
   settle.async_wait([&](const boost::system::error_code& ec) {
     if (ec || finishing) return;
     rig = std::make_unique<tools::SimulatedAcquisition>(
         runtime.context(), config.rig,
         [&](const StereoCentroids& s) {
+          judge.on_trigger(s.seq_no(), seconds_since_t0(s.trigger_time_ns()));
           centroids_writer.write(s);
-          estimation.post(s);
-          health.post(s);
+          if (estimation) {
+            estimation->post(s);
+            health.post(s);  // in processes, health takes both topics from the bus
+          }
         },
         [&](int camera, platform::LinkState state, const std::string& detail) {
           judge.on_link(camera, state == platform::LinkState::kOpen, detail, now_s());

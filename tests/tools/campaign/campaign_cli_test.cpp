@@ -100,3 +100,45 @@ TEST(CampaignProcess, ABadFaultPlanStopsTheCampaignBeforeItStarts) {
   EXPECT_NE(run.output.find("[0, 1]"), std::string::npos) << run.output;
   EXPECT_EQ(run.output.find("inject"), std::string::npos) << "nothing ran";
 }
+
+TEST(CampaignProcess, KillingTheEstimationProcessIsDetectedWithinTheLeaseAndEveryLostTriggerIsCounted) {
+  RSMS_VERIFIES("LLR-CMP-002", "LLR-CMP-004", "HLR-FLT-001", "HLR-ACT-001");
+  const std::string id = std::to_string(getpid());
+  const std::string plan = "/tmp/rsms-campaign-kill-" + id + ".yaml";
+  const std::string report_path = "/tmp/rsms-campaign-kill-" + id + ".json";
+  rsms::test::write_text_file(plan, R"(%YAML:1.0
+period_s: 12
+faults:
+  - {name: with backup, kind: estimation_killed, backup: "yes", start_s: 2.0, duration_s: 2.0}
+  - {name: alone, kind: estimation_killed, backup: "no", start_s: 7.0, duration_s: 1.0}
+)");
+  const std::string domain = std::to_string(60 + (getpid() + 11) % 150);
+  const auto run =
+      rsms::test::run_process(RSMS_CLI_PATH, {"campaign", "--faults", plan, "--duration", "12", "--report", report_path,
+                                              "--domain", domain, "--partition", "rsms-campaign-kill-" + id});
+  std::remove(plan.c_str());
+  const std::string report = read_text_file(report_path);
+  std::remove(report_path.c_str());
+  EXPECT_EQ(run.exit_code, 0) << run.output << report;
+  EXPECT_NE(run.output.find("estimation in processes of its own (primary and backup)"), std::string::npos)
+      << run.output;
+  EXPECT_NE(report.find("\"counters_add_up\": true"), std::string::npos) << report;
+  EXPECT_EQ(json_integer(report, "unaccounted"), 0) << report;
+  EXPECT_EQ(json_integer(report, "wrong"), 0) << report;
+  constexpr double kReaderLeaseMs = 150.0;  // rsms.BladeState.reader (the writer offers 100 ms)
+  const std::string backup = fault_line(report, "with backup");
+  const std::string alone = fault_line(report, "alone");
+  for (const std::string& line : {backup, alone}) {
+    EXPECT_NE(line.find("\"injected\": true"), std::string::npos) << line;
+    EXPECT_NE(line.find("\"detected\": true"), std::string::npos) << line;
+    const double ms = json_number(line, "time_to_detect_ms");
+    EXPECT_GT(ms, 0.0) << line;
+    EXPECT_LE(ms, kReaderLeaseMs) << line;
+    EXPECT_NE(line.find("BladeState writers alive"), std::string::npos) << "health named the writers: " << line;
+  }
+  // With a backup the stream goes on: at most the lease plus one trigger period without a sample.
+  EXPECT_LE(json_integer(backup, "lost_with_process"), static_cast<long long>(kReaderLeaseMs / kTriggerPeriodMs) + 1)
+      << backup;
+  // Alone, every trigger until the restarted process answers is lost, and counted (1 s down and its restart).
+  EXPECT_GE(json_integer(alone, "lost_with_process"), 30) << alone;
+}

@@ -45,6 +45,7 @@ TEST(CampaignObserver, ACameraFaultIsDetectedByTheFirstReportNamingThatCamera) {
   RSMS_VERIFIES("LLR-CMP-004", "HLR-FLT-001");
   const FaultPlan plan = plan_of({fault(FaultKind::kCameraStall, 1.0, 1.0, 0)});
   CampaignObserver judge(plan, 10.0, 293.0);
+  for (std::uint64_t seq = 0; seq < 4; ++seq) judge.on_trigger(seq, 1.0 + 0.01 * static_cast<double>(seq));
   judge.injected(0, 1.0);
   judge.on_sample(sample(0, ss::VALID), 1.01, 1.05, {});
   judge.on_sample(sample(1, ss::MISSING, "right: no frame within the timeout"), 1.03, 1.07, {});  // other camera
@@ -76,6 +77,8 @@ TEST(CampaignObserver, AFaultNobodyReportedIsNotDetected) {
   RSMS_VERIFIES("LLR-CMP-004");
   const FaultPlan plan = plan_of({fault(FaultKind::kLostPulses, 1.0, 1.0), fault(FaultKind::kSpuriousBlobs, 3.0, 1.0)});
   CampaignObserver judge(plan, 10.0, 293.0);
+  judge.on_trigger(0, 1.5);
+  judge.on_trigger(1, 2.5);
   judge.injected(0, 1.0);
   judge.on_sample(sample(0, ss::VALID), 1.5, 1.52, {});  // not flagged trigger_extrapolated
   judge.lifted(0, 2.0);
@@ -93,6 +96,7 @@ TEST(CampaignObserver, AUsableSampleOffByMoreThanHalfADegreeIsWrongAndGapsBreakT
   RSMS_VERIFIES("LLR-CMP-004", "HLR-REC-002", "HLR-ACT-001");
   const FaultPlan plan = plan_of({fault(FaultKind::kMissingDisk, 1.0, 1.0)});
   CampaignObserver judge(plan, 10.0, 293.0);
+  for (std::uint64_t seq = 0; seq < 5; ++seq) judge.on_trigger(seq, 0.1 * static_cast<double>(seq + 1));
   judge.on_sample(sample(0, ss::VALID), 0.1, 0.2, {0.1, -0.2, 0.3});
   judge.on_sample(sample(1, ss::RECOVERED), 0.2, 0.3, {0.0, 0.6, 0.0});  // wrong
   judge.on_sample(sample(2, ss::INVALID), 0.3, 0.4, {5.0, 5.0, 5.0});    // marked: not wrong
@@ -100,13 +104,18 @@ TEST(CampaignObserver, AUsableSampleOffByMoreThanHalfADegreeIsWrongAndGapsBreakT
   auto r = judge.report(5);
   EXPECT_EQ(r.wrong, 1U);
   EXPECT_NEAR(r.max_usable_error_deg, 0.6, 1e-12);
-  EXPECT_EQ(r.gaps, 1U);
+  EXPECT_EQ(r.unaccounted, 1U);
   EXPECT_FALSE(r.counters_add_up);
   judge.on_sample(sample(3, ss::MISSING), 0.4, 0.7, {});
   r = judge.report(5);
-  EXPECT_EQ(r.gaps, 0U);
+  EXPECT_EQ(r.unaccounted, 0U);
   EXPECT_TRUE(r.counters_add_up);
-  judge.on_sample(sample(3, ss::MISSING), 0.4, 0.8, {});  // twice
+  judge.on_sample(sample(3, ss::MISSING), 0.4, 0.8, {});  // the same again: an ownership handover's repeat
+  r = judge.report(5);
+  EXPECT_EQ(r.repeated, 1U);
+  EXPECT_EQ(r.samples, 5U);
+  EXPECT_TRUE(r.counters_add_up);
+  judge.on_sample(sample(3, ss::INVALID), 0.4, 0.9, {});  // another answer for the same trigger
   r = judge.report(5);
   EXPECT_EQ(r.duplicates, 1U);
   EXPECT_FALSE(r.counters_add_up);
@@ -126,4 +135,46 @@ TEST(CampaignObserver, ASpeedFaultIsDetectedWhenTheMeasuredRpmFollows) {
   const auto r = judge.report(0);
   ASSERT_TRUE(r.faults[0].time_to_detect_ms.has_value());
   EXPECT_NEAR(*r.faults[0].time_to_detect_ms, 400.0, 1e-6);
+}
+
+TEST(CampaignObserver, TriggersWithoutABladeStateWhileNoEstimationWasAliveAreLostWithTheProcess) {
+  RSMS_VERIFIES("LLR-CMP-004", "HLR-ACT-001", "HLR-FLT-001");
+  Fault kill = fault(FaultKind::kEstimationKilled, 1.0, 1.0);
+  kill.with_backup = false;
+  const FaultPlan plan = plan_of({kill});
+  CampaignObserver judge(plan, 10.0, 293.0);
+  for (std::uint64_t seq = 0; seq < 10; ++seq) judge.on_trigger(seq, 0.5 * static_cast<double>(seq));  // 0 .. 4.5 s
+  judge.on_sample(sample(0, ss::VALID), 0.0, 0.03, {});
+  judge.on_sample(sample(1, ss::VALID), 0.5, 0.53, {});
+  judge.injected(0, 0.9);  // seq 2 (1.0 s) .. 5 (2.5 s) never answered
+  rsms::HealthStatus h;
+  h.component_name("estimation");
+  h.state(rsms::health_state::FAILED);
+  h.reason("0 of 1 BladeState writers alive");
+  judge.on_health(h, 1.04);
+  judge.lifted(0, 2.0);  // restarted; it answers from seq 6 on
+  for (std::uint64_t seq = 6; seq < 10; ++seq)
+    judge.on_sample(sample(seq, ss::VALID), 0.5 * static_cast<double>(seq), 0.5 * static_cast<double>(seq) + 0.03, {});
+  auto r = judge.report(10);
+  EXPECT_EQ(r.lost_with_process, 4U);
+  EXPECT_EQ(r.unaccounted, 0U);
+  EXPECT_TRUE(r.counters_add_up);
+  EXPECT_EQ(r.faults[0].lost_with_process, 4U);
+  EXPECT_EQ(r.faults[0].detected, 1U);
+  EXPECT_NEAR(*r.faults[0].time_to_detect_ms, 140.0, 1e-6);
+  // With a backup: the handover's triggers are lost with the process; one unanswered before the kill is not.
+  Fault with_backup = kill;
+  with_backup.with_backup = true;
+  const FaultPlan plan2 = plan_of({with_backup});
+  CampaignObserver judge2(plan2, 10.0, 293.0);
+  judge2.on_trigger(0, 0.5);
+  judge2.on_trigger(1, 1.0);
+  judge2.on_trigger(2, 1.1);
+  judge2.injected(0, 0.9);
+  judge2.on_sample(sample(2, ss::VALID), 1.1, 1.2, {});  // the backup took over from seq 2
+  judge2.lifted(0, 2.0);
+  r = judge2.report(3);
+  EXPECT_EQ(r.lost_with_process, 1U);
+  EXPECT_EQ(r.unaccounted, 1U);
+  EXPECT_FALSE(r.counters_add_up);
 }
