@@ -20,7 +20,7 @@ struct BusEvent {
   // did yet); sample lost: the writer that last delivered a sample (empty when none did yet).
   std::string writer;
   std::int32_t count = 0;  // the status's total or current count, as stated per kind
-  std::string instance;    // deadline missed: the instance handle
+  std::string instance{};  // deadline missed: the instance handle
 };
 
 const char* to_string(BusEvent::Kind kind);
