@@ -34,6 +34,7 @@
 #include "tools/campaign/estimation_processes.hpp"
 #include "tools/rsms/command_line.hpp"
 #include "tools/rsms/dds_options.hpp"
+#include "tools/run/health_thread.hpp"
 #include "tools/run/process_memory.hpp"
 #include "tools/run/run_config.hpp"
 #include "tools/run/session_publisher.hpp"
@@ -147,8 +148,14 @@ int run_campaign(const std::vector<std::string>& args) {
   };
   auto now_s = [&] { return seconds_since_t0(acquisition::AcquisitionComponent::now().count()); };
 
-  health::HealthComponent health(runtime.make_strand(), participant, health::HealthConfig().component_options(),
-                                 [&](const HealthStatus& h) { judge.on_health(h, now_s()); });
+  // Health on a thread of its own, as in `rsms run`; what it publishes goes to the judge's strand.
+  platform::Strand judge_strand = runtime.make_strand();
+  tools::HealthThread health_thread;
+  health::HealthComponent health(health_thread.make_strand(), participant, health::HealthConfig().component_options(),
+                                 [&](const HealthStatus& h) {
+                                   const double seen = now_s();
+                                   boost::asio::post(judge_strand, [&, h, seen] { judge.on_health(h, seen); });
+                                 });
   auto judge_sample = [&](const BladeState& s) {
     if (!rig) return;
     const simulation::BladePose truth = rig->truth().true_pose_at(std::chrono::nanoseconds(s.trigger_time_ns()));
@@ -160,10 +167,10 @@ int run_campaign(const std::vector<std::string>& args) {
   std::unique_ptr<campaign::EstimationProcesses> processes;
   std::unique_ptr<dds::TypedReader<BladeStatePubSubType>> states;
   std::unique_ptr<dds::TypedReader<RotorHarmonicsPubSubType>> harmonics;
-  platform::Strand judge_strand = runtime.make_strand();
+  const platform::Strand estimation_strand = runtime.make_strand();
   if (!estimation_processes) {
     estimation = std::make_unique<estimation::EstimationComponent>(
-        runtime.make_strand(), participant,
+        estimation_strand, participant,
         estimation::EstimationStage(estimation::SampleEstimator(installation.stereo, target), 7),
         estimation::EstimationRole::kPrimary,
         estimation::EstimationComponent::Observers{[&](const BladeState& s) {
@@ -326,6 +333,7 @@ int run_campaign(const std::vector<std::string>& args) {
         [&](int camera, platform::LinkState state, const std::string& detail) {
           judge.on_link(camera, state == platform::LinkState::kOpen, detail, now_s());
         });
+    tools::watch_chain(health, *rig, estimation ? &estimation_strand : nullptr);
     rig->start();
     health.start();
     arm_switch();
@@ -341,6 +349,7 @@ int run_campaign(const std::vector<std::string>& args) {
   });
   runtime.on_termination_signal([&](int) { finish(); });
   runtime.run();
+  health_thread.stop();
   if (!rig) return kExitFailure;  // stopped before the rig started: nothing was judged
 
   const tools::ProcessMemory memory_end = tools::read_process_memory();

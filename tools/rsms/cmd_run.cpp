@@ -1,7 +1,7 @@
 // rsms run: the main job, the embedded default on the virtual rig. The rotor at nominal rpm in trimmed flight,
 // the 1/rev pulse, the trigger generator, two simulated smart cameras on pseudo-terminals, the acquisition,
-// the estimation with harmonics, and health, all in one process on one io_context, publishing everything on
-// DDS (loopback). One line per revolution; a summary at the end.
+// the estimation with harmonics, and health, all in one process (health on an io_context and thread of its
+// own), publishing everything on DDS (loopback). One line per revolution; a summary at the end.
 #include <boost/asio/post.hpp>
 #include <boost/asio/steady_timer.hpp>
 
@@ -23,6 +23,7 @@
 #include "tools/rsms/command_line.hpp"
 #include "tools/rsms/dds_options.hpp"
 #include "tools/rsms/realtime_option.hpp"
+#include "tools/run/health_thread.hpp"
 #include "tools/run/process_memory.hpp"
 #include "tools/run/run_config.hpp"
 #include "tools/run/session_publisher.hpp"
@@ -93,13 +94,18 @@ int run_run(const std::vector<std::string>& args) {
     for (const auto& l : lines) std::cout << l << "\n";
     if (!lines.empty()) std::cout.flush();
   };
-  // Health, once a second (health/health_component.hpp): acquisition (MISSING records) and estimation (INVALID
-  // samples) over the window, from what the two components hand it; its own strand, as in `rsms health`.
-  // The health configuration's defaults (health/health_config.hpp), as `rsms health` without --config.
-  health::HealthComponent health(runtime.make_strand(), participant, health::HealthConfig().component_options(),
-                                 [&](const HealthStatus& h) { print(display.on_health(h)); });
+  // Health (health/health_component.hpp) with the health configuration's defaults, as `rsms health` without
+  // --config: the window assessment, the watchdogs (pings of both strands, per-camera frame and trigger
+  // watchdogs from the acquisition's counters) and the monitors, from what the components hand it. On a thread
+  // of its own (tools/run/health_thread.hpp): a hung component must not hang the health loop. Its HealthStatus
+  // lines are printed from the estimation's strand, where the display lives.
+  tools::HealthThread health_thread;
+  const platform::Strand estimation_strand = runtime.make_strand();
+  health::HealthComponent health(
+      health_thread.make_strand(), participant, health::HealthConfig().component_options(),
+      [&](const HealthStatus& h) { boost::asio::post(estimation_strand, [&, h] { print(display.on_health(h)); }); });
   estimation::EstimationComponent estimation(
-      runtime.make_strand(), participant,
+      estimation_strand, participant,
       estimation::EstimationStage(estimation::SampleEstimator(installation.stereo, target), 7),
       estimation::EstimationRole::kPrimary,
       {[&](const BladeState& s) {
@@ -116,6 +122,7 @@ int run_run(const std::vector<std::string>& args) {
     estimation.post(s);
     health.post(s);
   });
+  tools::watch_chain(health, rig, &estimation_strand);  // pings and frame watchdogs, before health.start()
 
   std::cout << "rsms run: virtual rig, pattern "
             << (config.rig.pattern == estimation::Pattern::A   ? "A"
@@ -166,6 +173,7 @@ int run_run(const std::vector<std::string>& args) {
   });
   runtime.on_termination_signal([&](int) { finish(); });
   runtime.run();
+  health_thread.stop();
   warm.cancel();
   memory_end = tools::read_process_memory();
   const long growth_kb = memory_warm.rss_kb > 0 ? memory_end.rss_kb - memory_warm.rss_kb : 0;

@@ -8,3 +8,7 @@ rsms_add_library(rsms_session_publisher SOURCES session_publisher.cpp
                  DEPS rsms_run rsms_platform_dds rsms_idl rsms_estimation rsms_simulation)
 target_compile_definitions(rsms_session_publisher PRIVATE RSMS_VERSION="${PROJECT_VERSION}"
                            RSMS_SOURCE_REVISION="${rsms_revision}")
+
+# Health on a thread of its own, and the watchdogs of a one-process chain (rsms run, rsms campaign).
+rsms_add_library(rsms_health_thread SOURCES health_thread.cpp
+                 DEPS rsms_run rsms_health_component rsms_health_acquisition rsms_platform_runtime Threads::Threads)
