@@ -116,6 +116,11 @@ void CampaignObserver::lifted(std::size_t i, double t_s, std::uint64_t frames_da
   t.damaged_after = frames_damaged_after;
 }
 
+void CampaignObserver::end_of_run(double t_s, std::uint64_t frames_damaged) {
+  for (std::size_t i = 0; i < tracks_.size(); ++i)
+    if (tracks_[i].injected && !tracks_[i].lifted) lifted(i, t_s, frames_damaged);
+}
+
 bool CampaignObserver::open_for_evidence(const Track& t, std::size_t i, double seen_s) const {
   if (!t.injected || t.detected || seen_s < t.injected_s) return false;
   const double end = t.lifted ? t.lifted_s : occurrences_[i].end_s;

@@ -94,6 +94,8 @@ class CampaignObserver {
   void injected(std::size_t i, double t_s, std::uint64_t frames_damaged_before = 0);
   // Occurrence i ended (was lifted) at t_s, with the rig's count of damaged frames then.
   void lifted(std::size_t i, double t_s, std::uint64_t frames_damaged_after = 0);
+  // The end of the run lifts every occurrence still on (cut short by the run's end).
+  void end_of_run(double t_s, std::uint64_t frames_damaged);
 
   // A trigger the acquisition closed (its StereoCentroids), before any BladeState for it can arrive.
   void on_trigger(std::uint64_t seq, double trigger_s);

@@ -312,7 +312,8 @@ int run_campaign(const std::vector<std::string>& args) {
       std::cout << "t = " << static_cast<int>(now_s()) << " s: " << r.samples << " samples (valid " << r.statuses.valid
                 << ", recovered " << r.statuses.recovered << ", degraded " << r.statuses.degraded << ", invalid "
                 << r.statuses.invalid << ", missing " << r.statuses.missing << "), wrong " << r.wrong << ", faults "
-                << next_switch / 2 << "/" << switches.size() / 2 << " switched\n"
+                << next_switch / 2 << "/" << switches.size() / 2 << " switched, RSS "
+                << tools::read_process_memory().rss_kb << " kB\n"
                 << std::flush;
       arm_progress();
     });
@@ -350,7 +351,8 @@ int run_campaign(const std::vector<std::string>& args) {
   runtime.on_termination_signal([&](int) { finish(); });
   runtime.run();
   health_thread.stop();
-  if (!rig) return kExitFailure;  // stopped before the rig started: nothing was judged
+  if (!rig) return kExitFailure;
+  judge.end_of_run(now_s(), rig->truth().frames_faulted());  // stopped before the rig started: nothing was judged
 
   const tools::ProcessMemory memory_end = tools::read_process_memory();
   const auto& audit = rig->audit().counters();

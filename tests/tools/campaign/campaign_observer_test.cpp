@@ -178,3 +178,15 @@ TEST(CampaignObserver, TriggersWithoutABladeStateWhileNoEstimationWasAliveAreLos
   EXPECT_EQ(r.unaccounted, 1U);
   EXPECT_FALSE(r.counters_add_up);
 }
+
+TEST(CampaignObserver, AFaultCutShortByTheEndOfTheRunIsJudgedOnWhatItDid) {
+  RSMS_VERIFIES("LLR-CMP-004");
+  const FaultPlan plan = plan_of({fault(FaultKind::kSun, 1.0, 5.0)});
+  CampaignObserver judge(plan, 3.0, 293.0);
+  judge.injected(0, 1.0, 7);
+  judge.end_of_run(3.0, 7);  // the sun damaged nothing before the run ended
+  const auto r = judge.report(0);
+  EXPECT_EQ(r.faults[0].injected, 1U);
+  EXPECT_EQ(r.faults[0].detected, 1U);
+  EXPECT_EQ(r.faults[0].detected_by, "nothing to detect: no frame damaged");
+}
