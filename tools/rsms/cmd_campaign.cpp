@@ -351,8 +351,8 @@ int run_campaign(const std::vector<std::string>& args) {
   runtime.on_termination_signal([&](int) { finish(); });
   runtime.run();
   health_thread.stop();
-  if (!rig) return kExitFailure;
-  judge.end_of_run(now_s(), rig->truth().frames_faulted());  // stopped before the rig started: nothing was judged
+  if (!rig) return kExitFailure;  // stopped before the rig started: nothing was judged
+  judge.end_of_run(now_s(), rig->truth().frames_faulted());
 
   const tools::ProcessMemory memory_end = tools::read_process_memory();
   const auto& audit = rig->audit().counters();
