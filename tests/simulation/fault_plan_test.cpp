@@ -122,3 +122,10 @@ TEST(FaultPlan, SpeedFaultsBecomeTheRotorSpeedProfile) {
   EXPECT_NEAR(profile.rpm_at(milliseconds(8000)), 150.0, 1e-6);
   EXPECT_NEAR(profile.rpm_at(milliseconds(10000)), 300.0, 1e-6);
 }
+
+TEST(FaultPlan, AFileWhoseTopLevelIsNotAMapIsRefusedNotThrownOutOfOpenCv) {
+  RSMS_VERIFIES("LLR-CMP-001", "HLR-CFG-001");
+  const auto e = error_of("---\n- 1\n");  // the run configuration's fuzzer found this shape
+  EXPECT_EQ(e.key(), "");
+  EXPECT_NE(std::string(e.what()).find("is not a map"), std::string::npos) << e.what();
+}

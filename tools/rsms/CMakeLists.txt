@@ -4,7 +4,9 @@ rsms_add_library(rsms_cli_framework SOURCES command_line.cpp DEPS Boost::program
 
 add_executable(rsms main.cpp subcommands.cpp cmd_help.cpp cmd_accuracy.cpp cmd_estimate.cpp
   cmd_pai.cpp cmd_estimation.cpp cmd_run.cpp)
-target_compile_definitions(rsms PRIVATE RSMS_VERSION="${PROJECT_VERSION}" RSMS_SOURCE_REVISION="${rsms_revision}")
+# The revision is compiled into one file only (tools/run/session_publisher.cpp): as a definition of every rsms
+# source it made each commit recompile all of them, twice in CI (normal and ASan).
+target_compile_definitions(rsms PRIVATE RSMS_VERSION="${PROJECT_VERSION}")
 target_link_libraries(rsms PRIVATE rsms_cli_framework rsms_simulation rsms_estimation rsms_project_options
   rsms_pai rsms_platform_dds rsms_platform_runtime rsms_estimation_component
   rsms_run rsms_session_publisher rsms_health_thread rsms_health)

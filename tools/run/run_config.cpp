@@ -40,10 +40,13 @@ RunConfig load_run_config(const std::string& path) {
   cv::FileStorage fs;
   try {
     fs.open(path, cv::FileStorage::READ);
-  } catch (const cv::Exception& e) {
+  } catch (const std::exception& e) {  // cv::Exception, and what the parser lets escape (std::length_error)
     throw ConfigError(path, "", "cannot be read", "", "an OpenCV YAML file (" + std::string(e.what()) + ")");
   }
   if (!fs.isOpened()) throw ConfigError(path, "", "cannot be read", "", "an OpenCV YAML file");
+  // Naming the children of a root that is not a map throws out of OpenCV (found by fuzz/run_config_loader).
+  if (!fs.root().isMap())
+    throw ConfigError(path, "", "is not a map of keys", "", "a map of the keys in tools/docs/run.md");
   RunConfig config = default_run_config();
   std::set<std::string> known{"seed", "pattern", "blade_id"};
   for (const auto& key : kNumbers) known.insert(key.name);

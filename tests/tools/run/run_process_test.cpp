@@ -72,6 +72,10 @@ TEST(RunProcess, ABadConfigurationIsRefusedNamingFileKeyValueAndBound) {
   const auto typo = rsms::test::run_process(RSMS_CLI_PATH, {"run", "--duration", "1", "--config", path});
   EXPECT_EQ(typo.exit_code, 1) << typo.output;
   EXPECT_NE(typo.output.find("rmp is not a key of the run configuration"), std::string::npos) << typo.output;
+  std::ofstream(path) << "%YAML:1.0\n---\n- 1\n";  // a list at the top (found by fuzz/run_config_loader)
+  const auto list = rsms::test::run_process(RSMS_CLI_PATH, {"run", "--duration", "1", "--config", path});
+  EXPECT_EQ(list.exit_code, 1) << list.output;
+  EXPECT_NE(list.output.find(path + ": is not a map of keys"), std::string::npos) << list.output;
   std::remove(path.c_str());
   const auto missing = rsms::test::run_process(RSMS_CLI_PATH, {"run", "--config", "/nonexistent/run.yaml"});
   EXPECT_EQ(missing.exit_code, 2) << missing.output;
