@@ -61,7 +61,7 @@ void ProjectedBlobSource::operator()(const acquisition::Trigger& trigger, std::u
   if (faults.sun) {
     const SunEffect sun = apply_sun(faults.sun->sun, psi_deg, camera_id, cameras_, options.seed, camera);
     frame.flags |= sun.flags;
-    faulted = faulted || sun.disks_covered > 0;
+    faulted = faulted || sun.in_view;  // the core or the ghost changed the blob set
   }
   if (faulted) frames_faulted_.fetch_add(1);
   const std::vector<estimation::Blob>& blobs = camera.blobs;
