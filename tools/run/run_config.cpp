@@ -45,7 +45,8 @@ RunConfig load_run_config(const std::string& path) {
   }
   if (!fs.isOpened()) throw ConfigError(path, "", "cannot be read", "", "an OpenCV YAML file");
   // Naming the children of a root that is not a map throws out of OpenCV (found by fuzz/run_config_loader).
-  if (!fs.root().isMap())
+  // An empty file keeps every default.
+  if (!fs.root().isMap() && !fs.root().empty())
     throw ConfigError(path, "", "is not a map of keys", "", "a map of the keys in tools/docs/run.md");
   RunConfig config = default_run_config();
   std::set<std::string> known{"seed", "pattern", "blade_id"};
