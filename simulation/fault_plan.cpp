@@ -183,15 +183,7 @@ bool is_rig_fault(FaultKind kind) {
 }
 
 FaultPlan load_fault_plan(const std::string& path) {
-  cv::FileStorage fs;
-  try {
-    fs.open(path, cv::FileStorage::READ);
-  } catch (const std::exception& e) {  // cv::Exception, and what the parser lets escape (std::length_error)
-    throw ConfigError(path, "", "cannot be read", "", "an OpenCV YAML file (" + std::string(e.what()) + ")");
-  }
-  if (!fs.isOpened()) throw ConfigError(path, "", "cannot be read", "", "an OpenCV YAML file");
-  // Naming the children of a root that is not a map throws out of OpenCV (found by fuzz/run_config_loader).
-  if (!fs.root().isMap()) throw ConfigError(path, "", "is not a map of keys", "", "a map of period_s and faults");
+  cv::FileStorage fs = estimation::open_for_reading(path, "period_s and faults");
   for (const auto& node : fs.root()) {
     if (node.name() != "period_s" && node.name() != "faults")
       throw ConfigError(path, node.name(), "is not a key of a fault plan", "", "period_s or faults");

@@ -118,6 +118,19 @@ cv::Mat FileStorageReader::read_matrix(const std::string& key, int rows, int col
   return m;
 }
 
+cv::FileStorage open_for_reading(const std::string& path, const std::string& keys) {
+  cv::FileStorage fs;
+  try {
+    fs.open(path, cv::FileStorage::READ);
+  } catch (const std::exception& e) {  // cv::Exception, and what the parser lets escape (std::length_error)
+    throw ConfigError(path, "", "cannot be read", "", "an OpenCV YAML file (" + std::string(e.what()) + ")");
+  }
+  if (!fs.isOpened()) throw ConfigError(path, "", "cannot be read", "", "an OpenCV YAML file");
+  if (!fs.root().isMap() && !fs.root().empty())
+    throw ConfigError(path, "", "is not a map of keys", "", "a map of " + keys);
+  return fs;
+}
+
 cv::FileStorage open_for_writing(const std::string& path) {
   cv::FileStorage fs;
   try {

@@ -39,6 +39,12 @@ class FileStorageReader {
 // Short number formatting for error messages ("0.93", "1e-06").
 std::string format_number(double value);
 
+// Opens `path` for reading as OpenCV YAML for a loader that walks the top-level keys itself; throws ConfigError
+// naming the file when it cannot be read (any exception of the parser included) or when its top level is neither
+// a map nor empty (naming the children of such a root throws out of OpenCV). `keys`: what the map should hold,
+// for the message.
+cv::FileStorage open_for_reading(const std::string& path, const std::string& keys);
+
 // Opens `path` for writing as OpenCV YAML; throws ConfigError naming the file when it cannot.
 cv::FileStorage open_for_writing(const std::string& path);
 

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "components/estimation/config_error.hpp"
+#include "components/estimation/file_storage_reader.hpp"
 
 namespace rsms::tools {
 
@@ -37,17 +38,7 @@ RunConfig default_run_config() { return RunConfig{}; }
 
 RunConfig load_run_config(const std::string& path) {
   using estimation::ConfigError;
-  cv::FileStorage fs;
-  try {
-    fs.open(path, cv::FileStorage::READ);
-  } catch (const std::exception& e) {  // cv::Exception, and what the parser lets escape (std::length_error)
-    throw ConfigError(path, "", "cannot be read", "", "an OpenCV YAML file (" + std::string(e.what()) + ")");
-  }
-  if (!fs.isOpened()) throw ConfigError(path, "", "cannot be read", "", "an OpenCV YAML file");
-  // Naming the children of a root that is not a map throws out of OpenCV (found by fuzz/run_config_loader).
-  // An empty file keeps every default.
-  if (!fs.root().isMap() && !fs.root().empty())
-    throw ConfigError(path, "", "is not a map of keys", "", "a map of the keys in tools/docs/run.md");
+  cv::FileStorage fs = estimation::open_for_reading(path, "the keys in tools/docs/run.md");
   RunConfig config = default_run_config();
   std::set<std::string> known{"seed", "pattern", "blade_id"};
   for (const auto& key : kNumbers) known.insert(key.name);
