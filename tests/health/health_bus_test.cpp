@@ -189,4 +189,3 @@ TEST(HealthBus, PerCameraHealthOnTheBusAStallFromTheRecordsAndADeadlineMissedNam
   EXPECT_EQ(all.find("OK (x"), std::string::npos) << all;       // a run of OK is not an event worth a count
   EXPECT_EQ(all.find("frame rate"), std::string::npos) << all;  // no rate judged on a window not yet full
 }
-
