@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <vector>
 
+#include "components/estimation/blob_selection.hpp"
 #include "components/estimation/lens_model.hpp"
 
 namespace rsms::estimation {
@@ -40,33 +41,32 @@ std::string format(const char* fmt, double a, double b = 0.0, double c = 0.0) {
 // Every hypothesis pairs some left blob with some right blob per disk, and the hypotheses of one sample share
 // most of their pairs (stage B's subsets differ by one blob). Triangulating a pair is the costly part of
 // verifying a hypothesis, so each (left blob, right blob) pair is triangulated once per sample, on first use,
-// and reused: triangulate_point is deterministic, so the points (and every fit) are bit for bit the ones a
-// fresh triangulation gives. Two allocations per sample, none per hypothesis.
+// and reused, from blobs undistorted once per sample: triangulate_undistorted is deterministic and gives what
+// triangulate_point gives, so the points (and every fit) are bit for bit those of a fresh triangulation. Two
+// allocations per sample, none per hypothesis.
 class PairTriangulations {
  public:
-  PairTriangulations(const StereoModel& model, std::span<const Eigen::Vector2d> uv_left,
-                     std::span<const Eigen::Vector2d> uv_right, TriangulationMethod method)
-      : model_(model),
-        uv_left_(uv_left),
-        uv_right_(uv_right),
-        method_(method),
-        slot_(uv_left.size() * uv_right.size(), -1) {
+  PairTriangulations(const StereoModel& model, const UndistortedBlobs& left, const UndistortedBlobs& right,
+                     TriangulationMethod method)
+      : model_(model), left_(left), right_(right), method_(method), slot_(left.uv.size() * right.uv.size(), -1) {
     points_.reserve(slot_.size());
   }
 
   const TriangulatedPoint& get(int l, int r) {
-    int& slot = slot_[static_cast<std::size_t>(l) * uv_right_.size() + static_cast<std::size_t>(r)];
+    const auto li = static_cast<std::size_t>(l), ri = static_cast<std::size_t>(r);
+    int& slot = slot_[li * right_.uv.size() + ri];
     if (slot < 0) {
       slot = static_cast<int>(points_.size());
-      points_.push_back(triangulate_point(model_, uv_left_[static_cast<std::size_t>(l)],
-                                          uv_right_[static_cast<std::size_t>(r)], method_));
+      points_.push_back(
+          triangulate_undistorted(model_, left_.uv[li], left_.n[li], right_.uv[ri], right_.n[ri], method_));
     }
     return points_[static_cast<std::size_t>(slot)];
   }
 
  private:
   const StereoModel& model_;
-  std::span<const Eigen::Vector2d> uv_left_, uv_right_;
+  const UndistortedBlobs& left_;
+  const UndistortedBlobs& right_;
   TriangulationMethod method_;
   std::vector<int> slot_;                  // index into points_ per (l, r), -1 until triangulated
   std::vector<TriangulatedPoint> points_;  // never reallocates (reserved for every pair)
@@ -95,6 +95,35 @@ SolvedAssignment solve_with(const TargetModel& target, const DiskAssignment& ass
   return s;
 }
 
+// What the decision needs of a hypothesis: its disks and its fit. The points' Jacobians (for the sigma) are
+// not kept: only the winner's are needed, and recover_sample solves the winner again from the cache with
+// solve_with (the same points, hence the same fit). Keeps each hypothesis small (no 1.4 kB copy each).
+struct Hypothesis {
+  DiskAssignment assignment;
+  int count = 0;
+  AttitudeFit fit;
+};
+
+// solve_with's fit alone: the same points in the same order into the same fit_attitude_svd.
+template <typename PointOf>
+Hypothesis fit_hypothesis(const TargetModel& target, const DiskAssignment& assignment, PointOf&& point_of) {
+  Hypothesis h;
+  h.assignment = assignment;
+  std::array<Eigen::Vector3d, kN> p_hub{}, p_f0{};
+  for (std::size_t i = 0; i < kN; ++i) {
+    const int l = assignment.left[i], r = assignment.right[i];
+    if (l < 0 || r < 0) continue;
+    const TriangulatedPoint& tp = point_of(l, r);
+    if (!tp.valid) continue;
+    const auto k = static_cast<std::size_t>(h.count++);
+    p_hub[k] = tp.p_hub;
+    p_f0[k] = target.p_f0_hub[i];
+  }
+  const auto n = static_cast<std::size_t>(h.count);
+  if (n >= 3) h.fit = fit_attitude_svd(std::span(p_f0.data(), n), std::span(p_hub.data(), n));
+  return h;
+}
+
 // Largest distance of the middle disks of a target column from the line through its end disks, mm.
 double column_bow_mm(const TargetModel& target, std::size_t first) {
   const Eigen::Vector3d& a = target.p_f0_hub[first];
@@ -117,7 +146,8 @@ double column_bow_mm(const TargetModel& target, std::size_t first) {
 // A mislabelled image (a displaced blob inside the eight) is off by tens of pixels and is caught; anything
 // short of a sure rejection returns false and PnP decides as before. Only for straight columns (mm-level
 // bow would need its own term): returns false otherwise.
-bool surely_inconsistent(const CameraIntrinsics& cam, const TargetModel& target, std::span<const Eigen::Vector2d> uv,
+// blobs: the image, undistorted once per sample; labels: its blob per disk.
+bool surely_inconsistent(const CameraIntrinsics& cam, const TargetModel& target, const UndistortedBlobs& blobs,
                          const DiskLabels& labels, double gate_px) {
   constexpr double kStraightMm = 1e-6;
   if (column_bow_mm(target, 0) > kStraightMm || column_bow_mm(target, kRowsPerColumn) > kStraightMm) return false;
@@ -127,7 +157,7 @@ bool surely_inconsistent(const CameraIntrinsics& cam, const TargetModel& target,
     std::array<Eigen::Vector2d, kRowsPerColumn> p;
     Eigen::Vector2d mean = Eigen::Vector2d::Zero();
     for (std::size_t r = 0; r < kRowsPerColumn; ++r) {
-      const NormalizedPoint n = undistort_pixel(cam, uv[static_cast<std::size_t>(labels[first + r])]);
+      const NormalizedPoint& n = blobs.n[static_cast<std::size_t>(labels[first + r])];
       if (!n.converged) return false;
       p[r] = f.cwiseProduct(n.xy);  // undistorted pixels
       mean += p[r];
@@ -147,15 +177,13 @@ bool surely_inconsistent(const CameraIntrinsics& cam, const TargetModel& target,
 
 // Monocular pose of the target from one image's eight labelled blobs, and the prediction of every disk in
 // the other image. Returns false when PnP fails or the image's own labels are not self-consistent.
-bool predict_other_image(const StereoModel& model, const TargetModel& target, bool from_left,
-                         std::span<const Eigen::Vector2d> uv, const DiskLabels& labels, double gate_px,
+// object: target.p_f0_hub as OpenCV points (made once per sample).
+bool predict_other_image(const StereoModel& model, const TargetModel& target, const std::array<cv::Point3d, kN>& object,
+                         bool from_left, std::span<const Eigen::Vector2d> uv, const DiskLabels& labels, double gate_px,
                          std::array<Eigen::Vector2d, kN>& predicted) {
   const CameraIntrinsics& cam = from_left ? model.left : model.right;
-  std::vector<cv::Point3d> object(kN);
-  std::vector<cv::Point2d> image(kN);
+  std::array<cv::Point2d, kN> image;
   for (std::size_t i = 0; i < kN; ++i) {
-    const auto& p = target.p_f0_hub[i];
-    object[i] = {p.x(), p.y(), p.z()};
     const auto& q = uv[static_cast<std::size_t>(labels[i])];
     image[i] = {q.x(), q.y()};
   }
@@ -221,7 +249,7 @@ struct Decision {
   std::string reason;
 };
 
-Decision decide(const std::vector<SolvedAssignment>& hyps, const RecoveryParameters& p) {
+Decision decide(const std::vector<Hypothesis>& hyps, const RecoveryParameters& p) {
   Decision d;
   int w = -1;
   for (std::size_t i = 0; i < hyps.size(); ++i) {
@@ -233,7 +261,7 @@ Decision decide(const std::vector<SolvedAssignment>& hyps, const RecoveryParamet
     d.reason = "no disk set of at least " + std::to_string(p.min_disks) + " disks could be formed";
     return d;
   }
-  const SolvedAssignment& W = hyps[static_cast<std::size_t>(w)];
+  const Hypothesis& W = hyps[static_cast<std::size_t>(w)];
   const double rw = W.fit.rms_residual_mm;
   if (rw > p.max_residual_mm) {
     d.reason = format("no consistent disk set: best rigid-fit residual %.3f mm > bound %.3f mm", rw, p.max_residual_mm);
@@ -278,31 +306,57 @@ SolvedAssignment solve_assignment(const StereoModel& model, const TargetModel& t
   });
 }
 
+SolvedAssignment solve_assignment(const StereoModel& model, const TargetModel& target, const UndistortedBlobs& left,
+                                  const UndistortedBlobs& right, const DiskAssignment& assignment,
+                                  TriangulationMethod method) {
+  return solve_with(target, assignment, [&](int l, int r) {
+    const auto li = static_cast<std::size_t>(l), ri = static_cast<std::size_t>(r);
+    return triangulate_undistorted(model, left.uv[li], left.n[li], right.uv[ri], right.n[ri], method);
+  });
+}
+
+namespace {
+
+// Why the blob counts rule recovery out; empty when they do not.
+std::string count_refusal(std::size_t nl, std::size_t nr, const RecoveryParameters& params) {
+  if (nl > static_cast<std::size_t>(params.max_blobs) || nr > static_cast<std::size_t>(params.max_blobs)) {
+    return "too many blobs (left " + std::to_string(nl) + ", right " + std::to_string(nr) + ", at most " +
+           std::to_string(params.max_blobs) + ")";
+  }
+  if (nl < static_cast<std::size_t>(params.min_disks) || nr < static_cast<std::size_t>(params.min_disks)) {
+    return "too few blobs (left " + std::to_string(nl) + ", right " + std::to_string(nr) + ", at least " +
+           std::to_string(params.min_disks) + ")";
+  }
+  return {};
+}
+
+}  // namespace
+
 RecoveryResult recover_sample(const StereoModel& model, const TargetModel& target, const MatchingLayout& layout,
                               std::span<const Eigen::Vector2d> uv_left, std::span<const Eigen::Vector2d> uv_right,
                               const RecoveryParameters& params) {
   RecoveryResult result;
-  const std::size_t nl = uv_left.size(), nr = uv_right.size();
-  const auto max_blobs = static_cast<std::size_t>(params.max_blobs);
-  if (nl > max_blobs || nr > max_blobs) {
-    result.reason = "too many blobs (left " + std::to_string(nl) + ", right " + std::to_string(nr) + ", at most " +
-                    std::to_string(params.max_blobs) + ")";
-    return result;
-  }
-  const auto min_blobs = static_cast<std::size_t>(params.min_disks);
-  if (nl < min_blobs || nr < min_blobs) {
-    result.reason = "too few blobs (left " + std::to_string(nl) + ", right " + std::to_string(nr) + ", at least " +
-                    std::to_string(params.min_disks) + ")";
-    return result;
-  }
+  result.reason = count_refusal(uv_left.size(), uv_right.size(), params);
+  if (!result.reason.empty()) return result;
+  return recover_sample(model, target, layout, undistort_blobs(model.left, uv_left),
+                        undistort_blobs(model.right, uv_right), params);
+}
+
+RecoveryResult recover_sample(const StereoModel& model, const TargetModel& target, const MatchingLayout& layout,
+                              const UndistortedBlobs& left, const UndistortedBlobs& right,
+                              const RecoveryParameters& params) {
+  RecoveryResult result;
+  result.reason = count_refusal(left.uv.size(), right.uv.size(), params);
+  if (!result.reason.empty()) return result;
+  const std::span<const Eigen::Vector2d> uv_left = left.uv, uv_right = right.uv;
   const auto labels_left = match_disks(uv_left, layout.left, params.matching);
   const auto labels_right = match_disks(uv_right, layout.right, params.matching);
-  std::vector<SolvedAssignment> hyps;
+  std::vector<Hypothesis> hyps;
   hyps.reserve(64);
-  PairTriangulations pairs(model, uv_left, uv_right, params.triangulation);
+  PairTriangulations pairs(model, left, right, params.triangulation);
+  auto point_of = [&](int l, int r) -> const TriangulatedPoint& { return pairs.get(l, r); };
   auto add = [&](const DiskAssignment& a) {
-    if (count_used(a) >= params.min_disks)
-      hyps.push_back(solve_with(target, a, [&](int l, int r) -> const TriangulatedPoint& { return pairs.get(l, r); }));
+    if (count_used(a) >= params.min_disks) hyps.push_back(fit_hypothesis(target, a, point_of));
   };
   auto finish = [&](const Decision& d) {
     if (!d.accepted) {
@@ -310,7 +364,8 @@ RecoveryResult recover_sample(const StereoModel& model, const TargetModel& targe
       return;
     }
     result.recovered = true;
-    result.solution = hyps[static_cast<std::size_t>(d.winner)];
+    // The winner with its points (for the sigma): solved again from the same cached pairs, the same fit.
+    result.solution = solve_with(target, hyps[static_cast<std::size_t>(d.winner)].assignment, point_of);
     const auto& a = result.solution.assignment;
     for (std::size_t i = 0; i < kN; ++i) {
       if (a.left[i] < 0 || a.right[i] < 0) result.dropped = kDiskLetters[i];
@@ -340,40 +395,50 @@ RecoveryResult recover_sample(const StereoModel& model, const TargetModel& targe
   }
 
   // Stage B: monocular prediction from a clean image, and removal of the extra blobs.
-  // this_index maps the blobs of uv_this to the image's own blob numbers (identity for the whole image).
-  auto predict_and_add = [&](bool from_left, std::span<const Eigen::Vector2d> uv_this, const DiskLabels& labels,
-                             const std::vector<int>* this_index) {
+  std::array<cv::Point3d, kN> object;  // the target for cv::solvePnP
+  for (std::size_t i = 0; i < kN; ++i) {
+    const auto& p = target.p_f0_hub[i];
+    object[i] = {p.x(), p.y(), p.z()};
+  }
+  // own: the image's blob of each disk (its own blob numbers).
+  auto predict_and_add = [&](bool from_left, const DiskLabels& own) {
+    const UndistortedBlobs& blobs_this = from_left ? left : right;
     const auto uv_other = from_left ? uv_right : uv_left;
-    if (surely_inconsistent(from_left ? model.left : model.right, target, uv_this, labels, params.prediction_gate_px))
+    if (surely_inconsistent(from_left ? model.left : model.right, target, blobs_this, own, params.prediction_gate_px))
       return false;  // predict_other_image would reject it; skipping it changes nothing
     std::array<Eigen::Vector2d, kN> predicted;
-    if (!predict_other_image(model, target, from_left, uv_this, labels, params.prediction_gate_px, predicted))
+    if (!predict_other_image(model, target, object, from_left, blobs_this.uv, own, params.prediction_gate_px,
+                             predicted))
       return false;
     const auto other = label_by_prediction(uv_other, predicted, params.prediction_gate_px);
     DiskAssignment a;
     for (std::size_t i = 0; i < kN; ++i) {
-      const int own = this_index ? (*this_index)[static_cast<std::size_t>(labels[i])] : labels[i];
-      (from_left ? a.left : a.right)[i] = other[i] >= 0 ? own : -1;
+      (from_left ? a.left : a.right)[i] = other[i] >= 0 ? own[i] : -1;
       (from_left ? a.right : a.left)[i] = other[i];
     }
     add(a);
     return true;
   };
-  // Calls visit(kept, index) for every way of keeping eight of the blobs of uv (more than eight).
-  auto for_each_eight = [](std::span<const Eigen::Vector2d> uv, const auto& visit) {
+  // Calls visit(own) for every way of keeping eight of the blobs of uv (more than eight) whose eight match:
+  // own is the labelling of the kept eight in the image's own blob numbers.
+  auto for_each_matching_eight = [&](std::span<const Eigen::Vector2d> uv, const ImageLayout& image_layout,
+                                     const auto& visit) {
     const std::size_t n = uv.size();
-    std::vector<Eigen::Vector2d> kept(kN);
-    std::vector<int> index(kN);
-    std::vector<bool> keep(n, false);
-    std::fill(keep.begin(), keep.begin() + static_cast<std::ptrdiff_t>(kN), true);
-    std::sort(keep.begin(), keep.end());  // next_permutation over the kept-mask
-    do {
+    std::array<Eigen::Vector2d, kN> kept;
+    std::array<int, kN> index;
+    std::array<bool, kMaxSelectedBlobs> keep{};
+    std::fill(keep.begin() + static_cast<std::ptrdiff_t>(n - kN), keep.begin() + static_cast<std::ptrdiff_t>(n), true);
+    do {  // next_permutation over the kept-mask, from the sorted one (kept blobs last)
       std::size_t k = 0;
       for (std::size_t b = 0; b < n; ++b) {
         if (keep[b]) kept[k] = uv[b], index[k++] = static_cast<int>(b);
       }
-      visit(kept, index);
-    } while (std::next_permutation(keep.begin(), keep.end()));
+      const auto sub = match_disks(kept, image_layout, params.matching);
+      if (!sub) continue;
+      DiskLabels own;
+      for (std::size_t i = 0; i < kN; ++i) own[i] = index[static_cast<std::size_t>((*sub)[i])];
+      visit(own);
+    } while (std::next_permutation(keep.begin(), keep.begin() + static_cast<std::ptrdiff_t>(n)));
   };
   for (int side = 0; side < 2; ++side) {
     const bool from_left = side == 0;
@@ -384,24 +449,20 @@ RecoveryResult recover_sample(const StereoModel& model, const TargetModel& targe
       // No clean image on this side: when it holds extra blobs (sunlight can add one to both images), each
       // eight-blob subset that matches and fits a monocular pose predicts the other image.
       if (uv_this.size() > kN) {
-        for_each_eight(uv_this, [&](const std::vector<Eigen::Vector2d>& kept, const std::vector<int>& index) {
-          const auto sub = match_disks(kept, from_left ? layout.left : layout.right, params.matching);
-          if (sub) predict_and_add(from_left, kept, *sub, &index);
-        });
+        for_each_matching_eight(uv_this, from_left ? layout.left : layout.right,
+                                [&](const DiskLabels& own) { predict_and_add(from_left, own); });
       }
       continue;
     }
-    if (!predict_and_add(from_left, uv_this, *labels, nullptr)) continue;
+    if (!predict_and_add(from_left, *labels)) continue;
 
     // The other image holds extra blobs: every way of keeping eight of them, matched as usual.
     if (uv_other.size() <= kN) continue;
-    for_each_eight(uv_other, [&](const std::vector<Eigen::Vector2d>& kept, const std::vector<int>& index) {
-      const auto sub = match_disks(kept, from_left ? layout.right : layout.left, params.matching);
-      if (!sub) return;
+    for_each_matching_eight(uv_other, from_left ? layout.right : layout.left, [&](const DiskLabels& other_own) {
       DiskAssignment s;
       for (std::size_t i = 0; i < kN; ++i) {
         (from_left ? s.left : s.right)[i] = (*labels)[i];
-        (from_left ? s.right : s.left)[i] = index[static_cast<std::size_t>((*sub)[i])];
+        (from_left ? s.right : s.left)[i] = other_own[i];
       }
       add(s);
     });

@@ -19,8 +19,9 @@
 //   (3) it uses at least min_disks disks, and (4) every hypothesis whose pose differs from W's (by more than
 //   pose_agreement_deg on any angle) has a residual above max_residual_mm AND at least ambiguity_ratio times
 //   W's. Hypotheses that agree with W are the same answer; among them the one with most disks is returned.
-// Cost, without changing any outcome (docs/matching-and-recovery.md): each left/right blob pair is
-// triangulated once per sample and shared by the hypotheses; solvePnP is skipped for a labelling whose
+// Cost, without changing any outcome (docs/matching-and-recovery.md): each blob is undistorted once per sample
+// (by the estimator, shared with recovery) and each left/right blob pair triangulated once and shared by the
+// hypotheses; only the winner is solved with its points' Jacobians; solvePnP is skipped for a labelling whose
 // columns are provably too far from straight lines to pass its gate.
 #include <Eigen/Core>
 
@@ -33,6 +34,7 @@
 #include "components/estimation/stereo_model.hpp"
 #include "components/estimation/target_model.hpp"
 #include "components/estimation/triangulator.hpp"
+#include "components/estimation/undistorted_blobs.hpp"
 
 namespace rsms::estimation {
 
@@ -68,6 +70,10 @@ struct SolvedAssignment {
 SolvedAssignment solve_assignment(const StereoModel& model, const TargetModel& target,
                                   std::span<const Eigen::Vector2d> uv_left, std::span<const Eigen::Vector2d> uv_right,
                                   const DiskAssignment& assignment, TriangulationMethod method);
+// The same from blobs already undistorted (undistort_blobs of each image): the same result.
+SolvedAssignment solve_assignment(const StereoModel& model, const TargetModel& target, const UndistortedBlobs& left,
+                                  const UndistortedBlobs& right, const DiskAssignment& assignment,
+                                  TriangulationMethod method);
 
 struct RecoveryResult {
   bool recovered = false;
@@ -80,6 +86,11 @@ struct RecoveryResult {
 // pixels of each image, any order.
 RecoveryResult recover_sample(const StereoModel& model, const TargetModel& target, const MatchingLayout& layout,
                               std::span<const Eigen::Vector2d> uv_left, std::span<const Eigen::Vector2d> uv_right,
+                              const RecoveryParameters& params);
+// The same from blobs already undistorted (undistort_blobs of each image, at most kMaxSelectedBlobs each): the
+// same result. For the estimator, which has undistorted them for its eight-disk fit.
+RecoveryResult recover_sample(const StereoModel& model, const TargetModel& target, const MatchingLayout& layout,
+                              const UndistortedBlobs& left, const UndistortedBlobs& right,
                               const RecoveryParameters& params);
 
 }  // namespace rsms::estimation

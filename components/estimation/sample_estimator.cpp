@@ -67,6 +67,10 @@ SampleEstimate SampleEstimator::estimate(std::span<const Blob> left, std::span<c
     return out;
   }
 
+  // Every blob undistorted once, for the eight-disk fit and for recovery alike.
+  const UndistortedBlobs und_left = undistort_blobs(model_.left, sel_left.span());
+  const UndistortedBlobs und_right = undistort_blobs(model_.right, sel_right.span());
+
   // 2-4. Matching, triangulation and the rigid fit of all eight disks, when both images show eight blobs.
   SolvedAssignment solved;
   bool have_fit = false;
@@ -75,7 +79,7 @@ SampleEstimate SampleEstimator::estimate(std::span<const Blob> left, std::span<c
     const auto labels_right = match_disks(sel_right.span(), layout_.right, rp.matching);
     if (labels_left && labels_right) {
       const DiskAssignment all{*labels_left, *labels_right};
-      solved = solve_assignment(model_, target_, sel_left.span(), sel_right.span(), all, rp.triangulation);
+      solved = solve_assignment(model_, target_, und_left, und_right, all, rp.triangulation);
       have_fit = solved.fit.valid && solved.count == kDiskCount && solved.fit.rms_residual_mm <= rp.max_residual_mm &&
                  plausible(solved.fit.angles, rp.max_abs_angle_deg);
     }
@@ -84,7 +88,7 @@ SampleEstimate SampleEstimator::estimate(std::span<const Blob> left, std::span<c
 
   // 5. Recovery when the eight did not give a consistent fit (or there were not eight in each image).
   if (!have_fit) {
-    RecoveryResult rec = recover_sample(model_, target_, layout_, sel_left.span(), sel_right.span(), rp);
+    RecoveryResult rec = recover_sample(model_, target_, layout_, und_left, und_right, rp);
     out.reason = std::move(rec.reason);
     if (!rec.recovered) {
       out.status = SampleStatus::kInvalid;

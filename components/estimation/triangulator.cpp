@@ -30,10 +30,8 @@ struct LeftPoint {
 // Linear triangulation. With P_left = [I | 0] and P_right = [R | t], each normalised coordinate gives one
 // row a_j . X = b_j (u * P.row(2) - P.row(k)); the 4x3 system is solved by least squares. Differentiating
 // a_j . X - b_j = 0 by the coordinate gives a_j . dX = -depth_c du, hence dX/dn = -(A^T A)^-1 A^T diag(depth).
-LeftPoint triangulate_linear(const StereoModel& model, const RightFromLeft& rl, const Eigen::Vector2d& uv_left,
-                             const Eigen::Vector2d& uv_right) {
-  const NormalizedPoint nl = undistort_pixel(model.left, uv_left);
-  const NormalizedPoint nr = undistort_pixel(model.right, uv_right);
+// nl, nr: the two pixels undistorted (undistort_pixel).
+LeftPoint triangulate_linear(const RightFromLeft& rl, const NormalizedPoint& nl, const NormalizedPoint& nr) {
   Eigen::Matrix<double, 4, 3> A;
   Eigen::Vector4d b;
   A.row(0) << -1.0, 0.0, nl.xy.x();
@@ -81,8 +79,9 @@ void refine(const StereoModel& model, const RightFromLeft& rl, const Eigen::Vect
 }
 
 TriangulatedPoint triangulate_with(const StereoModel& model, const RightFromLeft& rl, const Eigen::Vector2d& uv_left,
-                                   const Eigen::Vector2d& uv_right, TriangulationMethod method) {
-  LeftPoint p = triangulate_linear(model, rl, uv_left, uv_right);
+                                   const NormalizedPoint& nl, const Eigen::Vector2d& uv_right,
+                                   const NormalizedPoint& nr, TriangulationMethod method) {
+  LeftPoint p = triangulate_linear(rl, nl, nr);
   if (method == TriangulationMethod::kRefined && p.valid) refine(model, rl, uv_left, uv_right, p);
   TriangulatedPoint out;
   out.valid = p.valid;
@@ -96,7 +95,14 @@ TriangulatedPoint triangulate_with(const StereoModel& model, const RightFromLeft
 
 TriangulatedPoint triangulate_point(const StereoModel& model, const Eigen::Vector2d& uv_left,
                                     const Eigen::Vector2d& uv_right, TriangulationMethod method) {
-  return triangulate_with(model, right_from_left(model), uv_left, uv_right, method);
+  return triangulate_with(model, right_from_left(model), uv_left, undistort_pixel(model.left, uv_left), uv_right,
+                          undistort_pixel(model.right, uv_right), method);
+}
+
+TriangulatedPoint triangulate_undistorted(const StereoModel& model, const Eigen::Vector2d& uv_left,
+                                          const NormalizedPoint& n_left, const Eigen::Vector2d& uv_right,
+                                          const NormalizedPoint& n_right, TriangulationMethod method) {
+  return triangulate_with(model, right_from_left(model), uv_left, n_left, uv_right, n_right, method);
 }
 
 Eigen::Vector3d triangulate_hub(const StereoModel& model, const Eigen::Vector2d& uv_left,
@@ -112,7 +118,8 @@ void triangulate_hub(const StereoModel& model, std::span<const Eigen::Vector2d> 
   }
   const RightFromLeft rl = right_from_left(model);
   for (std::size_t i = 0; i < uv_left.size(); ++i) {
-    points[i] = triangulate_with(model, rl, uv_left[i], uv_right[i], method);
+    points[i] = triangulate_with(model, rl, uv_left[i], undistort_pixel(model.left, uv_left[i]), uv_right[i],
+                                 undistort_pixel(model.right, uv_right[i]), method);
   }
 }
 

@@ -9,6 +9,7 @@
 
 #include <span>
 
+#include "components/estimation/lens_model.hpp"
 #include "components/estimation/stereo_model.hpp"
 
 namespace rsms::estimation {
@@ -29,6 +30,15 @@ struct TriangulatedPoint {
 TriangulatedPoint triangulate_point(const StereoModel& model, const Eigen::Vector2d& uv_left,
                                     const Eigen::Vector2d& uv_right,
                                     TriangulationMethod method = TriangulationMethod::kLinear);
+
+// triangulate_point for pixels already undistorted (n_left = undistort_pixel(model.left, uv_left), n_right
+// likewise), bit for bit the same result. Why: recovery pairs each blob with several blobs of the other
+// image, and the undistortion (Newton's method) is most of the cost of a point; this way each blob is
+// undistorted once per sample.
+TriangulatedPoint triangulate_undistorted(const StereoModel& model, const Eigen::Vector2d& uv_left,
+                                          const NormalizedPoint& n_left, const Eigen::Vector2d& uv_right,
+                                          const NormalizedPoint& n_right,
+                                          TriangulationMethod method = TriangulationMethod::kLinear);
 
 // The point alone, mm, hub frame; NaN components when it is not valid.
 Eigen::Vector3d triangulate_hub(const StereoModel& model, const Eigen::Vector2d& uv_left,
