@@ -97,31 +97,86 @@ SolvedAssignment solve_with(const TargetModel& target, const DiskAssignment& ass
 
 // What the decision needs of a hypothesis: its disks and its fit. The points' Jacobians (for the sigma) are
 // not kept: only the winner's are needed, and recover_sample solves the winner again from the cache with
-// solve_with (the same points, hence the same fit). Keeps each hypothesis small (no 1.4 kB copy each).
+// solve_with (the same points, hence the same fit). The fit itself is made only when the decision needs it:
+// residual_bound_mm bounds the residual from below, from the points alone, and decide() proves most
+// hypotheses irrelevant with it (a displaced or extra blob among the disks misfits by millimetres).
 struct Hypothesis {
   DiskAssignment assignment;
-  int count = 0;
-  AttitudeFit fit;
+  int count = 0;                   // disks whose pair triangulates (the points of the fit)
+  double residual_bound_mm = 0.0;  // fit.rms_residual_mm >= this, whatever the fit
+  bool fitted = false;
+  AttitudeFit fit;  // meaningful when fitted
 };
 
-// solve_with's fit alone: the same points in the same order into the same fit_attitude_svd.
-template <typename PointOf>
-Hypothesis fit_hypothesis(const TargetModel& target, const DiskAssignment& assignment, PointOf&& point_of) {
-  Hypothesis h;
-  h.assignment = assignment;
+// Distances between the target's disks, mm: rigid motions keep them, which bounds the residual of any fit.
+using DiskDistances = std::array<std::array<double, kN>, kN>;
+
+DiskDistances disk_distances(const TargetModel& target) {
+  DiskDistances d{};
+  for (std::size_t i = 0; i < kN; ++i)
+    for (std::size_t j = 0; j < kN; ++j) d[i][j] = (target.p_f0_hub[i] - target.p_f0_hub[j]).norm();
+  return d;
+}
+
+// The points of a hypothesis, in solve_with's order: the disks that have a blob in both images and whose pair
+// triangulates.
+struct HypothesisPoints {
   std::array<Eigen::Vector3d, kN> p_hub{}, p_f0{};
+  std::array<std::size_t, kN> disk{};
+  std::size_t n = 0;
+};
+
+template <typename PointOf>
+HypothesisPoints points_of(const TargetModel& target, const DiskAssignment& assignment, PointOf&& point_of) {
+  HypothesisPoints h;
   for (std::size_t i = 0; i < kN; ++i) {
     const int l = assignment.left[i], r = assignment.right[i];
     if (l < 0 || r < 0) continue;
     const TriangulatedPoint& tp = point_of(l, r);
     if (!tp.valid) continue;
-    const auto k = static_cast<std::size_t>(h.count++);
-    p_hub[k] = tp.p_hub;
-    p_f0[k] = target.p_f0_hub[i];
+    h.p_hub[h.n] = tp.p_hub;
+    h.p_f0[h.n] = target.p_f0_hub[i];
+    h.disk[h.n++] = i;
   }
-  const auto n = static_cast<std::size_t>(h.count);
-  if (n >= 3) h.fit = fit_attitude_svd(std::span(p_f0.data(), n), std::span(p_hub.data(), n));
   return h;
+}
+
+// Lower bound on the RMS residual of every rigid fit of the points. With e_i = R p_f0_i + t - p_i for any
+// rotation R: |e_i - e_j| >= | |p_f0_i - p_f0_j| - |p_i - p_j| | =: delta_ij, and
+// sum_{i<j} |e_i - e_j|^2 = n sum |e_i|^2 - |sum e_i|^2 <= n sum |e_i|^2, so
+// RMS^2 = sum |e_i|^2 / n >= sum_{i<j} delta_ij^2 / n^2. Lowered by far more than the rounding of either side
+// (the fit's R is orthonormal to ~1e-15), so that it is a bound on the residual fit_attitude_svd computes.
+double residual_lower_bound_mm(const HypothesisPoints& h, const DiskDistances& model) {
+  if (h.n < 2) return 0.0;
+  double sum_sq = 0.0;
+  for (std::size_t i = 0; i < h.n; ++i) {
+    for (std::size_t j = i + 1; j < h.n; ++j) {
+      const double delta = model[h.disk[i]][h.disk[j]] - (h.p_hub[i] - h.p_hub[j]).norm();
+      sum_sq += delta * delta;
+    }
+  }
+  const double bound = std::sqrt(sum_sq) / static_cast<double>(h.n);
+  return std::max(0.0, bound * (1.0 - 1e-9) - 1e-9);
+}
+
+template <typename PointOf>
+Hypothesis make_hypothesis(const TargetModel& target, const DiskDistances& model, const DiskAssignment& assignment,
+                           PointOf&& point_of) {
+  Hypothesis h;
+  h.assignment = assignment;
+  const HypothesisPoints pts = points_of(target, assignment, point_of);
+  h.count = static_cast<int>(pts.n);
+  h.residual_bound_mm = residual_lower_bound_mm(pts, model);
+  return h;
+}
+
+// solve_with's fit: the same points in the same order into the same fit_attitude_svd.
+template <typename PointOf>
+void fit_hypothesis(const TargetModel& target, Hypothesis& h, PointOf&& point_of) {
+  if (h.fitted) return;
+  h.fitted = true;
+  const HypothesisPoints pts = points_of(target, h.assignment, point_of);
+  if (pts.n >= 3) h.fit = fit_attitude_svd(std::span(pts.p_f0.data(), pts.n), std::span(pts.p_hub.data(), pts.n));
 }
 
 // Largest distance of the middle disks of a target column from the line through its end disks, mm.
@@ -249,12 +304,13 @@ struct Decision {
   std::string reason;
 };
 
-Decision decide(const std::vector<Hypothesis>& hyps, const RecoveryParameters& p) {
+// The acceptance criterion (outlier_recovery.hpp) over the fitted hypotheses; the others count as absent.
+Decision decide_fitted(const std::vector<Hypothesis>& hyps, const RecoveryParameters& p) {
   Decision d;
   int w = -1;
   for (std::size_t i = 0; i < hyps.size(); ++i) {
     const auto& h = hyps[i];
-    if (!h.fit.valid || h.count < p.min_disks) continue;
+    if (!h.fitted || !h.fit.valid || h.count < p.min_disks) continue;
     if (w < 0 || h.fit.rms_residual_mm < hyps[static_cast<std::size_t>(w)].fit.rms_residual_mm) w = static_cast<int>(i);
   }
   if (w < 0) {
@@ -275,7 +331,7 @@ Decision decide(const std::vector<Hypothesis>& hyps, const RecoveryParameters& p
   int chosen = w;
   for (std::size_t i = 0; i < hyps.size(); ++i) {
     const auto& h = hyps[i];
-    if (!h.fit.valid || h.count < p.min_disks) continue;
+    if (!h.fitted || !h.fit.valid || h.count < p.min_disks) continue;
     if (angles_agree(h.fit.angles, W.fit.angles, p.pose_agreement_deg)) {
       const auto& c = hyps[static_cast<std::size_t>(chosen)];
       if (h.fit.rms_residual_mm <= p.max_residual_mm && h.count > c.count) chosen = static_cast<int>(i);
@@ -293,6 +349,40 @@ Decision decide(const std::vector<Hypothesis>& hyps, const RecoveryParameters& p
   d.accepted = true;
   d.winner = chosen;
   return d;
+}
+
+// The acceptance criterion over all hypotheses, fitting only those that can matter. Let r_min be the least
+// residual of the fitted ones. Fitted first: every hypothesis whose bound is within max_residual_mm. If then
+// r_min <= max_residual_mm, r_min is W's residual (every other hypothesis has a residual above the bound),
+// and a hypothesis whose bound is also >= ambiguity_ratio * r_min can neither be W, nor make W ambiguous
+// (residual above the bound and >= ratio * W's), nor be chosen (that needs a residual within the bound):
+// decide_fitted without it decides the same. Otherwise no hypothesis is within the bound: not accepted, and
+// when the reason is wanted (it quotes the best residual) everything is fitted and decided as it is.
+// reason_wanted false: the caller only uses an accepted decision (stage A).
+template <typename FitOf>
+Decision decide(std::vector<Hypothesis>& hyps, const RecoveryParameters& p, bool reason_wanted, FitOf&& fit_of) {
+  auto usable = [&](const Hypothesis& h) { return h.count >= p.min_disks; };
+  for (auto& h : hyps) {
+    if (usable(h) && h.residual_bound_mm <= p.max_residual_mm) fit_of(h);
+  }
+  double r_min = 0.0;
+  bool any = false;
+  for (const auto& h : hyps) {
+    if (!h.fitted || !h.fit.valid || !usable(h)) continue;
+    if (!any || h.fit.rms_residual_mm < r_min) r_min = h.fit.rms_residual_mm;
+    any = true;
+  }
+  if (!any || r_min > p.max_residual_mm) {
+    if (!reason_wanted) return {};
+    for (auto& h : hyps) {
+      if (usable(h)) fit_of(h);
+    }
+    return decide_fitted(hyps, p);
+  }
+  for (auto& h : hyps) {
+    if (usable(h) && h.residual_bound_mm < p.ambiguity_ratio * r_min) fit_of(h);
+  }
+  return decide_fitted(hyps, p);
 }
 
 }  // namespace
@@ -355,9 +445,11 @@ RecoveryResult recover_sample(const StereoModel& model, const TargetModel& targe
   hyps.reserve(64);
   PairTriangulations pairs(model, left, right, params.triangulation);
   auto point_of = [&](int l, int r) -> const TriangulatedPoint& { return pairs.get(l, r); };
+  const DiskDistances model_distances = disk_distances(target);
   auto add = [&](const DiskAssignment& a) {
-    if (count_used(a) >= params.min_disks) hyps.push_back(fit_hypothesis(target, a, point_of));
+    if (count_used(a) >= params.min_disks) hyps.push_back(make_hypothesis(target, model_distances, a, point_of));
   };
+  auto fit_of = [&](Hypothesis& h) { fit_hypothesis(target, h, point_of); };
   auto finish = [&](const Decision& d) {
     if (!d.accepted) {
       result.reason = d.reason;
@@ -387,7 +479,7 @@ RecoveryResult recover_sample(const StereoModel& model, const TargetModel& targe
       }
       add(a);
     }
-    const Decision d = decide(hyps, params);
+    const Decision d = decide(hyps, params, false, fit_of);
     if (d.accepted) {
       finish(d);
       return result;
@@ -419,10 +511,16 @@ RecoveryResult recover_sample(const StereoModel& model, const TargetModel& targe
     add(a);
     return true;
   };
-  // Calls visit(own) for every way of keeping eight of the blobs of uv (more than eight) whose eight match:
-  // own is the labelling of the kept eight in the image's own blob numbers.
-  auto for_each_matching_eight = [&](std::span<const Eigen::Vector2d> uv, const ImageLayout& image_layout,
-                                     const auto& visit) {
+  // Every way of keeping eight of the blobs of an image with extra blobs whose eight match, as labellings in
+  // the image's own blob numbers, in next_permutation order of the kept-mask. Made once per image: both
+  // sides of stage B can walk the same image's subsets.
+  std::array<std::vector<DiskLabels>, 2> eights;
+  std::array<bool, 2> eights_made{false, false};
+  auto matching_eights = [&](bool left_image) -> const std::vector<DiskLabels>& {
+    auto& out = eights[left_image ? 0 : 1];
+    if (eights_made[left_image ? 0 : 1]) return out;
+    eights_made[left_image ? 0 : 1] = true;
+    const auto uv = left_image ? uv_left : uv_right;
     const std::size_t n = uv.size();
     std::array<Eigen::Vector2d, kN> kept;
     std::array<int, kN> index;
@@ -433,12 +531,13 @@ RecoveryResult recover_sample(const StereoModel& model, const TargetModel& targe
       for (std::size_t b = 0; b < n; ++b) {
         if (keep[b]) kept[k] = uv[b], index[k++] = static_cast<int>(b);
       }
-      const auto sub = match_disks(kept, image_layout, params.matching);
+      const auto sub = match_disks(kept, left_image ? layout.left : layout.right, params.matching);
       if (!sub) continue;
       DiskLabels own;
       for (std::size_t i = 0; i < kN; ++i) own[i] = index[static_cast<std::size_t>((*sub)[i])];
-      visit(own);
+      out.push_back(own);
     } while (std::next_permutation(keep.begin(), keep.begin() + static_cast<std::ptrdiff_t>(n)));
+    return out;
   };
   for (int side = 0; side < 2; ++side) {
     const bool from_left = side == 0;
@@ -449,8 +548,7 @@ RecoveryResult recover_sample(const StereoModel& model, const TargetModel& targe
       // No clean image on this side: when it holds extra blobs (sunlight can add one to both images), each
       // eight-blob subset that matches and fits a monocular pose predicts the other image.
       if (uv_this.size() > kN) {
-        for_each_matching_eight(uv_this, from_left ? layout.left : layout.right,
-                                [&](const DiskLabels& own) { predict_and_add(from_left, own); });
+        for (const DiskLabels& own : matching_eights(from_left)) predict_and_add(from_left, own);
       }
       continue;
     }
@@ -458,16 +556,16 @@ RecoveryResult recover_sample(const StereoModel& model, const TargetModel& targe
 
     // The other image holds extra blobs: every way of keeping eight of them, matched as usual.
     if (uv_other.size() <= kN) continue;
-    for_each_matching_eight(uv_other, from_left ? layout.right : layout.left, [&](const DiskLabels& other_own) {
+    for (const DiskLabels& other_own : matching_eights(!from_left)) {
       DiskAssignment s;
       for (std::size_t i = 0; i < kN; ++i) {
         (from_left ? s.left : s.right)[i] = (*labels)[i];
         (from_left ? s.right : s.left)[i] = other_own[i];
       }
       add(s);
-    });
+    }
   }
-  finish(decide(hyps, params));
+  finish(decide(hyps, params, true, fit_of));
   return result;
 }
 
