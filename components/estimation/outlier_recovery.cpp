@@ -72,32 +72,40 @@ class PairTriangulations {
   std::vector<TriangulatedPoint> points_;  // never reallocates (reserved for every pair)
 };
 
-// The body of solve_assignment, with the triangulation of pair (l, r) supplied by point_of(l, r), so that
-// recovery can take the pairs from its cache: same points in the same order, hence the same fit.
+// The points of an assignment (the disks with a blob in both images whose pair triangulates, in disk order),
+// the triangulation of pair (l, r) supplied by point_of(l, r), so that recovery can take the pairs from its
+// cache. No fit.
 template <typename PointOf>
-SolvedAssignment solve_with(const TargetModel& target, const DiskAssignment& assignment, PointOf&& point_of) {
+SolvedAssignment gather_points(const TargetModel& target, const DiskAssignment& assignment, PointOf&& point_of) {
   SolvedAssignment s;
   s.assignment = assignment;
-  std::array<Eigen::Vector3d, kN> p_hub{};
   for (std::size_t i = 0; i < kN; ++i) {
     const int l = assignment.left[i], r = assignment.right[i];
     if (l < 0 || r < 0) continue;
     const TriangulatedPoint& tp = point_of(l, r);
     if (!tp.valid) continue;
     const auto k = static_cast<std::size_t>(s.count++);
-    p_hub[k] = tp.p_hub;
     s.points[k] = tp;
     s.p_f0[k] = target.p_f0_hub[i];
     s.disk[k] = static_cast<int>(i);
   }
+  return s;
+}
+
+// The body of solve_assignment: the points and their fit.
+template <typename PointOf>
+SolvedAssignment solve_with(const TargetModel& target, const DiskAssignment& assignment, PointOf&& point_of) {
+  SolvedAssignment s = gather_points(target, assignment, point_of);
   const auto n = static_cast<std::size_t>(s.count);
+  std::array<Eigen::Vector3d, kN> p_hub{};
+  for (std::size_t k = 0; k < n; ++k) p_hub[k] = s.points[k].p_hub;
   if (n >= 3) s.fit = fit_attitude_svd(std::span(s.p_f0.data(), n), std::span(p_hub.data(), n));
   return s;
 }
 
 // What the decision needs of a hypothesis: its disks and its fit. The points' Jacobians (for the sigma) are
-// not kept: only the winner's are needed, and recover_sample solves the winner again from the cache with
-// solve_with (the same points, hence the same fit). The fit itself is made only when the decision needs it:
+// not kept: only the winner's are needed, and recover_sample gathers the winner's points again from the cache
+// (gather_points) beside its fit. The fit itself is made only when the decision needs it:
 // residual_bound_mm bounds the residual from below, from the points alone, and decide() proves most
 // hypotheses irrelevant with it (a displaced or extra blob among the disks misfits by millimetres).
 struct Hypothesis {
@@ -456,8 +464,11 @@ RecoveryResult recover_sample(const StereoModel& model, const TargetModel& targe
       return;
     }
     result.recovered = true;
-    // The winner with its points (for the sigma): solved again from the same cached pairs, the same fit.
-    result.solution = solve_with(target, hyps[static_cast<std::size_t>(d.winner)].assignment, point_of);
+    // The winner with its points (for the sigma), from the same cached pairs; its fit was made from the same
+    // points in the same order (fit_hypothesis), so it is solve_with's.
+    const Hypothesis& winner = hyps[static_cast<std::size_t>(d.winner)];
+    result.solution = gather_points(target, winner.assignment, point_of);
+    result.solution.fit = winner.fit;
     const auto& a = result.solution.assignment;
     for (std::size_t i = 0; i < kN; ++i) {
       if (a.left[i] < 0 || a.right[i] < 0) result.dropped = kDiskLetters[i];
