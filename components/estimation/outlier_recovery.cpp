@@ -6,10 +6,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <vector>
 
 #include "components/estimation/blob_selection.hpp"
 #include "components/estimation/lens_model.hpp"
+#include "components/estimation/planar_pose.hpp"
 
 namespace rsms::estimation {
 namespace {
@@ -238,13 +240,9 @@ bool surely_inconsistent(const CameraIntrinsics& cam, const TargetModel& target,
   return misfit_sq > pass_limit_sq;
 }
 
-// Monocular pose of the target from one image's eight labelled blobs, and the prediction of every disk in
-// the other image. Returns false when PnP fails or the image's own labels are not self-consistent.
-// object: target.p_f0_hub as OpenCV points (made once per sample).
-bool predict_other_image(const StereoModel& model, const TargetModel& target, const std::array<cv::Point3d, kN>& object,
-                         bool from_left, std::span<const Eigen::Vector2d> uv, const DiskLabels& labels, double gate_px,
-                         std::array<Eigen::Vector2d, kN>& predicted) {
-  const CameraIntrinsics& cam = from_left ? model.left : model.right;
+// cv::solvePnP(SOLVEPNP_IPPE) on the labelled blobs, object -> camera; nothing when it fails.
+std::optional<Eigen::Isometry3d> opencv_ippe(const CameraIntrinsics& cam, const std::array<cv::Point3d, kN>& object,
+                                             std::span<const Eigen::Vector2d> uv, const DiskLabels& labels) {
   std::array<cv::Point2d, kN> image;
   for (std::size_t i = 0; i < kN; ++i) {
     const auto& q = uv[static_cast<std::size_t>(labels[i])];
@@ -262,7 +260,7 @@ bool predict_other_image(const StereoModel& model, const TargetModel& target, co
   } catch (const cv::Exception&) {
     ok = false;
   }
-  if (!ok) return false;
+  if (!ok) return std::nullopt;
   cv::Matx33d Rcv;
   cv::Rodrigues(rvec, Rcv);
   Eigen::Isometry3d cam_T_obj = Eigen::Isometry3d::Identity();
@@ -270,6 +268,27 @@ bool predict_other_image(const StereoModel& model, const TargetModel& target, co
     for (int c = 0; c < 3; ++c) cam_T_obj.linear()(r, c) = Rcv(r, c);
     cam_T_obj.translation()(r) = tvec(r);
   }
+  return cam_T_obj;
+}
+
+// Monocular pose of the target from one image's eight labelled blobs, and the prediction of every disk in
+// the other image. Returns false when PnP fails or the image's own labels are not self-consistent. The pose is
+// cv::solvePnP's IPPE pose, computed by planar_pose_ippe where that is sure to be it (same problem, same
+// solution up to rounding), else by cv::solvePnP itself. object: target.p_f0_hub as OpenCV points.
+bool predict_other_image(const StereoModel& model, const TargetModel& target, const std::array<cv::Point3d, kN>& object,
+                         bool from_left, std::span<const Eigen::Vector2d> uv, const DiskLabels& labels, double gate_px,
+                         std::array<Eigen::Vector2d, kN>& predicted) {
+  const CameraIntrinsics& cam = from_left ? model.left : model.right;
+  std::optional<Eigen::Isometry3d> pose;
+  if (opencv_undistortion_applies(cam)) {
+    PlanarImage normalized;
+    for (std::size_t i = 0; i < kN; ++i)
+      normalized[i] = undistort_like_opencv(cam, uv[static_cast<std::size_t>(labels[i])]);
+    pose = planar_pose_ippe(target.p_f0_hub, normalized);
+  }
+  if (!pose) pose = opencv_ippe(cam, object, uv, labels);
+  if (!pose) return false;
+  const Eigen::Isometry3d& cam_T_obj = *pose;
   double sum_sq = 0.0;
   for (std::size_t i = 0; i < kN; ++i) {
     const Eigen::Vector3d p_cam = cam_T_obj * target.p_f0_hub[i];

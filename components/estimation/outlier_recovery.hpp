@@ -8,8 +8,8 @@
 // residual is the test statistic. Hypotheses, in two stages (the second only when the first decides nothing):
 //   A. both images hold 8 blobs and both match: drop each letter in turn (8 hypotheses of 7 disks);
 //   B. monocular prediction: from each image that holds 8 blobs which match and whose labels are
-//      self-consistent (cv::solvePnP reprojection RMS within the gate), predict where every disk must appear
-//      in the other image and label its blobs by nearest prediction (a blob farther than the gate from every
+//      self-consistent (reprojection RMS of cv::solvePnP's IPPE pose within the gate), predict where every disk must
+//      appear in the other image and label its blobs by nearest prediction (a blob farther than the gate from every
 //      prediction is spurious; a prediction without a blob is the missing disk); plus, when the other image
 //      holds 9 or 10 blobs, every way of removing the extra blobs and matching the remaining 8. An image that
 //      holds 9 or 10 blobs itself predicts from each of its 8-blob subsets that matches and passes the same
@@ -21,8 +21,10 @@
 //   W's. Hypotheses that agree with W are the same answer; among them the one with most disks is returned.
 // Cost, without changing any outcome (docs/matching-and-recovery.md): each blob is undistorted once per sample
 // (by the estimator, shared with recovery) and each left/right blob pair triangulated once and shared by the
-// hypotheses; only the winner is solved with its points' Jacobians; solvePnP is skipped for a labelling whose
-// columns are provably too far from straight lines to pass its gate.
+// hypotheses; a hypothesis is fitted only when a lower bound on its residual does not prove it irrelevant, and
+// only the winner is gathered with its points' Jacobians; the IPPE pose is computed by planar_pose_ippe (the
+// same pose as cv::solvePnP's, without its allocations; cv::solvePnP where that is not sure), and skipped for
+// a labelling whose columns are provably too far from straight lines to pass its gate.
 #include <Eigen/Core>
 
 #include <array>
