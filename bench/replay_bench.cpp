@@ -5,12 +5,15 @@
 // The recording is made at start in a temporary directory: 20,000 StereoCentroids (about 10 minutes at
 // 35 Hz) projected by the virtual installation at poses of a trimmed-flight revolution, with noise, each with
 // the BladeState the estimator gives for it. items_per_second is samples (rows) per second of wall-clock
-// time (UseRealTime: reprocessing decodes on a second thread, which a main-thread CPU timer would not see).
+// time (UseRealTime: reprocessing reads and estimates on other threads, which a main-thread CPU timer would not
+// see; its counter process_cpu_ms is the CPU time of every thread per iteration, which on a loaded machine
+// says more about the cost than the real time).
 #include <benchmark/benchmark.h>
 #include <sqlite3.h>
 #include <unistd.h>
 
 #include <cmath>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -118,6 +121,12 @@ struct Fixture {
   }
 };
 
+double process_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 Fixture& fixture() {
   static Fixture f;
   return f;
@@ -167,12 +176,17 @@ void BM_Reprocess_Recording(benchmark::State& state) {
   rec::RecordingReader reader(fixture().path);
   const auto workers = static_cast<unsigned>(state.range(0));
   std::int64_t samples = 0;
+  const double cpu_start = process_cpu_seconds();
   for (auto _ : state) {
     const auto result = rec::reprocess_recording(reader, false, workers);
     if (result.differing != 0 || result.identical != kSamples) state.SkipWithError("reprocessing differs");
     samples += static_cast<std::int64_t>(result.samples);
   }
   state.SetItemsProcessed(samples);
+  // Kept out of the benchmark's name (MeasureProcessCPUTime would add "/process_time": bench/summarize.py
+  // finds the stage by its name).
+  state.counters["process_cpu_ms"] =
+      benchmark::Counter((process_cpu_seconds() - cpu_start) * 1e3, benchmark::Counter::kAvgIterations);
 }
 BENCHMARK(BM_Reprocess_Recording)->ArgName("workers")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 

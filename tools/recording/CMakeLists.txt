@@ -13,6 +13,7 @@ rsms_add_library(rsms_recording
     replay_publisher.cpp
     recorded_blob_source.cpp
     reprocess.cpp
+    row_range_reader.cpp
     sqlite_db.cpp
     text_format.cpp
   DEPS

@@ -2,7 +2,10 @@
 
 #include "tools/recording/text_format.hpp"
 
+#include <fastcdr/Cdr.h>
+#include <fastcdr/FastBuffer.h>
 #include <fastcdr/exceptions/Exception.h>
+#include <fastcdr/exceptions/NotEnoughMemoryException.h>
 
 #include <cstring>
 #include <stdexcept>
@@ -85,20 +88,42 @@ std::vector<std::uint8_t> serialize(const Sample& sample) {
   return {payload.data, payload.data + payload.length};
 }
 
+}  // namespace
+
+// What the generated PubSubType::deserialize does, without its per-call costs: it wraps the bytes in a
+// FastBuffer and a DDS_CDR Cdr, reads the encapsulation and then the sample; but its construction computes
+// the type's maximum size (a loop over every bounded sequence element) and mallocs a key buffer, and the
+// payload it needs is one more malloc and copy of the bytes. Reading the bytes in place gives the same sample.
 template <typename Sample>
-RecordedSample deserialize(std::span<const std::uint8_t> cdr) {
-  typename PubSubOf<Sample>::type type;
-  eprosima::fastrtps::rtps::SerializedPayload_t payload(static_cast<std::uint32_t>(cdr.size()));
-  if (!cdr.empty()) std::memcpy(payload.data, cdr.data(), cdr.size());
-  payload.length = static_cast<std::uint32_t>(cdr.size());
-  Sample sample;
-  bool ok = false;
-  try {  // generated code catches only NotEnoughMemoryException (DDS-NOTES)
-    ok = type.deserialize(&payload, &sample);
+void from_cdr(std::span<const std::uint8_t> cdr, Sample& into) {
+  // FastBuffer wants a char* that is not null (an empty span may have none), but deserialization only reads.
+  static char no_bytes = 0;
+  char* bytes = cdr.empty() ? &no_bytes : reinterpret_cast<char*>(const_cast<std::uint8_t*>(cdr.data()));
+  eprosima::fastcdr::FastBuffer buffer(bytes, cdr.size());
+  eprosima::fastcdr::Cdr deser(buffer, eprosima::fastcdr::Cdr::DEFAULT_ENDIAN, eprosima::fastcdr::Cdr::DDS_CDR);
+  try {
+    deser.read_encapsulation();
+    into.deserialize(deser);
+  } catch (const eprosima::fastcdr::exception::NotEnoughMemoryException&) {
+    // The generated code turns this one into `false` (DDS-NOTES): the message says how many bytes there were.
+    throw std::runtime_error("malformed CDR bytes (" + std::to_string(cdr.size()) + " bytes)");
   } catch (const eprosima::fastcdr::exception::Exception& e) {
     throw std::runtime_error(std::string("malformed CDR bytes: ") + e.what());
   }
-  if (!ok) throw std::runtime_error("malformed CDR bytes (" + std::to_string(cdr.size()) + " bytes)");
+}
+
+template void from_cdr(std::span<const std::uint8_t>, rsms::StereoCentroids&);
+template void from_cdr(std::span<const std::uint8_t>, rsms::BladeState&);
+template void from_cdr(std::span<const std::uint8_t>, rsms::RotorHarmonics&);
+template void from_cdr(std::span<const std::uint8_t>, rsms::HealthStatus&);
+template void from_cdr(std::span<const std::uint8_t>, rsms::SessionConfiguration&);
+
+namespace {
+
+template <typename Sample>
+RecordedSample deserialize(std::span<const std::uint8_t> cdr) {
+  Sample sample;
+  from_cdr(cdr, sample);
   return sample;
 }
 

@@ -61,5 +61,9 @@ std::string_view table_name(Topic topic);
 std::vector<std::uint8_t> to_cdr(const RecordedSample& sample);
 // Rebuilds the sample of `topic` from its CDR bytes; throws std::runtime_error on malformed bytes.
 RecordedSample from_cdr(Topic topic, std::span<const std::uint8_t> cdr);
+// The same into an existing sample of one of the five types, whose sequences and strings keep their
+// capacity: a loop decoding row after row into one sample allocates nothing once it has seen the largest.
+template <typename Sample>
+void from_cdr(std::span<const std::uint8_t> cdr, Sample& into);
 
 }  // namespace rsms::recording

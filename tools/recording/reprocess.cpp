@@ -6,12 +6,15 @@
 #include <sqlite3.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <future>
+#include <memory>
+#include <mutex>
 #include <optional>
 #include <regex>
 #include <thread>
@@ -23,6 +26,7 @@
 #include "simulation/virtual_installation.hpp"
 #include "tools/recording/ordered_batch_pipeline.hpp"
 #include "tools/recording/recording_writer.hpp"
+#include "tools/recording/row_range_reader.hpp"
 #include "tools/recording/text_format.hpp"
 
 namespace rsms::recording {
@@ -145,18 +149,29 @@ estimation::SampleEstimator estimator_from_session(RecordingReader& reader) {
 
 ReprocessResult reprocess_recording(RecordingReader& reader, bool keep_results, unsigned workers) {
   const estimation::SampleEstimator estimator = estimator_from_session(reader);
+  // The StereoCentroids rows in rec_seq ranges (see below), fixed here before `reader` goes to the thread
+  // reading the BladeState. 128 rows are about half a millisecond of estimation: handing a range over costs
+  // nothing beside that, and the last range leaves a core idle only that long.
+  constexpr std::int64_t kRowsPerRange = 128;
+  const std::vector<RowRange> ranges = row_ranges(reader.database(), Topic::kStereoCentroids, kRowsPerRange);
 
   // What was recorded, by (blade, seq_no): status and angles, from the typed columns (a REAL column holds
   // the double's exact bits; NULL is NaN), which is several times cheaper than decoding every BladeState. Read
-  // on a thread of its own while the first batches are estimated; the comparison waits for it.
+  // on a thread and a connection of its own while the first ranges are estimated; the comparisons wait for
+  // it, but nothing else does (see `compare_when_read`).
   struct Recorded {
     std::string status;
     std::array<double, 3> angles;
   };
   using RecordedMap = std::unordered_map<std::uint64_t, Recorded>;
-  std::future<RecordedMap> recorded_reading = std::async(std::launch::async, [&reader] {
+  std::future<RecordedMap> recorded_reading = std::async(std::launch::async, [path = reader.path()] {
+    RecordingReader own = map_into_memory(path);
     RecordedMap out;
-    Statement q(reader.database(), "SELECT blade_id, seq_no, status, lag_deg, flap_deg, pitch_deg FROM blade_state");
+    {
+      Statement count(own.database(), "SELECT count(*) FROM blade_state");
+      if (count.step()) out.reserve(static_cast<std::size_t>(count.column_int(0)));
+    }
+    Statement q(own.database(), "SELECT blade_id, seq_no, status, lag_deg, flap_deg, pitch_deg FROM blade_state");
     auto real = [&q](int c) { return q.column_type(c) == SQLITE_NULL ? std::nan("") : q.column_double(c); };
     while (q.step()) {
       out[instance_key(static_cast<std::uint16_t>(q.column_int(0)), static_cast<std::uint64_t>(q.column_int(1)))] =
@@ -170,52 +185,110 @@ ReprocessResult reprocess_recording(RecordingReader& reader, bool keep_results, 
     return *recorded_map;
   };
 
-  // Reading and decoding run on one thread with its own read-only connection, estimation on `workers`
-  // threads, and the comparison here, in the order of the rows: each estimate is a pure function of its
-  // sample, so the results are those of a sequential loop whatever the number of threads.
-  using Batch = std::vector<rsms::StereoCentroids>;
-  constexpr std::size_t kBatchSize = 256;
-  using Pipeline = OrderedBatchPipeline<Batch, std::vector<ReprocessedSample>>;
-  const auto produce = [path = reader.path()](const Pipeline::Push& push) {
-    try {
-      RecordingReader own(path);
-      Batch batch;
-      batch.reserve(kBatchSize);
-      bool go_on = true;
-      own.for_each(Topic::kStereoCentroids, [&](Arrival&& a) {
-        batch.push_back(std::get<rsms::StereoCentroids>(std::move(a.sample)));
-        if (batch.size() == kBatchSize) {
-          go_on = push(std::move(batch));
-          batch = {};
-          batch.reserve(kBatchSize);
-        }
-        return go_on;
-      });
-      if (go_on && !batch.empty()) push(std::move(batch));
-    } catch (const RecordingError&) {
-      throw;
-    } catch (const std::exception& e) {  // a malformed row deep in decoding: name the file
-      throw RecordingError(path + ": " + e.what());
+  // Reading, decoding and estimating run on `workers` threads, each on rec_seq ranges of the StereoCentroids
+  // table with a reader of its own; the comparison runs here, in the order of the rows: each estimate is a
+  // pure function of its sample, so the results are those of a sequential loop whatever the number of threads.
+  // A single reading thread feeding the estimating ones made the second core worth only 1.23x (LLR-REC-011's
+  // review): reading and decoding a row cost about a third of estimating it, all of it on one thread. The
+  // ranges are fixed before any is read, so rows that a recorder still writing appends meanwhile are not
+  // read (neither were they by the single reader, whose snapshot was taken at its first row).
+  //
+  // An estimating thread's own reader and buffers, taken for one range and put back: at most `workers` exist.
+  struct Worker {
+    explicit Worker(const std::string& path) : rows(path) {}
+    RowRangeReader<rsms::StereoCentroids> rows;
+    std::vector<estimation::Blob> left, right;  // reused: no allocation per sample
+  };
+  std::mutex idle_mutex;
+  std::vector<std::unique_ptr<Worker>> idle;
+  using Pipeline = OrderedBatchPipeline<RowRange, std::vector<ReprocessedSample>>;
+  const auto produce = [&ranges](const Pipeline::Push& push) {
+    for (const RowRange& range : ranges) {
+      if (!push(RowRange(range))) return;
     }
   };
-  const auto estimate = [&estimator](Batch&& batch) {
-    std::vector<ReprocessedSample> out(batch.size());
-    std::vector<estimation::Blob> left, right;  // reused: no allocation per sample
-    for (std::size_t i = 0; i < batch.size(); ++i) {
-      const rsms::StereoCentroids& c = batch[i];
-      out[i].blade_id = c.blade_id();
-      out[i].seq_no = c.seq_no();
-      if (!c.complete() || !c.left().received() || !c.right().received()) continue;
-      to_estimator_blobs(c.left().blobs(), left);
-      to_estimator_blobs(c.right().blobs(), right);
-      out[i].estimated = true;
-      out[i].estimate = estimator.estimate(left, right);
+  const auto estimate = [&](RowRange&& range) {
+    std::unique_ptr<Worker> worker;
+    {
+      const std::lock_guard lock(idle_mutex);
+      if (!idle.empty()) {
+        worker = std::move(idle.back());
+        idle.pop_back();
+      }
     }
+    if (!worker) worker = std::make_unique<Worker>(reader.path());
+    std::vector<ReprocessedSample> out;
+    // About kRowsPerRange rows; no range holds more rows than rec_seq numbers.
+    out.reserve(static_cast<std::size_t>(std::min<std::int64_t>(range.last - range.first, 2 * kRowsPerRange)));
+    try {
+      worker->rows.for_each(range, [&](const rsms::StereoCentroids& c) {
+        ReprocessedSample& s = out.emplace_back();
+        s.blade_id = c.blade_id();
+        s.seq_no = c.seq_no();
+        if (!c.complete() || !c.left().received() || !c.right().received()) return;
+        to_estimator_blobs(c.left().blobs(), worker->left);
+        to_estimator_blobs(c.right().blobs(), worker->right);
+        s.estimated = true;
+        s.estimate = estimator.estimate(worker->left, worker->right);
+      });
+    } catch (const RecordingError&) {
+      throw;
+    } catch (const std::exception& e) {  // e.g. out of memory: name the file
+      throw RecordingError(reader.path() + ": " + e.what());
+    }
+    const std::lock_guard lock(idle_mutex);
+    idle.push_back(std::move(worker));
     return out;
   };
 
   ReprocessResult result;
   result.digest = 14695981039346656037ULL;
+  // What an estimate is compared with the recording by.
+  struct Comparand {
+    std::uint16_t blade_id;
+    std::uint64_t seq_no;
+    estimation::SampleStatus status;
+    estimation::BladeAngles angles;
+  };
+  const auto compare_with_recorded = [&](const Comparand& c) {
+    const auto found = recorded().find(instance_key(c.blade_id, c.seq_no));
+    if (found == recorded().end()) return;
+    const Recorded& r = found->second;
+    ++result.compared;
+    // An INVALID sample's angles must not be used, and the estimation stage publishes them as NaN: for
+    // INVALID the status is what must agree.
+    const bool invalid = c.status == estimation::SampleStatus::kInvalid;
+    const bool same =
+        r.status == estimation::to_string(c.status) &&
+        (invalid || (same_bits(r.angles[0], c.angles.lag_deg) && same_bits(r.angles[1], c.angles.flap_deg) &&
+                     same_bits(r.angles[2], c.angles.pitch_deg)));
+    if (same) {
+      ++result.identical;
+    } else {
+      ++result.differing;
+      if (result.first_differences.size() < 5) {
+        result.first_differences.push_back("blade " + std::to_string(c.blade_id) + " seq " + std::to_string(c.seq_no) +
+                                           ": recorded " + r.status + " flap " + format_double(r.angles[1]) +
+                                           ", reprocessed " + estimation::to_string(c.status) + " flap " +
+                                           format_double(c.angles.flap_deg));
+      }
+    }
+  };
+  // Until the recorded BladeState are read, the comparands wait here (in order, so the first differences
+  // are still the first): neither the estimating threads nor the digest and the counts wait for the
+  // comparison. Past kMaxNotYetCompared (a few MB) the comparison does wait, which bounds the memory.
+  constexpr std::size_t kMaxNotYetCompared = 1 << 16;
+  std::vector<Comparand> not_yet_compared;
+  const auto compare_when_read = [&](const Comparand& c) {
+    if (!recorded_map && not_yet_compared.size() < kMaxNotYetCompared &&
+        recorded_reading.wait_for(std::chrono::seconds(0)) != std::future_status::ready) {
+      not_yet_compared.push_back(c);
+      return;
+    }
+    for (const Comparand& waiting : not_yet_compared) compare_with_recorded(waiting);
+    not_yet_compared = {};
+    compare_with_recorded(c);
+  };
   auto compare = [&](ReprocessedSample&& out) {
     ++result.samples;
     if (!out.estimated) {
@@ -226,29 +299,7 @@ ReprocessResult reprocess_recording(RecordingReader& reader, bool keep_results, 
     ++result.estimated;
     ++result.by_status[static_cast<std::size_t>(out.estimate.status)];
     result.digest = digest_estimate(result.digest, out.blade_id, out.seq_no, out.estimate);
-    const auto found = recorded().find(instance_key(out.blade_id, out.seq_no));
-    if (found != recorded().end()) {
-      const Recorded& r = found->second;
-      ++result.compared;
-      const auto& a = out.estimate.angles;
-      // An INVALID sample's angles must not be used, and the estimation stage publishes them as NaN: for
-      // INVALID the status is what must agree.
-      const bool invalid = out.estimate.status == estimation::SampleStatus::kInvalid;
-      const bool same = r.status == estimation::to_string(out.estimate.status) &&
-                        (invalid || (same_bits(r.angles[0], a.lag_deg) && same_bits(r.angles[1], a.flap_deg) &&
-                                     same_bits(r.angles[2], a.pitch_deg)));
-      if (same) {
-        ++result.identical;
-      } else {
-        ++result.differing;
-        if (result.first_differences.size() < 5) {
-          result.first_differences.push_back(
-              "blade " + std::to_string(out.blade_id) + " seq " + std::to_string(out.seq_no) + ": recorded " +
-              r.status + " flap " + format_double(r.angles[1]) + ", reprocessed " +
-              estimation::to_string(out.estimate.status) + " flap " + format_double(a.flap_deg));
-        }
-      }
-    }
+    compare_when_read({out.blade_id, out.seq_no, out.estimate.status, out.estimate.angles});
     if (keep_results) result.results.push_back(std::move(out));
   };
   Pipeline::run(
@@ -257,7 +308,10 @@ ReprocessResult reprocess_recording(RecordingReader& reader, bool keep_results, 
         for (auto& s : batch) compare(std::move(s));
       },
       workers == 0 ? std::max(1u, std::thread::hardware_concurrency()) : workers, 8);
-  recorded();  // a recording without samples: its BladeState table must still have been readable
+  // The comparands still waiting; and a recording without samples: its BladeState table must still have
+  // been readable.
+  for (const Comparand& waiting : not_yet_compared) compare_with_recorded(waiting);
+  recorded();
   return result;
 }
 

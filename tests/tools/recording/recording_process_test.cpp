@@ -507,7 +507,7 @@ TEST(ReplayProcess, ReprocessRebuildsTheEstimatorFromAVirtualRigSession) {
 TEST(ReplayProcess, ReprocessGivesTheSameResultsInTheSameOrderWithOneOrManyThreads) {
   RSMS_VERIFIES("LLR-REC-013", "LLR-REC-008");
   TempDir dir;
-  // Nearly three batches of 256 (with the spurious-blob, incomplete and INVALID samples in the first): what
+  // Several ranges of rows (with the spurious-blob, incomplete and INVALID samples in the first): what
   // matters is that order and bits do not depend on the number of threads.
   write_estimation_recording(dir, dir.file("est.sqlite"), 700);
   rec::RecordingReader reader(dir.file("est.sqlite"));
@@ -524,5 +524,20 @@ TEST(ReplayProcess, ReprocessGivesTheSameResultsInTheSameOrderWithOneOrManyThrea
     ASSERT_EQ(one.results[i].seq_no, static_cast<std::uint64_t>(i));
     EXPECT_EQ(rec::digest_estimate(0, 0, i, many.results[i].estimate),
               rec::digest_estimate(0, 0, i, one.results[i].estimate));
+  }
+  // And they are those of the plainest sequential loop: every row read back in order, estimated on this thread.
+  const auto estimator = rec::estimator_from_session(reader);
+  const auto rows = reader.all<rsms::StereoCentroids>();
+  ASSERT_EQ(rows.size(), many.results.size());
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const auto& c = rows[i];
+    ASSERT_EQ(many.results[i].blade_id, c.blade_id());
+    ASSERT_EQ(many.results[i].seq_no, c.seq_no());
+    const bool complete = c.complete() && c.left().received() && c.right().received();
+    ASSERT_EQ(many.results[i].estimated, complete) << i;
+    if (!complete) continue;
+    const auto e =
+        estimator.estimate(rec::to_estimator_blobs(c.left().blobs()), rec::to_estimator_blobs(c.right().blobs()));
+    EXPECT_EQ(rec::digest_estimate(0, 0, i, many.results[i].estimate), rec::digest_estimate(0, 0, i, e)) << i;
   }
 }
