@@ -279,13 +279,9 @@ bool predict_other_image(const StereoModel& model, const TargetModel& target, co
                          bool from_left, std::span<const Eigen::Vector2d> uv, const DiskLabels& labels, double gate_px,
                          std::array<Eigen::Vector2d, kN>& predicted) {
   const CameraIntrinsics& cam = from_left ? model.left : model.right;
-  std::optional<Eigen::Isometry3d> pose;
-  if (opencv_undistortion_applies(cam)) {
-    PlanarImage normalized;
-    for (std::size_t i = 0; i < kN; ++i)
-      normalized[i] = undistort_like_opencv(cam, uv[static_cast<std::size_t>(labels[i])]);
-    pose = planar_pose_ippe(target.p_f0_hub, normalized);
-  }
+  PlanarImage pixels;
+  for (std::size_t i = 0; i < kN; ++i) pixels[i] = uv[static_cast<std::size_t>(labels[i])];
+  std::optional<Eigen::Isometry3d> pose = planar_pose_ippe(cam, target.p_f0_hub, pixels);
   if (!pose) pose = opencv_ippe(cam, object, uv, labels);
   if (!pose) return false;
   const Eigen::Isometry3d& cam_T_obj = *pose;

@@ -5,8 +5,8 @@
 // ~1 us. Recovery's gates and predictions read this pose, so it has to be OpenCV's pose: each step below is
 // the same mathematical problem OpenCV solves, hence the same solution up to rounding (the test compares the
 // two on noisy, mislabelled and displaced images; they agree to ~1e-11), and where the answer is not sure to
-// be the same (two IPPE solutions fitting almost equally well, degenerate geometry, a camera matrix with skew)
-// planar_pose_ippe returns nothing and the caller asks cv::solvePnP as before.
+// be the same (two IPPE solutions fitting almost equally well, degenerate geometry, a target not flat to
+// rounding, a camera matrix with skew) planar_pose_ippe returns nothing and the caller asks cv::solvePnP.
 //   1. cv::undistortPoints' normalised coordinates: five fixed-point iterations (undistort_like_opencv; not
 //      lens_model's converged Newton: IPPE is given what OpenCV gives it, bit for bit);
 //   2. the object in a canonical frame: its centroid at the origin, its plane z = 0;
@@ -15,7 +15,8 @@
 //      distance sqrt(2)) with the last row of H of unit norm, solved by eliminating the other six entries;
 //   4. IPPE (Collins & Bartoli 2014) at the canonical origin: the two rotations whose projection has the
 //      homography's Jacobian there, the translation of each by linear least squares over all points, and the
-//      one with the smaller reprojection error.
+//      one with the smaller reprojection error in normalised coordinates (cv::solvePnP gives IPPE the
+//      undistorted points: it ranks them there).
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
@@ -83,11 +84,17 @@ inline Normalised normalise(const std::array<Eigen::Vector2d, kPlanarPosePoints>
 
 }  // namespace planar_pose_detail
 
-// object: the target's points (any frame, planar); normalized: their images, undistort_like_opencv of each
-// pixel. Returns object -> camera, or nothing where cv::solvePnP must decide (see above).
-inline std::optional<Eigen::Isometry3d> planar_pose_ippe(const PlanarObject& object, const PlanarImage& normalized) {
+// object: the target's points (any frame, flat); pixels: their images (distorted pixels) in `camera`. Returns
+// object -> camera as cv::solvePnP(object, pixels, K, D, rvec, tvec, false, SOLVEPNP_IPPE) does, or nothing
+// where cv::solvePnP must decide (see above).
+inline std::optional<Eigen::Isometry3d> planar_pose_ippe(const CameraIntrinsics& camera, const PlanarObject& object,
+                                                         const PlanarImage& pixels) {
   using planar_pose_detail::normalise;
   constexpr std::size_t n = kPlanarPosePoints;
+  if (!opencv_undistortion_applies(camera)) return std::nullopt;
+  // 1. What cv::solvePnP gives IPPE.
+  PlanarImage normalized;
+  for (std::size_t i = 0; i < n; ++i) normalized[i] = undistort_like_opencv(camera, pixels[i]);
   // 2. Canonical frame: rows of Rc are the plane's axes (largest spread first) and its normal.
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
   for (const auto& p : object) centroid += p;
@@ -160,8 +167,11 @@ inline std::optional<Eigen::Isometry3d> planar_pose_ippe(const PlanarObject& obj
       std::sqrt(0.5 * (ata00 + ata11 + std::sqrt((ata00 - ata11) * (ata00 - ata11) + 4 * ata01 * ata01)));
   if (!(gamma > 0.0) || !std::isfinite(gamma)) return std::nullopt;
   const Eigen::Matrix2d Q = Am / gamma;
-  const double b1 = std::sqrt(std::max(0.0, 1 - Q.col(0).squaredNorm()));
-  const double b2 = (Q.col(0).dot(Q.col(1)) <= 0 ? 1.0 : -1.0) * std::sqrt(std::max(0.0, 1 - Q.col(1).squaredNorm()));
+  // 1 - |column|^2 >= 0 in exact arithmetic; near 0 rounding decides whether OpenCV's square root is NaN.
+  const double b1_sq = 1 - Q.col(0).squaredNorm(), b2_sq = 1 - Q.col(1).squaredNorm();
+  if (!(b1_sq > 1e-12) || !(b2_sq > 1e-12)) return std::nullopt;
+  const double b1 = std::sqrt(b1_sq);
+  const double b2 = (Q.col(0).dot(Q.col(1)) <= 0 ? 1.0 : -1.0) * std::sqrt(b2_sq);
   std::array<Eigen::Isometry3d, 2> pose;
   std::array<double, 2> sum_sq{};
   for (std::size_t s = 0; s < 2; ++s) {
@@ -189,8 +199,9 @@ inline std::optional<Eigen::Isometry3d> planar_pose_ippe(const PlanarObject& obj
     pose[s].linear() = R * Rc;
     pose[s].translation() = t - pose[s].linear() * centroid;
   }
-  // OpenCV keeps the solution of the smaller error (compared in float): too close to call, let it decide.
-  if (!(std::abs(sum_sq[0] - sum_sq[1]) > 1e-5 * std::max(sum_sq[0], sum_sq[1]))) return std::nullopt;
+  // OpenCV keeps the solution of the smaller error (normalised coordinates, compared in float): too close to
+  // call, it decides.
+  if (!(std::abs(sum_sq[0] - sum_sq[1]) > 1e-4 * std::max(sum_sq[0], sum_sq[1]))) return std::nullopt;
   const Eigen::Isometry3d& best = sum_sq[1] < sum_sq[0] ? pose[1] : pose[0];
   if (!best.matrix().allFinite()) return std::nullopt;
   return best;

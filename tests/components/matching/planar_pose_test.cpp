@@ -84,11 +84,9 @@ TEST(PlanarPose, IsCvSolvePnPIppeOnNoisyMislabelledAndDisplacedImages) {
           ++opencv_failed;
           continue;
         }
-        estimation::PlanarImage normalized;
-        for (std::size_t i = 0; i < image.size(); ++i) {
-          normalized[i] = estimation::undistort_like_opencv(cam, {image[i].x, image[i].y});
-        }
-        const auto pose = estimation::planar_pose_ippe(target.p_f0_hub, normalized);
+        estimation::PlanarImage pixels;
+        for (std::size_t i = 0; i < image.size(); ++i) pixels[i] = {image[i].x, image[i].y};
+        const auto pose = estimation::planar_pose_ippe(cam, target.p_f0_hub, pixels);
         if (!pose) {
           ++declined;  // recovery asks cv::solvePnP then
           continue;
@@ -123,11 +121,17 @@ TEST(PlanarPose, DeclinesWhereTheGeometryDecidesNothing) {
   for (std::size_t i = 0; i < line.size(); ++i) {
     line[i] = {10.0 * static_cast<double>(i), 0.0, 0.0};
     non_planar[i] = {10.0 * static_cast<double>(i % 4), 20.0 * static_cast<double>(i / 4), (i % 3 == 0) ? 5.0 : 0.0};
-    image[i] = {0.01 * static_cast<double>(i), 0.02 * static_cast<double>(i % 4)};
+    image[i] = {300.0 + 5.0 * static_cast<double>(i), 200.0 + 9.0 * static_cast<double>(i % 4)};
   }
-  EXPECT_FALSE(estimation::planar_pose_ippe(line, image).has_value());
-  EXPECT_FALSE(estimation::planar_pose_ippe(non_planar, image).has_value());
-  estimation::CameraIntrinsics skewed;
+  estimation::CameraIntrinsics cam;
+  cam.K << 800, 0, 320, 0, 800, 240, 0, 0, 1;
+  EXPECT_FALSE(estimation::planar_pose_ippe(cam, line, image).has_value());
+  EXPECT_FALSE(estimation::planar_pose_ippe(cam, non_planar, image).has_value());
+  estimation::CameraIntrinsics skewed = cam;
   skewed.K(0, 1) = 0.5;
   EXPECT_FALSE(estimation::opencv_undistortion_applies(skewed));
+  estimation::PlanarObject flat{};
+  for (std::size_t i = 0; i < flat.size(); ++i)
+    flat[i] = {30.0 * static_cast<double>(i % 4), 60.0 * static_cast<double>(i / 4), 0.0};
+  EXPECT_FALSE(estimation::planar_pose_ippe(skewed, flat, image).has_value());
 }
