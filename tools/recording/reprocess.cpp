@@ -165,7 +165,7 @@ ReprocessResult reprocess_recording(RecordingReader& reader, bool keep_results, 
   };
   using RecordedMap = std::unordered_map<std::uint64_t, Recorded>;
   std::future<RecordedMap> recorded_reading = std::async(std::launch::async, [path = reader.path()] {
-    RecordingReader own = map_into_memory(path);
+    RecordingReader own = open_for_one_pass(path);
     RecordedMap out;
     {
       Statement count(own.database(), "SELECT count(*) FROM blade_state");

@@ -4,10 +4,10 @@
 
 namespace rsms::recording {
 
-RecordingReader map_into_memory(const std::string& path) {
+RecordingReader open_for_one_pass(const std::string& path) {
   RecordingReader reader(path);
-  // SQLite caps it at its compile-time maximum (2 GB unless built otherwise); beyond that it reads again.
-  reader.database().exec("PRAGMA mmap_size = 1099511627776");
+  // Enough for the B-tree path of a scan (three or four levels here) and the statement's other pages.
+  reader.database().exec("PRAGMA cache_size = 64");
   return reader;
 }
 

@@ -14,10 +14,12 @@
 
 namespace rsms::recording {
 
-// A reader whose connection reads the file through a memory map rather than a pread() per page: a page
-// is then read without a system call and a copy, which was a tenth of reprocessing's time. Safe for a
-// recording: SQLite maps only what the file holds, and a recording is never truncated while being read.
-RecordingReader map_into_memory(const std::string& path);
+// A reader for a pass over many rows, each page read once: its connection keeps a page cache of 64 pages
+// rather than SQLite's 2 MB. Each page read then lands in a buffer already in use instead of fresh memory,
+// whose first touch (a page fault) costs about as much as the read itself on the build machine's VM.
+// rsms_replay_bench, reprocessing's CPU over all threads: 121 ms with 64 pages, 135 ms with 2 MB, 137-142 ms
+// with the file memory-mapped (each page a first touch).
+RecordingReader open_for_one_pass(const std::string& path);
 
 // first <= rec_seq < last.
 struct RowRange {
@@ -37,7 +39,7 @@ class RowRangeReader {
 
   // Opens `path` read-only (RecordingReader's checks).
   explicit RowRangeReader(const std::string& path)
-      : reader_(map_into_memory(path)),
+      : reader_(open_for_one_pass(path)),
         select_(reader_.database(), "SELECT rec_seq, cdr FROM " + std::string(table_name(kTopic)) +
                                         " WHERE rec_seq >= ?1 AND rec_seq < ?2 ORDER BY rec_seq") {}
 
