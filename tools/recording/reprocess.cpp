@@ -150,9 +150,10 @@ estimation::SampleEstimator estimator_from_session(RecordingReader& reader) {
 ReprocessResult reprocess_recording(RecordingReader& reader, bool keep_results, unsigned workers) {
   const estimation::SampleEstimator estimator = estimator_from_session(reader);
   // The StereoCentroids rows in rec_seq ranges (see below), fixed here before `reader` goes to the thread
-  // reading the BladeState. 128 rows are about half a millisecond of estimation: handing a range over costs
-  // nothing beside that, and the last range leaves a core idle only that long.
-  constexpr std::int64_t kRowsPerRange = 128;
+  // reading the BladeState. 512 rows are about 2 ms of estimation: handing a range over (a wake-up, a new
+  // read transaction, a B-tree seek) is small beside that, and the last range leaves a core idle at most that
+  // long. rsms_replay_bench: 3-4 ms less CPU per 20,000 samples than ranges of 128 rows.
+  constexpr std::int64_t kRowsPerRange = 512;
   const std::vector<RowRange> ranges = row_ranges(reader.database(), Topic::kStereoCentroids, kRowsPerRange);
 
   // What was recorded, by (blade, seq_no): status and angles, from the typed columns (a REAL column holds
