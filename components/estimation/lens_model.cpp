@@ -22,26 +22,69 @@ DistortedPoint distort_normalized(const DistortionCoefficients& D, const Eigen::
   return out;
 }
 
-NormalizedPoint undistort_pixel(const CameraIntrinsics& camera, const Eigen::Vector2d& uv) {
-  constexpr int kMaxIterations = 20;
-  constexpr double kStopResidual = 1e-15;       // normalised units; ~1e-12 px
-  constexpr double kConvergedResidual = 1e-10;  // ~1e-7 px: good for any use downstream
-  const double fx = camera.K(0, 0), fy = camera.K(1, 1);
-  const Eigen::Vector2d target((uv.x() - camera.K(0, 2)) / fx, (uv.y() - camera.K(1, 2)) / fy);
-  NormalizedPoint out;
-  Eigen::Vector2d xy = target;  // the distortion is a small perturbation of the identity
-  DistortedPoint d = distort_normalized(camera.D, xy);
-  double residual = (d.xy_distorted - target).lpNorm<Eigen::Infinity>();
-  for (int i = 0; i < kMaxIterations && residual > kStopResidual; ++i) {
+namespace {
+
+constexpr int kMaxIterations = 20;
+constexpr double kStopResidual = 1e-15;       // normalised units; ~1e-12 px
+constexpr double kConvergedResidual = 1e-10;  // ~1e-7 px: good for any use downstream
+
+// Newton's method on one pixel, one step at a time, so that undistort_pixels can advance two pixels in
+// lockstep (their dependency chains, a division each step, then overlap in the processor).
+struct Newton {
+  Eigen::Vector2d target;
+  Eigen::Vector2d xy;
+  DistortedPoint d;
+  double residual;
+  int iterations = 0;
+
+  Newton(const CameraIntrinsics& camera, const Eigen::Vector2d& uv)
+      : target((uv.x() - camera.K(0, 2)) / camera.K(0, 0), (uv.y() - camera.K(1, 2)) / camera.K(1, 1)),
+        xy(target),  // the distortion is a small perturbation of the identity
+        d(distort_normalized(camera.D, xy)),
+        residual((d.xy_distorted - target).lpNorm<Eigen::Infinity>()) {}
+
+  bool running() const { return iterations < kMaxIterations && residual > kStopResidual; }
+
+  void step(const CameraIntrinsics& camera) {
     xy -= d.jacobian.inverse() * (d.xy_distorted - target);
     d = distort_normalized(camera.D, xy);
     residual = (d.xy_distorted - target).lpNorm<Eigen::Infinity>();
+    ++iterations;
   }
-  out.xy = xy;
-  out.converged = std::isfinite(residual) && residual <= kConvergedResidual;
-  // d(xy)/d(uv) = (d(uv)/d(xy))^-1 = (d(distorted)/d(xy))^-1 * diag(1/fx, 1/fy).
-  out.d_xy_d_uv = d.jacobian.inverse() * Eigen::Vector2d(1.0 / fx, 1.0 / fy).asDiagonal();
-  return out;
+
+  NormalizedPoint result(const CameraIntrinsics& camera) const {
+    NormalizedPoint out;
+    out.xy = xy;
+    out.converged = std::isfinite(residual) && residual <= kConvergedResidual;
+    // d(xy)/d(uv) = (d(uv)/d(xy))^-1 = (d(distorted)/d(xy))^-1 * diag(1/fx, 1/fy).
+    out.d_xy_d_uv = d.jacobian.inverse() * Eigen::Vector2d(1.0 / camera.K(0, 0), 1.0 / camera.K(1, 1)).asDiagonal();
+    return out;
+  }
+};
+
+}  // namespace
+
+NormalizedPoint undistort_pixel(const CameraIntrinsics& camera, const Eigen::Vector2d& uv) {
+  Newton n(camera, uv);
+  while (n.running()) n.step(camera);
+  return n.result(camera);
+}
+
+void undistort_pixels(const CameraIntrinsics& camera, std::span<const Eigen::Vector2d> uv,
+                      std::span<NormalizedPoint> out) {
+  std::size_t i = 0;
+  for (; i + 1 < uv.size(); i += 2) {
+    Newton a(camera, uv[i]), b(camera, uv[i + 1]);
+    for (;;) {
+      const bool ra = a.running(), rb = b.running();
+      if (!ra && !rb) break;
+      if (ra) a.step(camera);
+      if (rb) b.step(camera);
+    }
+    out[i] = a.result(camera);
+    out[i + 1] = b.result(camera);
+  }
+  if (i < uv.size()) out[i] = undistort_pixel(camera, uv[i]);
 }
 
 ProjectedPoint project_to_pixel(const CameraIntrinsics& camera, const Eigen::Vector3d& p_cam) {

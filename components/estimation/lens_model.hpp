@@ -7,6 +7,8 @@
 // cv::projectPoints.
 #include <Eigen/Core>
 
+#include <span>
+
 #include "components/estimation/stereo_model.hpp"
 
 namespace rsms::estimation {
@@ -32,6 +34,11 @@ struct NormalizedPoint {
 // precision over the whole image) where the fixed point needs dozens near the corners, and it yields the
 // Jacobian the uncertainty propagation needs at no extra cost.
 NormalizedPoint undistort_pixel(const CameraIntrinsics& camera, const Eigen::Vector2d& uv);
+
+// undistort_pixel of each uv[i] into out[i] (out at least as long as uv), bit for bit; two pixels at a time,
+// so that their Newton iterations overlap (an estimate undistorts sixteen).
+void undistort_pixels(const CameraIntrinsics& camera, std::span<const Eigen::Vector2d> uv,
+                      std::span<NormalizedPoint> out);
 
 // Projects p_cam (mm, camera frame, z > 0) to a distorted pixel; also d(uv)/d(p_cam) (px/mm).
 struct ProjectedPoint {

@@ -26,7 +26,7 @@ inline UndistortedBlobs undistort_blobs(const CameraIntrinsics& camera, std::spa
   }
   UndistortedBlobs out;
   out.uv = uv;
-  for (std::size_t i = 0; i < uv.size(); ++i) out.n[i] = undistort_pixel(camera, uv[i]);
+  undistort_pixels(camera, uv, out.n);
   return out;
 }
 

@@ -103,5 +103,31 @@ TEST(LensModel, ReportsNonConvergenceWhereTheModelFolds) {
   EXPECT_FALSE(undistort_pixel(cam, Eigen::Vector2d(320.0 + 0.5 * 600.0, 240.0)).converged);
 }
 
+// undistort_pixels advances two pixels at a time for speed: each must still come out bit for bit as
+// undistort_pixel gives it, whatever its partner (an odd count, a pixel that does not converge, one that
+// converges at once).
+TEST(LensModel, UndistortingPixelsTogetherIsUndistortingEachBitForBit) {
+  RSMS_VERIFIES("LLR-EST-006", "LLR-EST-012");
+  const StereoModel m = testing::make_test_rig();
+  CameraIntrinsics folding;
+  folding.K << 600.0, 0.0, 320.0, 0.0, 600.0, 240.0, 0.0, 0.0, 1.0;
+  folding.D << -0.9, 0.0, 0.0, 0.0, 0.0;
+  for (const CameraIntrinsics* cam : {&m.left, &m.right, static_cast<const CameraIntrinsics*>(&folding)}) {
+    std::vector<Eigen::Vector2d> uv = image_grid(m, 16.0);
+    uv.emplace_back(cam->K(0, 2), cam->K(1, 2));   // the centre: no iteration at all
+    uv.emplace_back(cam->K(0, 2) + 300.0, 240.0);  // where `folding` folds over (no convergence)
+    for (std::size_t count : {std::size_t{1}, std::size_t{2}, std::size_t{7}, uv.size()}) {
+      std::vector<NormalizedPoint> together(count);
+      undistort_pixels(*cam, std::span(uv.data() + uv.size() - count, count), together);
+      for (std::size_t i = 0; i < count; ++i) {
+        const NormalizedPoint alone = undistort_pixel(*cam, uv[uv.size() - count + i]);
+        ASSERT_EQ(together[i].converged, alone.converged);
+        ASSERT_TRUE(together[i].xy == alone.xy) << uv[uv.size() - count + i].transpose();
+        ASSERT_TRUE(together[i].d_xy_d_uv == alone.d_xy_d_uv);
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace rsms::estimation
