@@ -18,6 +18,7 @@ add_library(rsms_fuzz_support STATIC
   fuzz_input_file.cpp
   ${PROJECT_SOURCE_DIR}/components/estimation/config_error.cpp
   ${PROJECT_SOURCE_DIR}/components/estimation/file_storage_reader.cpp
+  ${PROJECT_SOURCE_DIR}/components/estimation/yaml_subset.cpp
   ${PROJECT_SOURCE_DIR}/components/estimation/target_model.cpp)
 target_include_directories(rsms_fuzz_support PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(rsms_fuzz_support PRIVATE -fsanitize=fuzzer-no-link ${rsms_fuzz_sanitizers})

@@ -10,13 +10,11 @@
 
 #include "components/estimation/config_error.hpp"
 #include "fuzz/fuzz_input_file.hpp"
-#include "fuzz/opencv_known_hangs.hpp"
 
 namespace rsms::fuzz {
 
 template <class Load, class Check>
 int fuzz_loader(const std::uint8_t* data, std::size_t size, Load load, Check check) {
-  if (opencv_known_hang(data, size)) return -1;  // not kept in the corpus
   static FuzzInputFile input;
   static FuzzInputFile scratch;
   input.write(data, size);

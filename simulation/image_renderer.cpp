@@ -9,6 +9,7 @@
 #include <random>
 #include <stdexcept>
 
+#include "components/estimation/file_storage_reader.hpp"
 #include "simulation/centroid_projector.hpp"
 
 namespace rsms::simulation {
@@ -129,13 +130,7 @@ std::string_view sun_position_name(SunPosition sun) {
 }
 
 RenderConfig load_render_config(const std::string& path) {
-  cv::FileStorage fs;
-  try {
-    fs.open(path, cv::FileStorage::READ);
-  } catch (const cv::Exception& e) {
-    throw std::runtime_error(path + ": cannot parse: " + e.what());
-  }
-  if (!fs.isOpened()) throw std::runtime_error(path + ": cannot open the render configuration");
+  const cv::FileStorage fs = estimation::open_for_reading(path, "the render configuration keys (simulation/docs)");
   RenderConfig c;
   const auto leds = read_list(fs, path, "led_positions_hub_mm", 3, 48, -1000.0, 1000.0);
   for (std::size_t i = 0; i < leds.size(); i += 3)

@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "components/estimation/file_storage_reader.hpp"
+
 namespace rsms::simulation {
 namespace {
 
@@ -81,13 +83,7 @@ Eigen::Isometry3d camera_pose_looking_at(const Eigen::Vector3d& position_hub, co
 }
 
 VirtualInstallation load_virtual_installation(const std::string& path) {
-  cv::FileStorage fs;
-  try {
-    fs.open(path, cv::FileStorage::READ);
-  } catch (const cv::Exception& e) {
-    throw std::runtime_error(path + ": cannot parse: " + e.what());
-  }
-  if (!fs.isOpened()) throw std::runtime_error(path + ": cannot open the virtual rig file");
+  const cv::FileStorage fs = estimation::open_for_reading(path, "the virtual rig keys (simulation/docs)");
 
   VirtualInstallation rig;
   const int width = static_cast<int>(read_number(fs, path, "image_width", 16, 10000));

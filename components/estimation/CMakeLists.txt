@@ -17,6 +17,7 @@ rsms_add_library(rsms_estimation
     target_file.cpp
     target_model.cpp
     triangulator.cpp
+    yaml_subset.cpp
   DEPS
     Eigen3::Eigen
     opencv_core

@@ -4,11 +4,42 @@
 #include <cmath>
 #include <cstdio>
 #include <exception>
+#include <fstream>
 #include <utility>
 
 #include "components/estimation/config_error.hpp"
+#include "components/estimation/yaml_subset.hpp"
 
 namespace rsms::estimation {
+namespace {
+
+// Reads `path` whole and gives its text to OpenCV only when it is inside the YAML subset of yaml_subset.hpp: OpenCV
+// 4.6's parser hangs or crashes on some damaged files (LLR-BLD-007), which must be refused with their line instead.
+cv::FileStorage parse_checked_yaml(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ConfigError(path, "", "cannot be opened", "", "a readable YAML file");
+  std::string text;  // up to one byte more than allowed: a longer file is refused
+  char chunk[4096];
+  while (text.size() <= kMaxYamlFileBytes && in.read(chunk, sizeof chunk).gcount() > 0)
+    text.append(chunk, static_cast<std::size_t>(in.gcount()));
+  if (text.size() > kMaxYamlFileBytes) text.resize(kMaxYamlFileBytes + 1);
+  if (in.bad()) throw ConfigError(path, "", "cannot be read", "", "a readable YAML file");
+  if (const auto v = find_yaml_subset_violation(text)) {
+    throw ConfigError(path, "", "is not in the YAML that RSMS reads",
+                      "line " + std::to_string(v->line) + ", column " + std::to_string(v->column) + ": " + v->problem,
+                      v->expected);
+  }
+  cv::FileStorage fs;
+  try {
+    fs.open(text, cv::FileStorage::READ | cv::FileStorage::MEMORY | cv::FileStorage::FORMAT_YAML);
+  } catch (const std::exception& e) {  // cv::Exception, and what the parser lets escape (std::length_error)
+    throw ConfigError(path, "", "is not a valid OpenCV YAML file", e.what(), "");
+  }
+  if (!fs.isOpened()) throw ConfigError(path, "", "is not a valid OpenCV YAML file", "", "");
+  return fs;
+}
+
+}  // namespace
 
 std::string format_number(double value) {
   if (std::isnan(value)) return "nan";  // printf may say "-nan"; the sign of a NaN means nothing
@@ -17,17 +48,7 @@ std::string format_number(double value) {
   return buffer;
 }
 
-FileStorageReader::FileStorageReader(std::string path) : path_(std::move(path)) {
-  try {
-    storage_.open(path_, cv::FileStorage::READ | cv::FileStorage::FORMAT_YAML);
-  } catch (const cv::Exception& e) {
-    throw ConfigError(path_, "", "is not a valid OpenCV FileStorage YAML file", e.err, "");
-  } catch (const std::exception& e) {
-    // OpenCV's parser lets some damaged files escape as std::length_error (found by fuzz/).
-    throw ConfigError(path_, "", "is not a valid OpenCV FileStorage YAML file", e.what(), "");
-  }
-  if (!storage_.isOpened()) throw ConfigError(path_, "", "cannot be opened", "", "a readable YAML file");
-}
+FileStorageReader::FileStorageReader(std::string path) : path_(std::move(path)), storage_(parse_checked_yaml(path_)) {}
 
 void FileStorageReader::reject_unknown_keys(std::initializer_list<std::string_view> allowed) const {
   const cv::FileNode root = storage_.root();
@@ -119,13 +140,7 @@ cv::Mat FileStorageReader::read_matrix(const std::string& key, int rows, int col
 }
 
 cv::FileStorage open_for_reading(const std::string& path, const std::string& keys) {
-  cv::FileStorage fs;
-  try {
-    fs.open(path, cv::FileStorage::READ);
-  } catch (const std::exception& e) {  // cv::Exception, and what the parser lets escape (std::length_error)
-    throw ConfigError(path, "", "cannot be read", "", "an OpenCV YAML file (" + std::string(e.what()) + ")");
-  }
-  if (!fs.isOpened()) throw ConfigError(path, "", "cannot be read", "", "an OpenCV YAML file");
+  cv::FileStorage fs = parse_checked_yaml(path);
   if (!fs.root().isMap() && !fs.root().empty())
     throw ConfigError(path, "", "is not a map of keys", "", "a map of " + keys);
   return fs;

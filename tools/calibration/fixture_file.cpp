@@ -57,7 +57,7 @@ FixtureSpec load_fixture(const std::string& path) {
                       "an orthonormal rotation with det 1 within 1e-6 and a last row 0 0 0 1");
   }
   spec.nominal_hub_T_left.matrix() = T;
-  cv::FileStorage fs(path, cv::FileStorage::READ);
+  const cv::FileStorage fs = estimation::open_for_reading(path, "target, nominal_hub_T_left, threshold and views");
   if (!fs["threshold"].empty()) {
     spec.threshold = reader.read_int("threshold");
     if (spec.threshold < 1 || spec.threshold > 255) {
