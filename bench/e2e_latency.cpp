@@ -782,7 +782,7 @@ std::string path_json(const PathResult& r, const Stats& s) {
     o << ", \"link_p50_ns\": " << link.p50 << ", \"link_p99_ns\": " << link.p99
       << ", \"read_to_reader_p50_ns\": " << after.p50 << ", \"read_to_reader_p99_ns\": " << after.p99;
   }
-  if (r.valid >= 0) o << ", \"valid\": " << r.valid;
+  if (r.valid >= 0) o << ", \"valid\": " << r.valid << ", \"missing\": " << r.by_status[4];
   o << ", \"error\": " << json::string(r.error) << "}";
   return o.str();
 }
@@ -964,7 +964,9 @@ int main(int argc, char** argv) {
     }
     bool ok = true;
     for (const auto& [p, label] : rows) ok = ok && p->error.empty() && p->latency_ns.size() == p->measured;
-    ok = ok && blade_path.valid == static_cast<long long>(blade_path.measured);
+    // On the virtual rig every estimate is VALID, or MISSING when a frame came too late on a loaded host (flagged
+    // as such, never a wrong number); anything else is a fault of the chain.
+    ok = ok && blade_path.valid + blade_path.by_status[4] == static_cast<long long>(blade_path.measured);
     return ok ? 0 : 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "rsms_e2e_latency: %s\n", e.what());

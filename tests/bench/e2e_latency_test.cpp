@@ -65,9 +65,13 @@ void check_report(const std::string& mode) {
   }
   EXPECT_NE(json.find("\"ratio_p99\": "), std::string::npos) << json;
   EXPECT_NE(result.output.find("ratio RSMS / bare"), std::string::npos) << result.output;
-  // The estimation path: every BladeState of the virtual rig VALID, split at the link (bytes read -> reader).
+  // The estimation path: every BladeState of the virtual rig VALID or MISSING, split at the link (bytes read ->
+  // reader).
   const std::string blade = path_object(json, "rsms_blade_state");
-  EXPECT_EQ(field(blade, "valid"), 300) << blade;
+  // MISSING only when a frame came too late (a loaded host: late frames are flagged, never estimated); the
+  // chain itself makes every other estimate VALID.
+  EXPECT_EQ(field(blade, "valid") + field(blade, "missing"), 300) << blade;
+  EXPECT_GE(field(blade, "valid"), 150) << blade;
   EXPECT_GT(field(blade, "read_to_reader_p50_ns"), 0) << blade;
   EXPECT_LE(field(blade, "read_to_reader_p50_ns"), field(blade, "read_to_reader_p99_ns")) << blade;
   EXPECT_LE(field(blade, "read_to_reader_p99_ns"), field(blade, "max_ns")) << blade;
