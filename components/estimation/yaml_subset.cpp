@@ -8,7 +8,6 @@ namespace {
 
 constexpr std::size_t kMaxLineBytes = 4096;
 constexpr std::size_t kMaxIndent = 64;
-constexpr int kMaxEntriesPerLine = 4;
 constexpr std::size_t kMaxFlowDepth = 8;
 constexpr std::size_t kMaxKeyBytes = 255;
 constexpr std::string_view kMatrixTag = "!!opencv-matrix";
@@ -89,6 +88,10 @@ class Checker {
   std::size_t flow_column() const { return flow_.front().column; }
 
  private:
+  struct Level {
+    std::size_t indent;
+    bool entry;  // a list ("- " lines); else a map (key lines)
+  };
   struct Opened {
     char bracket;
     int line;
@@ -126,29 +129,72 @@ class Checker {
     return at;
   }
 
-  // A line of block context: indentation, "- " entries, then `key:` and a value, or a value after an entry.
+  // A line of block context: indentation, at most one "- " entry, then `key:` and a value, or a value after the
+  // entry. The indentation must follow the structure (place()): OpenCV's parser never returns on some files whose
+  // indentation does not (found by fuzz/).
   void block() {
     std::size_t at = skip_spaces(0);
     if (at > kMaxIndent) {
       fail(at, "an indentation of " + std::to_string(at) + " spaces", "at most " + std::to_string(kMaxIndent));
     }
-    int entries = 0;
-    while (at_or_end(at) == '-' && (at + 1 == line_.size() || line_[at + 1] == ' ')) {
-      if (++entries > kMaxEntriesPerLine)
-        fail(at, "a fifth \"- \" on one line", "at most " + std::to_string(kMaxEntriesPerLine));
-      at = skip_spaces(at + 1);
-    }
     if (at == line_.size()) return;
     if (line_[at] == '#') return comment(at);
+    const std::size_t indent = at;
+    const bool entry = starts_entry(at);
+    place(indent, entry);
+    if (entry) {
+      at = skip_spaces(at + 1);
+      if (starts_entry(at)) fail(at, "a second \"- \" on one line", "one list entry per line");
+      if (at == line_.size()) return expect_child();
+      if (line_[at] == '#') {
+        expect_child();
+        return comment(at);
+      }
+    }
     if (const std::size_t after = key_end(at); after != 0) {
+      if (entry) levels_.push_back({at, false});  // "- key: value": a map inside the entry, at the key's column
       at = skip_spaces(after);
-      if (at == line_.size()) return;
-      if (line_[at] == '#') return comment(at);
-    } else if (entries == 0) {
+      if (at == line_.size()) return expect_child();
+      if (line_[at] == '#') {
+        expect_child();
+        return comment(at);
+      }
+    } else if (!entry) {
       fail(at, "a line that is not `key: value` (" + describe(line_[at]) + ")",
            "`key: value`, `key:`, a \"- \" entry, a comment, or the inside of [ ] or { }");
     }
+    if (line_.substr(at, kMatrixTag.size()) == kMatrixTag) expect_child();  // its rows, cols, dt and data follow
     value(at);
+  }
+
+  bool starts_entry(std::size_t at) const {
+    return at_or_end(at) == '-' && (at + 1 == line_.size() || line_[at + 1] == ' ');
+  }
+
+  void expect_child() { child_expected_ = true; }
+
+  // Where a line at `indent` (a list entry or a key) stands in the block structure: at the indentation of an
+  // open level and of the same kind (entries among entries, keys among keys), or deeper than the line above
+  // when that line opened a node (`key:`, `key: !!opencv-matrix`, a lone "-"). The first line is at column 1.
+  void place(std::size_t indent, bool entry) {
+    while (!levels_.empty() && levels_.back().indent > indent) levels_.pop_back();
+    const bool deeper = levels_.empty() || levels_.back().indent < indent;
+    const bool child_expected = child_expected_;
+    child_expected_ = false;
+    if (levels_.empty() && indent != 0) fail(indent, "a first line indented", "the first key at column 1");
+    if (deeper) {
+      if (!child_expected) {
+        fail(indent, "an indentation of " + std::to_string(indent) + " spaces",
+             "the indentation of a line above (" + std::to_string(levels_.back().indent) +
+                 "), deeper only under `key:` or a lone \"-\"");
+      }
+      levels_.push_back({indent, entry});
+      return;
+    }
+    if (levels_.back().entry != entry) {
+      fail(indent, entry ? "a list entry among keys" : "a key among list entries",
+           "one kind of line at one indentation");
+    }
   }
 
   // When a key ("name:" followed by a space or the end of the line) starts at `at`, the index after its colon;
@@ -274,6 +320,8 @@ class Checker {
   std::string_view line_;
   int number_ = 0;
   std::vector<Opened> flow_;
+  std::vector<Level> levels_;
+  bool child_expected_ = true;  // the top level is the first line's
 };
 
 }  // namespace

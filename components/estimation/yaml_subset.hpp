@@ -7,8 +7,11 @@
 // enough for every file the project reads or writes:
 //   - the first line is "%YAML:1.0" (or "%YAML 1.0"), the second may be "---"; there is no other document marker;
 //   - printable ASCII, with UTF-8 only inside comments and double-quoted strings; no tab, no NUL; LF or CRLF;
-//   - every other line is blank, a comment, `key: value` or `key:` after spaces and up to four "- " sequence
-//     entries, a "- value" entry, or continues a [ ] or { } flow collection opened above;
+//   - every other line is blank, a comment, `key: value` or `key:` after spaces and at most one "- " list entry,
+//     a "- value" entry, or continues a [ ] or { } flow collection opened above;
+//   - the indentation follows the structure: the first key at column 1, a line at the indentation of an open
+//     level and of its kind (keys among keys, entries among entries), deeper only under `key:`, a lone "-" or
+//     !!opencv-matrix (OpenCV's parser never returns on some files whose indentation does not);
 //   - a key is an identifier; a value is a plain scalar (letters, digits, spaces and _ . + - / ( ) =), a
 //     double-quoted string closed on its line (escapes \" and \\), the tag !!opencv-matrix, or a flow
 //     collection (at most 8 deep, closed before the end of the file);

@@ -66,7 +66,7 @@ TEST(YamlSubset, AcceptsEveryConstructOfTheProjectsFiles) {
       "  -\n"
       "    kind: sun\n"
       "  - { kind: rpm_step, to: 1.5 }\n"
-      "  - - nested\n"
+      "  - nested\n"
       "empty:\n"
       "\r\n"
       "last: 1";
@@ -132,7 +132,7 @@ TEST(YamlSubset, RefusesWhatLiesOutsideAtItsLineAndColumn) {
       {"%YAML:1.0\n   cols: 3\0\0 1"s, 2, 11, "a control character (byte 0x00)"},
       {"%YAML:1.0\n\ta: 1\n", 2, 1, "a tab"},
       {"%YAML:1.0\na: 1\rb: 2\n", 2, 5, "a carriage return"},
-      {"%YAML:1.0\n   row4999999995 cols: 2\n", 2, 4, "not `key: value`"},
+      {"%YAML:1.0\na:\n   row4999999995 cols: 2\n", 3, 4, "not `key: value`"},
       {"%YAML:1.0\na: x, y\n", 2, 5, "',' in a plain value"},
       {"%YAML:1.0\na: x:y\n", 2, 5, "':' in a plain value"},
       {"%YAML:1.0\na: \xc2\xb0\n", 2, 4, "byte 0xc2"},
@@ -150,7 +150,13 @@ TEST(YamlSubset, RefusesWhatLiesOutsideAtItsLineAndColumn) {
       {"%YAML:1.0\na: [1,\n  2\nb: 3\n", 4, 2, "':' inside '['"},
       {"%YAML:1.0\nb: 1\na: [1,\n  2\n", 3, 4, "never closed"},
       {"%YAML:1.0\na: [[[[[[[[[1]]]]]]]]]\n", 2, 12, "a ninth nested"},
-      {"%YAML:1.0\n- - - - - 1\n", 2, 9, "a fifth"},
+      {"%YAML:1.0\n- - 1\n", 2, 3, "a second \"- \""},
+      {"%YAML:1.0\n    -     -    -     -       -0\n-\n    -       -\n", 2, 5, "a first line indented"},
+      {"%YAML:1.0\na: 1\n  b: 2\n", 3, 3, "an indentation of 2 spaces"},
+      {"%YAML:1.0\na:\n  b: 1\n - c\n", 4, 2, "an indentation of 1 spaces"},
+      {"%YAML:1.0\na:\n  - 1\n  b: 2\n", 4, 3, "a key among list entries"},
+      {"%YAML:1.0\na: 1\n- 2\n", 3, 1, "a list entry among keys"},
+      {"%YAML:1.0\na:\n  - x: 1\n      y: 2\n", 4, 7, "an indentation of 6 spaces"},
       {"%YAML:1.0\n" + std::string(65, ' ') + "a: 1\n", 2, 66, "an indentation of 65"},
       {"%YAML:1.0\na: " + std::string(5000, '1') + "\n", 2, 4097, "a line of 5003 bytes"},
       {"%YAML:1.0\na: 1\n" + std::string(kMaxYamlFileBytes, '#'), 1, 1, "a file of"},
