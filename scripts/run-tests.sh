@@ -5,7 +5,7 @@
 #   3. every libFuzzer target for a bounded time (fuzz/run into build-fuzz/; $RSMS_FUZZ_SECONDS each, 60)
 # Every phase runs even when an earlier one failed (CI shows everything at once); the exit status is 1 if any
 # failed. A summary with each phase's time and result comes last.
-#   scripts/run-tests.sh             all three phases (CI: about 30 min estimated on a quiet 2-core machine with a warm ccache)
+#   scripts/run-tests.sh             all three phases (CI: 16 min measured on a quiet 2-core machine with a warm ccache)
 #   scripts/run-tests.sh --quick     phase 1 only (the developer's quick path; or RSMS_QUICK=1)
 #   scripts/run-tests.sh --sanitize  phase 2 only
 #   scripts/run-tests.sh --fuzz      phase 3 only
