@@ -5,6 +5,7 @@
 
 #include <vector>
 
+#include "components/acquisition/crc16.hpp"
 #include "components/acquisition/frame_codec.hpp"
 #include "components/acquisition/stereo_assembler.hpp"
 
@@ -43,6 +44,26 @@ void BM_DecodeFrames(benchmark::State& state) {
   if (decoder.counters().frames_rejected() != 0) state.SkipWithError("decoder rejected a valid frame");
 }
 BENCHMARK(BM_DecodeFrames);
+
+// Peer: CRC-16 over the same stream in the same chunks, the floor of any decoder that checks every frame (the
+// decoder also finds the frame boundaries, checks the lengths and fields and builds the frames).
+void BM_DecodeFrames_Crc16Only(benchmark::State& state) {
+  std::vector<std::byte> stream;
+  for (std::uint32_t i = 0; i < 1000; ++i) {
+    std::byte buf[kMaxFrameBytes];
+    const std::size_t n = encode_frame(eight_blob_frame(i), buf);
+    stream.insert(stream.end(), buf, buf + n);
+  }
+  for (auto _ : state) {
+    std::uint16_t crc = kCrc16Init;
+    for (std::size_t at = 0; at < stream.size(); at += 4096)
+      crc = crc16_ibm3740_update(crc, {stream.data() + at, std::min<std::size_t>(4096, stream.size() - at)});
+    benchmark::DoNotOptimize(crc);
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * 1000);
+  state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * stream.size()));
+}
+BENCHMARK(BM_DecodeFrames_Crc16Only);
 
 // Scaling (issue 9 item 2): the same 1000-frame stream with 8 to 32 blobs per frame (the link's maximum).
 void BM_DecodeFrames_BlobCount(benchmark::State& state) {

@@ -136,6 +136,32 @@ void BM_HarmonicsRevolution7(benchmark::State& state) {
 }
 BENCHMARK(BM_HarmonicsRevolution7);
 
+// Peer: the same three fits (mean and harmonic_count_for(7) harmonics of lag, flap and pitch over the 7 azimuths)
+// as generic dense least squares, Eigen's column-pivoting QR on the design matrix, without the checks.
+void BM_HarmonicsRevolution7_EigenLeastSquares(benchmark::State& state) {
+  constexpr int kSamples = 7;
+  const int harmonics = harmonic_count_for(kSamples);
+  Eigen::VectorXd psi(kSamples);
+  Eigen::MatrixXd angles(kSamples, 3);
+  for (int k = 0; k < kSamples; ++k) {
+    psi(k) = 2.0 * std::numbers::pi * k / kSamples;
+    angles.row(k) << -3.0 + 0.3 * std::cos(psi(k)), 4.0 - std::cos(psi(k)), 8.0 - 2.0 * std::sin(psi(k));
+  }
+  for (auto _ : state) {
+    Eigen::MatrixXd design(kSamples, 1 + 2 * harmonics);
+    for (int k = 0; k < kSamples; ++k) {
+      design(k, 0) = 1.0;
+      for (int n = 1; n <= harmonics; ++n) {
+        design(k, 2 * n - 1) = std::cos(n * psi(k));
+        design(k, 2 * n) = std::sin(n * psi(k));
+      }
+    }
+    const Eigen::MatrixXd coefficients = design.colPivHouseholderQr().solve(angles);
+    benchmark::DoNotOptimize(coefficients.data());
+  }
+}
+BENCHMARK(BM_HarmonicsRevolution7_EigenLeastSquares);
+
 }  // namespace
 
 BENCHMARK_MAIN();
