@@ -23,14 +23,20 @@ CameraFrame eight_blob_frame(std::uint32_t counter, std::uint8_t camera = 0) {
   return f;
 }
 
-// 1000 back-to-back 8-blob frames (61 bytes each), fed in 4 kB chunks like serial reads.
-void BM_DecodeFrames(benchmark::State& state) {
+// 1000 back-to-back 8-blob frames (61 bytes each).
+std::vector<std::byte> thousand_frame_stream() {
   std::vector<std::byte> stream;
   for (std::uint32_t i = 0; i < 1000; ++i) {
     std::byte buf[kMaxFrameBytes];
     const std::size_t n = encode_frame(eight_blob_frame(i), buf);
     stream.insert(stream.end(), buf, buf + n);
   }
+  return stream;
+}
+
+// The 1000-frame stream fed in 4 kB chunks like serial reads.
+void BM_DecodeFrames(benchmark::State& state) {
+  const std::vector<std::byte> stream = thousand_frame_stream();
   std::uint64_t sum = 0;
   FrameDecoder decoder([&sum](const CameraFrame& f) { sum += f.frame_counter; });
   for (auto _ : state) {
@@ -48,12 +54,7 @@ BENCHMARK(BM_DecodeFrames);
 // Peer: CRC-16 over the same stream in the same chunks, the floor of any decoder that checks every frame (the
 // decoder also finds the frame boundaries, checks the lengths and fields and builds the frames).
 void BM_DecodeFrames_Crc16Only(benchmark::State& state) {
-  std::vector<std::byte> stream;
-  for (std::uint32_t i = 0; i < 1000; ++i) {
-    std::byte buf[kMaxFrameBytes];
-    const std::size_t n = encode_frame(eight_blob_frame(i), buf);
-    stream.insert(stream.end(), buf, buf + n);
-  }
+  const std::vector<std::byte> stream = thousand_frame_stream();
   for (auto _ : state) {
     std::uint16_t crc = kCrc16Init;
     for (std::size_t at = 0; at < stream.size(); at += 4096)
