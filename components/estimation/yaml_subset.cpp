@@ -145,20 +145,12 @@ class Checker {
     if (entry) {
       at = skip_spaces(at + 1);
       if (starts_entry(at)) fail(at, "a second \"- \" on one line", "one list entry per line");
-      if (at == line_.size()) return expect_child();
-      if (line_[at] == '#') {
-        expect_child();
-        return comment(at);
-      }
+      if (ends_opening_a_node(at)) return;
     }
     if (const std::size_t after = key_end(at); after != 0) {
       if (entry) levels_.push_back({at, false});  // "- key: value": a map inside the entry, at the key's column
       at = skip_spaces(after);
-      if (at == line_.size()) return expect_child();
-      if (line_[at] == '#') {
-        expect_child();
-        return comment(at);
-      }
+      if (ends_opening_a_node(at)) return;
     } else if (!entry) {
       fail(at, "a line that is not `key: value` (" + describe(line_[at]) + ")",
            "`key: value`, `key:`, a \"- \" entry, a comment, or the inside of [ ] or { }");
@@ -172,6 +164,15 @@ class Checker {
   }
 
   void expect_child() { child_expected_ = true; }
+
+  // Nothing but an optional comment from `at` on: the line opened a node (`key:`, a lone "-") whose content, if
+  // any, follows on deeper lines.
+  bool ends_opening_a_node(std::size_t at) {
+    if (at < line_.size() && line_[at] != '#') return false;
+    expect_child();
+    if (at < line_.size()) comment(at);
+    return true;
+  }
 
   // Where a line at `indent` (a list entry or a key) stands in the block structure: at the indentation of an
   // open level and of the same kind (entries among entries, keys among keys), or deeper than the line above
