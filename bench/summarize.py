@@ -2,7 +2,8 @@
 """Turns the raw outputs of bench/run into results.json and BENCHMARKS.md (issue 9 item 3, LLR-BENCH-002).
 
 Inputs (--raw DIR): one Google Benchmark JSON per program (<program>.json), the latency tool's JSON per mode
-(e2e_latency_<mode>.json) and the acquisition throughput tool's text (acquisition_throughput.txt).
+(e2e_latency_<mode>.json), the acquisition throughput tool's text (acquisition_throughput.txt), and the memory
+run's RSS samples and summary (memory_rss.csv, memory_run.json).
 
 results.json: {"machine": {...}, "stages": [{"name", "benchmark", "median_ns", "p99_ns", "peer", "peer_median_ns",
 "ratio", "peers": [...]}], "scaling": [...], "targets": [...]}. Times are medians over the repetitions of
@@ -242,6 +243,46 @@ def chain_scaling_of(raw):
     return rows
 
 
+def memory_of(raw):
+    """`rsms run` over the memory run: RSS every 5 s (memory_rss.csv) and the run's own summary."""
+    csv_path, summary_path = raw / "memory_rss.csv", raw / "memory_run.json"
+    if not csv_path.exists():
+        return None
+    samples = []
+    for line in csv_path.read_text().splitlines()[1:]:
+        t, kb = line.split(",")
+        samples.append((int(t), int(kb)))
+    summary = json.loads(summary_path.read_text()) if summary_path.exists() else {}
+    kb = summary.get("memory_kb", {})
+    duration = samples[-1][0] if samples else 0
+    # Growth once warm: the last sample against the first after a minute (start-up, discovery and the first
+    # revolutions' allocations are done by then), and the least-squares slope over the same span.
+    warm = [(t, k) for t, k in samples if t >= 60]
+    after_minute = [k for _, k in warm]
+    slope = None
+    if len(warm) >= 3:
+        n = len(warm)
+        mt = sum(t for t, _ in warm) / n
+        mk = sum(k for _, k in warm) / n
+        den = sum((t - mt) ** 2 for t, _ in warm)
+        slope = sum((t - mt) * (k - mk) for t, k in warm) / den * 60 if den else 0.0
+    return {
+        "name": "rsms run on the virtual rig (the main job): resident memory",
+        "duration_s": duration,
+        "samples": samples,
+        "rss_first_kb": samples[0][1] if samples else None,
+        "rss_after_60s_kb": after_minute[0] if after_minute else None,
+        "rss_end_kb": samples[-1][1] if samples else None,
+        "rss_min_after_60s_kb": min(after_minute) if after_minute else None,
+        "rss_max_after_60s_kb": max(after_minute) if after_minute else None,
+        "growth_after_60s_kb": after_minute[-1] - after_minute[0] if after_minute else None,
+        "slope_after_60s_kb_per_min": slope,
+        "peak_kb": kb.get("peak"),
+        "run_growth_after_10s_kb": kb.get("rss_growth_after_10s"),
+        "triggers": summary.get("triggers"),
+    }
+
+
 def run(cmd, cwd=None):
     try:
         return subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, check=False).stdout.strip()
@@ -286,7 +327,12 @@ def find(stages, benchmark):
     return next((s for s in stages if s["benchmark"] == benchmark), None)
 
 
-def targets_of(stages, latency, chain=()):
+# Flat: the main job's resident memory grows by less than this from its first minute to the end of 10 minutes
+# (allocator pages come and go by a few hundred kB; a leak of one record per sample would be megabytes).
+FLAT_GROWTH_KB = 1024
+
+
+def targets_of(stages, latency, chain=(), memory=None):
     """The numbers of issue 9 with pass or short."""
     out = []
 
@@ -353,6 +399,16 @@ def targets_of(stages, latency, chain=()):
     rate = 20000 / (v * 1e-9) if v else None  # the bench's recording holds 20,000 samples
     add("Replay reprocessing >= 200,000 samples/s", f"{rate / 1e3:,.0f} k samples/s" if rate else "not measured",
         rate >= 2e5 if rate else None, "BM_Reprocess_Recording/workers:0 (20,000 samples)")
+    if memory and memory["growth_after_60s_kb"] is not None:
+        full = memory["duration_s"] >= 595
+        add("Memory of `rsms run` over 10 minutes: peak, and flat (< 1 MiB growth after the first minute)",
+            f"peak {memory['peak_kb'] or 0:,} kB; growth {memory['growth_after_60s_kb']:+,} kB from 60 s to "
+            f"{memory['duration_s']} s (slope {memory['slope_after_60s_kb_per_min'] or 0:+.1f} kB/min)",
+            memory["growth_after_60s_kb"] < FLAT_GROWTH_KB if full else None,
+            f"rsms run --duration {memory['duration_s']}, VmRSS every 5 s"
+            + ("" if full else " (shorter than 10 min: not judged)"))
+    else:
+        add("Memory of `rsms run` over 10 minutes: peak, and flat", "not measured", None, "rsms run (bench/run)")
     return out
 
 
@@ -474,6 +530,19 @@ def markdown(results, quick, wall_s, results_path):
                          f"{r['core_percent'] or 0:.0f} % | {r['core_percent_per_blade'] or 0:.3f} % | "
                          f"{r['cpu_us_per_frame'] or 0:.1f} | {r['missing']} | {r['valid']}/{r['samples']} | "
                          f"{'PASSED' if r['passed'] else 'FAILED (saturated)'} |")
+    mem = results.get("memory")
+    if mem and mem["samples"]:
+        lines += ["", "## Memory: `rsms run` (issue 9 item 4)", "",
+                  f"The main job on the virtual rig for {mem['duration_s']} s ({mem['triggers'] or 0:,} triggers), its "
+                  "resident memory (VmRSS) read from /proc every 5 s; peak = the kernel's high-water mark (VmHWM) "
+                  "at the end.", "",
+                  "| first sample | after 60 s | end | min / max after 60 s | peak | growth after 60 s | slope after 60 s |",
+                  "| ---: | ---: | ---: | ---: | ---: | ---: | ---: |",
+                  f"| {mem['rss_first_kb']:,} kB | {mem['rss_after_60s_kb'] or 0:,} kB | {mem['rss_end_kb']:,} kB | "
+                  f"{mem['rss_min_after_60s_kb'] or 0:,} / {mem['rss_max_after_60s_kb'] or 0:,} kB | {mem['peak_kb'] or 0:,} kB | "
+                  f"{mem['growth_after_60s_kb'] if mem['growth_after_60s_kb'] is not None else 0:+,} kB | "
+                  f"{mem['slope_after_60s_kb_per_min'] or 0:+.1f} kB/min |", "",
+                  "RSS per minute (kB): " + ", ".join(f"{k:,}" for t, k in mem["samples"] if t % 60 < 5) + "."]
     for table in results["scaling"]:
         lines += ["", f"## Scaling: {table['name']}", ""]
         if table["peer"]:
@@ -528,8 +597,9 @@ def main():
         "throughput": throughput_of(args.raw),
         "scaling": scaling_of(gb),
         "chain_scaling": chain_scaling_of(args.raw),
+        "memory": memory_of(args.raw),
     }
-    results["targets"] = targets_of(stages, latency, results["chain_scaling"])
+    results["targets"] = targets_of(stages, latency, results["chain_scaling"], results["memory"])
     args.results.parent.mkdir(parents=True, exist_ok=True)
     args.results.write_text(json.dumps(results, indent=1) + "\n")
     try:

@@ -25,6 +25,23 @@ nanoseconds plausible(std::int64_t record_ns, nanoseconds now) {
 
 const char* const kCameraUnits[2] = {"camera-L", "camera-R"};
 
+HealthLevel from_wire(rsms::health_state::HealthState state) {
+  switch (state) {
+    case rsms::health_state::OK:
+      return HealthLevel::kOk;
+    case rsms::health_state::DEGRADED:
+      return HealthLevel::kDegraded;
+    case rsms::health_state::FAILED:
+      return HealthLevel::kFailed;
+    case rsms::health_state::STALE:
+      return HealthLevel::kStale;
+  }
+  return HealthLevel::kStale;
+}
+
+// units_[3..5]: the units the acquisition's own process also publishes (kAcquisitionSelf).
+constexpr std::size_t kFirstAcquisitionUnit = 3;
+
 }  // namespace
 
 struct HealthComponent::Unit {
@@ -86,7 +103,8 @@ HealthComponent::HealthComponent(platform::Strand strand, dds::DdsParticipant& p
   }
   for (const char* name : {kCameraUnits[0], kCameraUnits[1], "trigger"}) {
     units_.push_back(std::make_unique<Unit>());
-    units_.back()->component = "acquisition";
+    units_.back()->component =
+        options_.publication == Publication::kAcquisitionUnits ? kAcquisitionSelf : "acquisition";
     units_.back()->name = name;
   }
 }
@@ -122,6 +140,7 @@ void HealthComponent::count(const rsms::StereoCentroids& record, nanoseconds now
   ++acquisition_.records;
   ++(complete ? acquisition_.paired : acquisition_.missing);
   centroids_bus_.data(now);
+  last_record_at_ = now;
   const nanoseconds trigger_time = plausible(record.trigger_time_ns(), now);
   const nanoseconds frame_time = plausible(record.frame_bytes_time_ns(), now);
   trigger_watchdog_.arrived(trigger_time);
@@ -214,6 +233,43 @@ void HealthComponent::subscribe(dds::DdsParticipant& participant,
   states_ = std::make_unique<dds::TypedReader<BladeStatePubSubType>>(
       participant, dds::kBladeStateTopic,
       dds::TypedReader<BladeStatePubSubType>::Handlers{[this](rsms::BladeState&& s) { post(std::move(s)); }, on_event});
+  // The acquisition's own reports of its units (its own writes, and other health processes', are not).
+  acquisition_reports_ = std::make_unique<dds::TypedReader<HealthStatusPubSubType>>(
+      participant, dds::kHealthStatusTopic,
+      dds::TypedReader<HealthStatusPubSubType>::Handlers{[this](rsms::HealthStatus&& h) {
+                                                           if (h.component_name() != kAcquisitionSelf) return;
+                                                           boost::asio::post(strand_, [this, h = std::move(h)] {
+                                                             acquisition_report(h, steady_now());
+                                                           });
+                                                         },
+                                                         {}});
+}
+
+// Held for two of the acquisition's windows (it publishes every unit once per window): one periodic publication
+// may be lost before this component falls back to its own verdict from the records.
+void HealthComponent::acquisition_report(const rsms::HealthStatus& h, nanoseconds now) {
+  for (std::size_t i = kFirstAcquisitionUnit; i < units_.size(); ++i) {
+    if (h.unit_name() != units_[i]->name) continue;
+    nanoseconds window = options_.window;
+    for (const auto& c : h.counters()) {
+      if (c.name() == "window_ms" && c.value() > 0) window = std::chrono::milliseconds(c.value());
+    }
+    Report& r = reports_[i - kFirstAcquisitionUnit];
+    r.assessment = {from_wire(h.state()), h.reason().to_string()};
+    r.valid_until = now + 2 * window;
+    r.heard = true;
+    if (running_) evaluate(now, false);  // the fast signal is passed on at once, not at the next tick
+    return;
+  }
+}
+
+Assessment HealthComponent::followed(std::size_t index, const Assessment& own, bool records_come, nanoseconds now) {
+  const Report& r = reports_[index - kFirstAcquisitionUnit];
+  const bool follow = r.heard && now <= r.valid_until && records_come;
+  units_[index]->counters.push_back({"from_acquisition", follow ? 1 : 0});
+  if (!follow) return own;
+  return {r.assessment.level,
+          r.assessment.reason.empty() ? std::string() : std::string(kAcquisitionSelf) + ": " + r.assessment.reason};
 }
 
 void HealthComponent::bus_event(const dds::BusEvent& event, const std::string& writer_name) {
@@ -511,9 +567,23 @@ void HealthComponent::evaluate(nanoseconds now, bool periodic) {
              std::chrono::duration_cast<std::chrono::milliseconds>(camera_watchdogs_[c].silent_for(now)).count())}};
   }
 
+  // The acquisition's own report of a unit wins over the records' (slower) verdict while it holds and records
+  // still come (one arrived within the trigger timeout: an acquisition gone silent is judged from here again).
+  // Their arrival, not their trigger times: with a camera stalled a record closes 60 ms after its trigger.
+  const bool all = options_.publication == Publication::kAll;
+  const bool records_come = last_record_at_ && now - *last_record_at_ <= options_.watchdogs.trigger_timeout;
+  for (std::size_t i = kFirstAcquisitionUnit; i < units_.size(); ++i) {
+    if (all && acquisition_reports_) {
+      assessments[i] = followed(i, assessments[i], records_come, now);
+    } else if (!all) {
+      units_[i]->counters.push_back({"window_ms", static_cast<std::uint64_t>(options_.window.count())});
+    }
+  }
+
   // Periodic: every unit, component-level first (acquisition, estimation), then the rest. On change: a unit
   // never published counts as OK, so nothing is published before the first window unless something is wrong.
-  for (std::size_t i = 0; i < units_.size(); ++i) {
+  // In the acquisition's own process only its units.
+  for (std::size_t i = all ? 0 : kFirstAcquisitionUnit; i < units_.size(); ++i) {
     Unit& unit = *units_[i];
     const Assessment& a = assessments[i];
     const bool changed = a.level != unit.level || reason_signature(a.reason) != unit.signature;

@@ -10,11 +10,13 @@
 //    HealthStatus whose state or reason (numbers aside) changed is published at once; the external watchdog
 //    is stroked from here, only while every ping is answered within its fatal threshold.
 // The HealthStatus it keeps: component "acquisition" and "estimation" (unit ""), "health" (its own loop), and
-// units "camera-L", "camera-R" and "trigger" of "acquisition".
+// units "camera-L", "camera-R" and "trigger" of "acquisition". In the acquisition's own process
+// (Publication::kAcquisitionUnits) it publishes only those three units, under the component kAcquisitionSelf.
 // It counts the StereoCentroids records (acquisition) and BladeState samples (estimation) handed to it, from the
 // bus or directly by the components of the same process. When it takes BladeState from the bus it also follows
 // the liveliness of every BladeState writer (writer_liveliness.hpp) and the bus's deadline-missed and
-// sample-lost reports on BladeState and StereoCentroids, the writer named.
+// sample-lost reports on BladeState and StereoCentroids, the writer named, and the acquisition's own reports of
+// its units (kAcquisitionSelf), which its units camera-L, camera-R and trigger then follow.
 #include <boost/asio/steady_timer.hpp>
 
 #include <array>
@@ -85,8 +87,19 @@ struct WatchdogOptions {
   std::chrono::milliseconds stroke_period{100};  // the external watchdog's stroke period
 };
 
+// The component name under which the acquisition's own process publishes the units it judges from the
+// acquisition's counters (camera-L, camera-R, trigger): a subscriber tells that report from the one a health
+// process derives from the StereoCentroids records ("acquisition/camera-L").
+inline constexpr const char* kAcquisitionSelf = "acquisition-self";
+
+// What the component publishes. kAll: every component and unit (rsms health, rsms run). kAcquisitionUnits: in the
+// acquisition's own process (rsms acquisition --publish), only camera-L, camera-R and trigger, as kAcquisitionSelf,
+// each with the counter window_ms (its periodic publication period).
+enum class Publication { kAll, kAcquisitionUnits };
+
 struct HealthComponentOptions {
   std::chrono::milliseconds window{1000};  // > 0; also the span of the sliding-window monitors
+  Publication publication = Publication::kAll;
   WindowThresholds thresholds;
   WatchdogOptions watchdogs;
   CameraThresholds cameras;
@@ -117,9 +130,12 @@ class HealthComponent {
   // A snapshot of the acquisition's counters (any thread).
   void post(const AcquisitionSnapshot& snapshot);
   // Also take StereoCentroids and BladeState from the bus (health in its own process), and follow the
-  // BladeState writers' liveliness and both topics' deadlines and lost samples. Reader callbacks only post to
-  // the strand. `on_bus_change` (optional) is called on the strand with one line per change of a writer's
-  // liveliness, before the HealthStatus it causes.
+  // BladeState writers' liveliness and both topics' deadlines and lost samples. Also take the acquisition's own
+  // HealthStatus of camera-L, camera-R and trigger (kAcquisitionSelf): while the last one of a unit was heard
+  // within two of its windows (its window_ms) and records still come (one within the trigger timeout), that unit
+  // is published as the acquisition reports it (counter from_acquisition 1), else from the records. Reader
+  // callbacks only post to the strand. `on_bus_change` (optional) is called on the strand with one line per
+  // change of a writer's liveliness, before the HealthStatus it causes.
   void subscribe(dds::DdsParticipant& participant, std::function<void(const std::string&)> on_bus_change = {});
 
   // Before start(). Ping `strand` (the strand of component "acquisition" or "estimation": the thresholds of
@@ -170,6 +186,9 @@ class HealthComponent {
   void count(const rsms::StereoCentroids& record, std::chrono::nanoseconds now);
   void snapshot(const AcquisitionSnapshot& s);
   void bus_event(const dds::BusEvent& event, const std::string& writer_name);
+  void acquisition_report(const rsms::HealthStatus& h, std::chrono::nanoseconds now);
+  // The acquisition's own report of unit `index` (3..5) in place of `own`, when it is to be followed.
+  Assessment followed(std::size_t index, const Assessment& own, bool records_come, std::chrono::nanoseconds now);
   WindowCounts acquisition_window() const;
   WindowCounts estimation_window() const;
   Assessment ping_assessment(const std::string& component, std::chrono::nanoseconds now) const;
@@ -186,6 +205,14 @@ class HealthComponent {
   dds::TypedWriter<HealthStatusPubSubType> writer_;
   std::unique_ptr<dds::TypedReader<StereoCentroidsPubSubType>> centroids_;
   std::unique_ptr<dds::TypedReader<BladeStatePubSubType>> states_;
+  std::unique_ptr<dds::TypedReader<HealthStatusPubSubType>> acquisition_reports_;
+  // The acquisition's own last report of camera-L, camera-R and trigger, when heard and until when it holds.
+  struct Report {
+    Assessment assessment{HealthLevel::kOk, ""};
+    std::chrono::nanoseconds valid_until{0};
+    bool heard = false;
+  };
+  std::array<Report, 3> reports_{};
   ComponentCounts acquisition_, estimation_;
   ComponentCounts acquisition_before_, estimation_before_;  // at the start of the window
   HealthLevel acquisition_level_ = HealthLevel::kOk, estimation_level_ = HealthLevel::kOk;  // last windows'
@@ -224,6 +251,7 @@ class HealthComponent {
   std::vector<std::unique_ptr<Unit>> units_;  // acquisition, estimation, health, camera-L, camera-R, trigger
   std::chrono::nanoseconds started_at_{0};
   std::optional<std::chrono::nanoseconds> first_trigger_at_;  // the first trigger (or record) seen
+  std::optional<std::chrono::nanoseconds> last_record_at_;    // when the last StereoCentroids record was handled
   std::uint64_t windows_ = 0;
   std::uint64_t published_ = 0;
   bool running_ = false;

@@ -410,15 +410,6 @@ Decision decide(std::vector<Hypothesis>& hyps, const RecoveryParameters& p, bool
 
 }  // namespace
 
-SolvedAssignment solve_assignment(const StereoModel& model, const TargetModel& target,
-                                  std::span<const Eigen::Vector2d> uv_left, std::span<const Eigen::Vector2d> uv_right,
-                                  const DiskAssignment& assignment, TriangulationMethod method) {
-  return solve_with(target, assignment, [&](int l, int r) {
-    return triangulate_point(model, uv_left[static_cast<std::size_t>(l)], uv_right[static_cast<std::size_t>(r)],
-                             method);
-  });
-}
-
 SolvedAssignment solve_assignment(const StereoModel& model, const TargetModel& target, const UndistortedBlobs& left,
                                   const UndistortedBlobs& right, const DiskAssignment& assignment,
                                   TriangulationMethod method) {

@@ -68,11 +68,8 @@ struct SolvedAssignment {
   AttitudeFit fit;                     // fit.valid false when fewer than 3 points triangulate
 };
 
-// Triangulates the disks that have a blob in both images and fits them (SVD).
-SolvedAssignment solve_assignment(const StereoModel& model, const TargetModel& target,
-                                  std::span<const Eigen::Vector2d> uv_left, std::span<const Eigen::Vector2d> uv_right,
-                                  const DiskAssignment& assignment, TriangulationMethod method);
-// The same from blobs already undistorted (undistort_blobs of each image): the same result.
+// Triangulates the disks that have a blob in both images and fits them (SVD), from blobs already undistorted
+// (undistort_blobs of each image).
 SolvedAssignment solve_assignment(const StereoModel& model, const TargetModel& target, const UndistortedBlobs& left,
                                   const UndistortedBlobs& right, const DiskAssignment& assignment,
                                   TriangulationMethod method);

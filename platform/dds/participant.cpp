@@ -7,11 +7,13 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <iostream>
 #include <memory>
 #include <mutex>
 #include <set>
 #include <sstream>
 
+#include "platform/dds/interface_state.hpp"
 #include "platform/dds/security.hpp"
 
 namespace fdds = eprosima::fastdds::dds;
@@ -56,9 +58,12 @@ std::vector<std::string> list_or_env(const std::vector<std::string>& given, cons
 }
 
 // The interface list and peers a deployment names at run time, applied to the profile's QoS. Fast DDS 2.9
-// XML cannot take environment variables, so the transport is built here: UDPv4 only, whitelist = `interfaces`.
+// XML cannot take environment variables, so the transport is built here: UDPv4 only, whitelist = `interfaces`,
+// each of which must be an address of this host (else DdsError) whose link is up (waited for, kInterfaceWait).
 // Unicast peers: the metatraffic unicast ports of participant ids 0..9 of the domain on each peer address
 // (what Fast DDS derives from a port-less initial peer in XML).
+constexpr std::chrono::milliseconds kInterfaceWait{30000};
+
 void apply_network(fdds::DomainParticipantQos& qos, const std::string& profile, int domain,
                    const std::vector<std::string>& interfaces, const std::vector<std::string>& peers) {
   using eprosima::fastrtps::rtps::IPLocator;
@@ -76,6 +81,17 @@ void apply_network(fdds::DomainParticipantQos& qos, const std::string& profile, 
     }
   }
   if (!interfaces.empty()) {
+    // Fast DDS reads the interfaces only now: a link that is down must come up first (interface_state.hpp).
+    const auto not_running = wait_until_running(interfaces, kInterfaceWait, [](const std::string& down) {
+      std::cerr << "rsms: DDS interface " << down << " is down or has no carrier: waiting up to "
+                << std::chrono::duration_cast<std::chrono::seconds>(kInterfaceWait).count() << " s for it\n";
+    });
+    for (const auto& address : not_running) {
+      throw DdsError(interface_state(address) == InterfaceState::kAbsent
+                         ? "DDS interface " + address + " (RSMS_DDS_INTERFACES) is not an address of this host"
+                         : "DDS interface " + address + " is still down or without a carrier after " +
+                               std::to_string(kInterfaceWait.count() / 1000) + " s");
+    }
     auto udp = std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>();
     udp->interfaceWhiteList = interfaces;
     qos.transport().user_transports = {udp};

@@ -2,7 +2,7 @@
 # The default fault campaign of `rsms campaign` (issue 7 item 6): every fault the issue names, one after the
 # other with quiet time between them, so that each one's effects are its own. The plan repeats every period_s:
 # a longer --duration runs it again and again (the long soak). Keys: simulation/docs/faults.md.
-period_s: 72
+period_s: 75
 faults:
   - name: left camera stalled
     kind: camera_stall
@@ -85,7 +85,8 @@ faults:
     backup: "no"
     start_s: 67.5
     duration_s: 1
+  # After the restarts of the kills have settled (the processes' discovery): the partition's effects are its own.
   - name: network partition
     kind: network_partition
-    start_s: 69
-    duration_s: 1
+    start_s: 71
+    duration_s: 1.5

@@ -8,3 +8,8 @@ target_compile_definitions(rsms_health_config_tests PRIVATE RSMS_CLI_PATH="$<TAR
   RSMS_HEALTH_DOCS="${PROJECT_SOURCE_DIR}/health/docs/README.md")
 # The health component on the virtual rig (real acquisition component, simulated cameras on ptys).
 rsms_add_test(rsms_health_rig_tests SOURCES health_rig_test.cpp DEPS rsms_health_acquisition rsms_run)
+# A camera stall across processes: `rsms acquisition --publish` and `rsms health` as real processes, this test a
+# third participant on the bus.
+rsms_add_test(rsms_health_process_tests SOURCES health_processes_test.cpp DEPS rsms_platform_dds rsms_idl)
+add_dependencies(rsms_health_process_tests rsms)
+target_compile_definitions(rsms_health_process_tests PRIVATE RSMS_CLI_PATH="$<TARGET_FILE:rsms>")

@@ -311,10 +311,13 @@ TEST(HealthWatchdogs, BothCamerasSilentAreReportedAfterTwiceTheFrameTimeout) {
   const std::chrono::nanoseconds stall_at = counters.start + counters.delay + counters.period * 10 + 1ms;
   counters.stall_from = stall_at.count();
   run_on_counters(counters, seen, 800ms);
+  // The last frames: those of trigger 10, 1 ms before the stall (frames come at start + delay + k periods). Twice
+  // the frame timeout counts from them, not from the stall (measured from the stall, a correct 85.6 ms failed).
+  const std::chrono::nanoseconds last_frames = stall_at - 1ms;
   for (const char* camera : {"acquisition/camera-L", "acquisition/camera-R"}) {
     const auto failed = seen.first(camera, rsms::health_state::FAILED, counters.start);
     ASSERT_TRUE(failed.has_value()) << camera;
-    const double detect_ms = ms(failed->at - stall_at);
+    const double detect_ms = ms(failed->at - last_frames);
     std::printf("both cameras stalled: %s FAILED %.1f ms after the last frames: %s\n", camera, detect_ms,
                 failed->reason.c_str());
     EXPECT_GE(detect_ms, 86.0);

@@ -21,6 +21,12 @@ bool is_blob_fault(FaultKind k) {
 }
 bool is_speed_fault(FaultKind k) { return k == FaultKind::kRpmStep || k == FaultKind::kRpmRamp; }
 bool is_kill(const simulation::Fault& f) { return f.kind == FaultKind::kEstimationKilled; }
+bool is_partition(const simulation::Fault& f) { return f.kind == FaultKind::kNetworkPartition; }
+// Faults that take the estimation's BladeState writers away from the campaign's bus.
+bool cuts_writers(FaultKind k) { return k == FaultKind::kEstimationKilled || k == FaultKind::kNetworkPartition; }
+
+// The same angle again: equal, or both NaN (a MISSING or INVALID record carries NaN angles, and NaN != NaN).
+bool same_angle(double a, double b) { return a == b || (std::isnan(a) && std::isnan(b)); }
 
 void count(StatusCounts& c, ss::SampleStatus s) {
   switch (s) {
@@ -117,6 +123,7 @@ void CampaignObserver::lifted(std::size_t i, double t_s, std::uint64_t frames_da
 }
 
 void CampaignObserver::end_of_run(double t_s, std::uint64_t frames_damaged) {
+  run_end_s_ = t_s;
   for (std::size_t i = 0; i < tracks_.size(); ++i)
     if (tracks_[i].injected && !tracks_[i].lifted) lifted(i, t_s, frames_damaged);
 }
@@ -142,10 +149,26 @@ void CampaignObserver::on_sample(const rsms::BladeState& s, double trigger_s, do
   const std::uint64_t seq = s.seq_no();
   Answer& slot = recent_[seq % recent_.size()];
   if (pending_.erase(seq) == 0) {
-    const bool same = slot.used && slot.seq == seq && slot.status == s.status() && slot.lag == s.lag_deg() &&
-                      slot.flap == s.flap_deg() && slot.pitch == s.pitch_deg();
+    const bool same = slot.used && slot.seq == seq && slot.status == s.status() && same_angle(slot.lag, s.lag_deg()) &&
+                      same_angle(slot.flap, s.flap_deg()) && same_angle(slot.pitch, s.pitch_deg());
     ++(same ? totals_.repeated : totals_.duplicates);
     if (same) return;
+    if (totals_.duplicate_examples.size() < 20) {
+      char text[256];
+      if (slot.used && slot.seq == seq) {
+        std::snprintf(text, sizeof text,
+                      "seq %llu at %.3f s (trigger %.3f s): first %s %.4f/%.4f/%.4f deg, now %s %.4f/%.4f/%.4f deg: %s",
+                      static_cast<unsigned long long>(seq), seen_s, trigger_s, status_name(slot.status), slot.lag,
+                      slot.flap, slot.pitch, status_name(s.status()), s.lag_deg(), s.flap_deg(), s.pitch_deg(),
+                      s.reason().c_str());
+      } else {
+        std::snprintf(text, sizeof text,
+                      "seq %llu at %.3f s (trigger %.3f s), %s: never triggered, or answered more than %zu samples ago",
+                      static_cast<unsigned long long>(seq), seen_s, trigger_s, status_name(s.status()),
+                      recent_.size());
+      }
+      totals_.duplicate_examples.emplace_back(text);
+    }
   }
   slot = {seq, s.status(), s.lag_deg(), s.flap_deg(), s.pitch_deg(), true};
   ++totals_.samples;
@@ -166,6 +189,8 @@ void CampaignObserver::on_sample(const rsms::BladeState& s, double trigger_s, do
     if (trigger_s >= t.injected_s && trigger_s <= end + kSettleAfterFaultS) count(t.during, s.status());
     if (trigger_s >= end && s.status() == ss::VALID && !t.restored_s) t.restored_s = trigger_s;
     if (trigger_s >= t.injected_s && !t.resumed_trigger_s) t.resumed_trigger_s = trigger_s;
+    if (t.lifted && trigger_s >= t.lifted_s && !t.answered_after_lift_s) t.answered_after_lift_s = trigger_s;
+    if (t.lifted && seen_s >= t.lifted_s && !t.first_seen_after_lift_s) t.first_seen_after_lift_s = seen_s;
     if (!open_for_evidence(t, i, seen_s)) continue;
     const simulation::Fault& f = plan_.faults[o.index];
     std::string what;
@@ -195,7 +220,7 @@ void CampaignObserver::on_health(const rsms::HealthStatus& h, double seen_s) {
       match = unit == camera_unit(f.camera);
     } else if (f.kind == FaultKind::kLostPulses) {
       match = unit == "trigger";
-    } else if (f.kind == FaultKind::kEstimationKilled) {
+    } else if (cuts_writers(f.kind)) {
       match = component == "estimation" && h.reason().to_string().find("BladeState writer") != std::string::npos;
     }
     if (match) {
@@ -234,23 +259,31 @@ CampaignReport CampaignObserver::report(std::uint64_t triggers) const {
   r.triggers = triggers;
   // A trigger never answered is lost with the process when it came between a kill (less the triggers in flight)
   // and the first trigger answered after it: without a backup until the restarted process answers, with one during the
-  // handover (the backup's samples count only once the primary's liveliness is lost); anything else is unaccounted.
+  // handover (the backup's samples count only once the primary's liveliness is lost). It is lost in the partition
+  // when it came between a partition (less the triggers in flight) and the first trigger answered after the link
+  // was back (the samples of the partition may still arrive late, retransmitted: those count as answered).
+  // Anything else is unaccounted.
   std::vector<Track> tracks = tracks_;
   for (const auto& [seq, trigger_s] : pending_) {
-    bool explained = false;
-    for (std::size_t i = 0; i < occurrences_.size() && !explained; ++i) {
+    std::uint64_t* explained_by = nullptr;
+    for (std::size_t i = 0; i < occurrences_.size() && explained_by == nullptr; ++i) {
       Track& t = tracks[i];
-      if (!t.injected || !is_kill(plan_.faults[occurrences_[i].index])) continue;
-      if (trigger_s >= t.injected_s - kInFlightAtKillS && (!t.resumed_trigger_s || trigger_s < *t.resumed_trigger_s)) {
-        ++t.lost;
-        explained = true;
+      const simulation::Fault& f = plan_.faults[occurrences_[i].index];
+      if (!t.injected || trigger_s < t.injected_s - kInFlightAtKillS) continue;
+      if (is_kill(f) && (!t.resumed_trigger_s || trigger_s < *t.resumed_trigger_s)) {
+        explained_by = &r.lost_with_process;
+      } else if (is_partition(f) && (!t.answered_after_lift_s || trigger_s < *t.answered_after_lift_s)) {
+        explained_by = &r.lost_in_partition;
+      } else {
+        continue;
       }
+      ++t.lost;
     }
-    ++(explained ? r.lost_with_process : r.unaccounted);
-    if (!explained && r.unaccounted_trigger_s.size() < 20) r.unaccounted_trigger_s.push_back(trigger_s);
+    ++(explained_by != nullptr ? *explained_by : r.unaccounted);
+    if (explained_by == nullptr && r.unaccounted_trigger_s.size() < 20) r.unaccounted_trigger_s.push_back(trigger_s);
   }
-  r.counters_add_up = r.samples + r.lost_with_process == triggers && r.statuses.total() == r.samples &&
-                      r.duplicates == 0 && r.unaccounted == 0;
+  r.counters_add_up = r.samples + r.lost_with_process + r.lost_in_partition == triggers &&
+                      r.statuses.total() == r.samples && r.duplicates == 0 && r.unaccounted == 0;
 
   // One result per fault of the plan, over its occurrences.
   r.faults.resize(plan_.faults.size());
@@ -276,7 +309,7 @@ CampaignReport CampaignObserver::report(std::uint64_t triggers) const {
     res.during.invalid += t.during.invalid;
     res.during.missing += t.during.missing;
     res.samples_affected += t.during.total() - t.during.valid + t.lost;
-    res.lost_with_process += t.lost;
+    (is_partition(fault) ? res.lost_in_partition : res.lost_with_process) += t.lost;
     const bool nothing_to_detect = is_blob_fault(fault.kind) && t.lifted && damaged == 0 && !t.detected;
     if (t.detected || nothing_to_detect) ++res.detected;
     if (t.detected) {
@@ -290,6 +323,13 @@ CampaignReport CampaignObserver::report(std::uint64_t triggers) const {
     const double end = t.lifted ? t.lifted_s : occurrences_[i].end_s;
     if (t.restored_s)
       res.restored_after_ms = std::max(res.restored_after_ms.value_or(0.0), (*t.restored_s - end) * 1000.0);
+    if (cuts_writers(fault.kind) && t.first_seen_after_lift_s)
+      res.resumed_after_ms = std::max(res.resumed_after_ms.value_or(0.0), (*t.first_seen_after_lift_s - end) * 1000.0);
+    const bool resumed_in_time = t.first_seen_after_lift_s && *t.first_seen_after_lift_s - end <= kResumeWithinS;
+    if (cuts_writers(fault.kind) && t.lifted && run_end_s_ - end > kResumeWithinS && !resumed_in_time) {
+      ++r.not_resumed;
+      ++res.not_resumed;
+    }
   }
   for (auto& res : r.faults) {
     std::string o;
@@ -303,6 +343,12 @@ CampaignReport CampaignObserver::report(std::uint64_t triggers) const {
       if (res.lost_with_process > 0)
         o += "; " + std::to_string(res.lost_with_process) +
              " triggers without a BladeState (in the killed process, or while no estimation was alive)";
+      if (res.lost_in_partition > 0)
+        o += "; " + std::to_string(res.lost_in_partition) +
+             " triggers without a BladeState (in flight or sent while the network was partitioned)";
+      if (res.resumed_after_ms) o += "; BladeState flowing again " + ms_text(*res.resumed_after_ms) + " after the end";
+      if (res.not_resumed > 0)
+        o += "; " + std::to_string(res.not_resumed) + " occurrences after which BladeState did not flow again";
       o += res.restored_after_ms ? "; VALID again " + ms_text(*res.restored_after_ms) + " after the end"
                                  : "; no VALID sample after the end";
     }

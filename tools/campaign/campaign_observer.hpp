@@ -19,7 +19,11 @@
 //  - estimation killed: a HealthStatus of the estimation about its BladeState writers (the health component
 //    follows their liveliness). The triggers between the kill and the first one answered after it get no
 //    BladeState (without a backup until the restarted process answers, with one during the handover): they are
-//    counted as lost with the process, never silently.
+//    counted as lost with the process, never silently;
+//  - network partition (the estimation computer's link down, then up): the same HealthStatus about the
+//    BladeState writers, whose liveliness the partition cuts. The triggers from the partition until the first
+//    one answered after the link is back get no BladeState (or only late ones): counted as lost in the
+//    partition, never silently.
 // A HealthStatus counts only when it names the fault's subject (a unit, the writers): a component may still be
 // DEGRADED from an earlier fault.
 #include <array>
@@ -43,6 +47,9 @@ inline constexpr double kSettleAfterFaultS = 1.0;
 // A trigger's record leaves the acquisition at most the assembler's timeout (60 ms) after the trigger: the
 // triggers of the last 100 ms before a kill may be inside the killed process.
 inline constexpr double kInFlightAtKillS = 0.1;
+// After an estimation kill or a network partition, BladeState must flow again within this long of the fault's
+// end (a restart, a link back): the stream resumes by itself, or the run fails.
+inline constexpr double kResumeWithinS = 5.0;
 
 struct StatusCounts {
   std::uint64_t valid = 0, recovered = 0, degraded = 0, invalid = 0, missing = 0;
@@ -61,7 +68,12 @@ struct FaultResult {
   StatusCounts during;                      // every sample triggered in that span, by status
   std::uint64_t frames_damaged = 0;         // blob-level faults: frames the rig changed (ground truth)
   std::uint64_t lost_with_process = 0;      // estimation killed without a backup: triggers never answered
+  std::uint64_t lost_in_partition = 0;      // network partition: triggers never answered
   std::optional<double> restored_after_ms;  // the worst: fault end -> the next VALID sample's trigger
+  // Estimation killed or network partition: the worst time from the fault's end (restart, link up) to the first
+  // BladeState that arrived after it (the stream resuming by itself).
+  std::optional<double> resumed_after_ms;
+  std::uint64_t not_resumed = 0;  // occurrences after which no BladeState came within kResumeWithinS
   std::string outcome;
 };
 
@@ -71,11 +83,14 @@ struct CampaignReport {
   std::uint64_t wrong = 0;  // usable samples off by more than kWrongThresholdDeg
   double max_usable_error_deg = 0.0;
   std::uint64_t duplicates = 0;  // BladeStates for a seq no already answered with other values, or never triggered
+  std::vector<std::string> duplicate_examples;  // the first 20 of them, with both answers, for the diagnosis
   // The same BladeState again, bit for bit: a writer taking the ownership over re-delivers a sample the previous
   // owner had already delivered (a restarted primary). Harmless to the numbers, reported, not counted twice.
   std::uint64_t repeated = 0;
-  std::uint64_t lost_with_process = 0;        // triggers without a BladeState while no estimation process was alive
-  std::uint64_t unaccounted = 0;              // triggers without a BladeState, and no fault explains it
+  std::uint64_t lost_with_process = 0;  // triggers without a BladeState while no estimation process was alive
+  std::uint64_t lost_in_partition = 0;  // triggers without a BladeState while the network was partitioned
+  std::uint64_t not_resumed = 0;        // kills and partitions after which no BladeState came within kResumeWithinS
+  std::uint64_t unaccounted = 0;        // triggers without a BladeState, and no fault explains it
   std::vector<double> unaccounted_trigger_s;  // the first 20 of them: their trigger times, for the diagnosis
   std::uint64_t triggers = 0;                 // as the acquisition counted them (set by the shell)
   bool counters_add_up = false;
@@ -117,10 +132,13 @@ class CampaignObserver {
     std::uint64_t damaged_before = 0, damaged_after = 0;
     StatusCounts during;
     std::optional<double> restored_s;
-    std::optional<double> resumed_trigger_s;  // the first answered trigger at or after the injection
-    std::uint64_t lost = 0;                   // set by report(): triggers lost with the process
+    std::optional<double> resumed_trigger_s;        // the first answered trigger at or after the injection
+    std::optional<double> answered_after_lift_s;    // the first answered trigger at or after the lift
+    std::optional<double> first_seen_after_lift_s;  // when the first sample after the lift arrived
+    std::uint64_t lost = 0;                         // set by report(): triggers lost with the process or the network
   };
   void evidence(std::size_t i, double seen_s, const std::string& what);
+  double run_end_s_ = -1.0;  // end_of_run()'s time; before it, the report judges no resumption
   bool open_for_evidence(const Track& t, std::size_t i, double seen_s) const;
 
   const simulation::FaultPlan& plan_;

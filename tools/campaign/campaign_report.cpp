@@ -25,7 +25,8 @@ bool all_detected(const FaultResult& f) { return f.injected > 0 && f.detected ==
 }  // namespace
 
 bool passed(const CampaignReport& r, const RunFacts& facts) {
-  bool ok = r.wrong == 0 && r.counters_add_up && facts.corrupted_frames_accepted == 0 && r.samples > 0;
+  bool ok =
+      r.wrong == 0 && r.counters_add_up && facts.corrupted_frames_accepted == 0 && r.samples > 0 && r.not_resumed == 0;
   for (const auto& f : r.faults) ok = ok && f.detected == f.injected;
   return ok;
 }
@@ -38,9 +39,12 @@ std::string to_json(const CampaignReport& r, const RunFacts& facts) {
     << ",\n  \"samples\": " << r.samples << ",\n  \"statuses\": " << counts(r.statuses) << ",\n  \"wrong\": " << r.wrong
     << ",\n  \"wrong_threshold_deg\": " << json::number(kWrongThresholdDeg)
     << ",\n  \"max_usable_error_deg\": " << json::number(r.max_usable_error_deg)
-    << ",\n  \"duplicates\": " << r.duplicates << ",\n  \"repeated_at_handover\": " << r.repeated
-    << ",\n  \"lost_with_process\": " << r.lost_with_process << ",\n  \"unaccounted\": " << r.unaccounted
-    << ",\n  \"unaccounted_trigger_s\": [";
+    << ",\n  \"duplicates\": " << r.duplicates << ",\n  \"duplicate_examples\": [";
+  for (std::size_t i = 0; i < r.duplicate_examples.size(); ++i)
+    s << (i ? ", " : "") << json::string(r.duplicate_examples[i]);
+  s << "],\n  \"repeated_at_handover\": " << r.repeated << ",\n  \"lost_with_process\": " << r.lost_with_process
+    << ",\n  \"lost_in_partition\": " << r.lost_in_partition << ",\n  \"not_resumed\": " << r.not_resumed
+    << ",\n  \"unaccounted\": " << r.unaccounted << ",\n  \"unaccounted_trigger_s\": [";
   for (std::size_t i = 0; i < r.unaccounted_trigger_s.size(); ++i)
     s << (i ? ", " : "") << json::number(r.unaccounted_trigger_s[i]);
   s << "]"
@@ -58,6 +62,8 @@ std::string to_json(const CampaignReport& r, const RunFacts& facts) {
       << ", \"detected_by\": " << json::string(f.detected_by) << ", \"outcome\": " << json::string(f.outcome)
       << ", \"samples_affected\": " << f.samples_affected << ", \"samples_during\": " << counts(f.during)
       << ", \"frames_damaged\": " << f.frames_damaged << ", \"lost_with_process\": " << f.lost_with_process
+      << ", \"lost_in_partition\": " << f.lost_in_partition
+      << ", \"resumed_after_ms\": " << optional_number(f.resumed_after_ms) << ", \"not_resumed\": " << f.not_resumed
       << ", \"restored_after_ms\": " << optional_number(f.restored_after_ms) << "}";
   }
   s << "\n  ]\n}\n";

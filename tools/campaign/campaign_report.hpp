@@ -20,7 +20,7 @@ struct RunFacts {
 std::string to_json(const CampaignReport& report, const RunFacts& facts);
 
 // True when the run passed: nothing wrong, every sample accounted for, every injected fault detected, no
-// corrupted frame accepted.
+// corrupted frame accepted, and BladeState flowing again after every kill and partition.
 bool passed(const CampaignReport& report, const RunFacts& facts);
 
 }  // namespace rsms::campaign

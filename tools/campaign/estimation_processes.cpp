@@ -28,8 +28,12 @@ bool reap_within(pid_t pid, double timeout_s) {
 
 }  // namespace
 
-EstimationProcesses::EstimationProcesses(std::string program, std::vector<std::string> bus_args, std::string log_dir)
-    : program_(std::move(program)), bus_args_(std::move(bus_args)), log_dir_(std::move(log_dir)) {
+EstimationProcesses::EstimationProcesses(std::string program, std::vector<std::string> bus_args, std::string log_dir,
+                                         std::vector<std::string> launcher)
+    : program_(std::move(program)),
+      bus_args_(std::move(bus_args)),
+      log_dir_(std::move(log_dir)),
+      launcher_(std::move(launcher)) {
   std::filesystem::create_directories(log_dir_);
 }
 
@@ -61,8 +65,11 @@ bool EstimationProcesses::running(const std::string& role) const {
 
 void EstimationProcesses::start(const std::string& role) {
   if (running(role)) return;
-  std::vector<std::string> args{program_, "estimation", "--role", role};
+  // The launcher execs in place (`ip netns exec`, `env`), so the pid is the estimation's own: SIGKILL reaches it.
+  std::vector<std::string> args = launcher_;
+  args.insert(args.end(), {program_, "estimation", "--role", role});
   args.insert(args.end(), bus_args_.begin(), bus_args_.end());
+  const std::string executable = args.front();
   const std::string log = log_dir_ + "/estimation-" + role + "-" + std::to_string(starts_) + ".log";
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
@@ -76,7 +83,7 @@ void EstimationProcesses::start(const std::string& role) {
       dup2(fd, STDERR_FILENO);
       close(fd);
     }
-    execv(program_.c_str(), argv.data());
+    execv(executable.c_str(), argv.data());
     _exit(127);
   }
   Child* c = find(role);
@@ -88,13 +95,19 @@ void EstimationProcesses::start(const std::string& role) {
   ++starts_;
 }
 
-void EstimationProcesses::kill(const std::string& role) {
-  Child* c = find(role);
-  if (c == nullptr || c->pid <= 0) return;
-  ::kill(c->pid, SIGKILL);
-  reap_within(c->pid, 5.0);
-  c->pid = -1;
-  ++kills_;
+void EstimationProcesses::kill(const std::vector<std::string>& roles) {
+  std::vector<Child*> killed;
+  for (const auto& role : roles) {
+    Child* c = find(role);
+    if (c == nullptr || c->pid <= 0) continue;
+    ::kill(c->pid, SIGKILL);
+    killed.push_back(c);
+  }
+  for (Child* c : killed) {
+    reap_within(c->pid, 5.0);
+    c->pid = -1;
+    ++kills_;
+  }
 }
 
 void EstimationProcesses::stop_all(double timeout_s) {

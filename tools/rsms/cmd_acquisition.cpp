@@ -1,7 +1,10 @@
 // rsms acquisition --simulate: the simulated cameras on pseudo-terminals plus the acquisition alone (issue 5).
 // Every StereoCentroids is audited against what the cameras sent; the run ends with the accounting checks.
+// With --publish it is the acquisition process of a split deployment: the records on DDS, and the health of its
+// cameras and trigger judged from the acquisition's own counters (HealthStatus as "acquisition-self", issue 7).
 #include <stdlib.h>
 
+#include <atomic>
 #include <boost/asio/steady_timer.hpp>
 #include <chrono>
 #include <cstdio>
@@ -13,6 +16,8 @@
 #include <string>
 
 #include "components/acquisition/acquisition_component.hpp"
+#include "health/health_component.hpp"
+#include "health/health_config.hpp"
 #include "platform/dds/participant.hpp"
 #include "platform/dds/typed_writer.hpp"
 #include "platform/runtime/runtime.hpp"
@@ -23,6 +28,7 @@
 #include "tools/rsms/dds_options.hpp"
 #include "tools/rsms/json_writer.hpp"
 #include "tools/rsms/realtime_option.hpp"
+#include "tools/run/health_thread.hpp"
 #include "tools/run/process_memory.hpp"
 #include "tools/run/simulated_acquisition.hpp"
 
@@ -50,6 +56,9 @@ struct Options {
   bool publish = false;               // also publish every StereoCentroids on DDS
   int wait_for_readers = 0;           // with publish: start triggering once this many readers have matched
   dds::ParticipantOptions dds;        // domain, partition, security (with publish)
+  int stall_camera = -1;              // 0 left, 1 right: stalled (frames made, not written) for a while
+  double stall_at_s = 2.0;            // after the first trigger
+  double stall_for_s = 1.0;           // 0: until the end
 };
 
 // With --publish: how long discovery may settle before the first trigger, so that subscribers already on the bus
@@ -75,7 +84,9 @@ class SimulatedAcquisitionRun {
                           : nullptr),
         rig_(
             runtime_.context(), rig_options(o), [this](const StereoCentroids& s) { publish(s); },
-            [](int, platform::LinkState, const std::string& detail) { std::printf("link: %s\n", detail.c_str()); }) {}
+            [](int, platform::LinkState, const std::string& detail) { std::printf("link: %s\n", detail.c_str()); }) {
+    if (o.publish) start_health();
+  }
 
   int run(const std::string& summary_json) {
     runtime_.on_termination_signal([this](int) { finish(); });
@@ -97,6 +108,7 @@ class SimulatedAcquisitionRun {
       begin();
     }
     runtime_.run();
+    if (health_thread_) health_thread_->stop();  // no health handler runs after this
     progress_.cancel();
     end_.cancel();
     if (readers_missing_) return kExitFailure;
@@ -105,9 +117,46 @@ class SimulatedAcquisitionRun {
   }
 
  private:
+  // The health of the cameras and the trigger from the acquisition's own counters, wired as `rsms run` wires it
+  // (tools/run/health_thread.hpp: a thread of its own, the acquisition's strand pinged, its counters read every
+  // tick), publishing only those units, as "acquisition-self": across processes the fast signal of a stall.
+  void start_health() {
+    health_thread_ = std::make_unique<tools::HealthThread>();
+    health::HealthComponentOptions options = health::HealthConfig().component_options();
+    options.publication = health::Publication::kAcquisitionUnits;
+    health_ = std::make_unique<health::HealthComponent>(health_thread_->make_strand(), *participant_, options,
+                                                        [this](const HealthStatus&) { ++health_published_; });
+    health_->set_event_log([](const std::string& line) {  // on the health thread
+      std::printf("health: %s\n", line.c_str());
+      std::fflush(stdout);
+    });
+    tools::watch_chain(*health_, rig_, nullptr);
+  }
+
+  // --stall-camera: the camera's frames are made but not written from --stall-at for --stall-for.
+  void schedule_stall() {
+    if (options_.stall_camera >= 0) switch_stall(true, options_.stall_at_s);
+  }
+  void switch_stall(bool stalled, double after_s) {
+    stall_.expires_after(std::chrono::milliseconds(static_cast<std::int64_t>(after_s * 1000.0)));
+    stall_.async_wait([this, stalled](const boost::system::error_code& ec) {
+      if (ec || finishing_) return;
+      rig_.camera(options_.stall_camera).stall(stalled);
+      std::printf("rsms acquisition: camera %s %s at t = %.3f s\n", options_.stall_camera == 0 ? "left" : "right",
+                  stalled ? "stalled" : "resumed", seconds_since_start());
+      std::fflush(stdout);
+      if (stalled && options_.stall_for_s > 0.0) switch_stall(false, options_.stall_for_s);
+    });
+  }
+
+  double seconds_since_start() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
+  }
+
   // Every record, MISSING ones included, on the acquisition's strand.
   void publish(const StereoCentroids& s) {
     if (!writer_) return;
+    health_->post(s);  // the window assessment and the per-camera rate monitors, as in `rsms run`
     if (writer_->write(s)) {
       ++published_;
       if (!s.complete()) ++published_missing_;
@@ -119,8 +168,10 @@ class SimulatedAcquisitionRun {
   void begin() {
     started_flag_ = true;
     rig_.start();
+    if (health_) health_->start();
     memory_start_ = read_memory();
     started_ = std::chrono::steady_clock::now();
+    schedule_stall();
     std::printf(
         "rsms acquisition: simulated cameras on %s and %s, %.1f rpm, %.0f s, byte error rate %g, drop rate %g\n",
         rig_.device_paths()[0].c_str(), rig_.device_paths()[1].c_str(), options_.rpm, options_.duration_s,
@@ -184,6 +235,8 @@ class SimulatedAcquisitionRun {
     if (finishing_) return;
     finishing_ = true;
     settle_.cancel();
+    stall_.cancel();
+    if (health_) health_->stop();
     if (!started_flag_) {  // stopped while discovery settled: no trigger was issued, nothing to account for
       runtime_.stop();
       return;
@@ -277,9 +330,11 @@ class SimulatedAcquisitionRun {
         memory_start_.rss_kb, memory_warm_.rss_kb, memory_end_.rss_kb, memory_start_.peak_kb, memory_warm_.peak_kb,
         memory_end_.peak_kb);
     if (options_.publish) {
-      std::printf("  published on DDS: %llu StereoCentroids (%llu MISSING records), %llu refused by DDS\n",
-                  static_cast<unsigned long long>(published_), static_cast<unsigned long long>(published_missing_),
-                  static_cast<unsigned long long>(publish_failures_));
+      std::printf(
+          "  published on DDS: %llu StereoCentroids (%llu MISSING records), %llu refused by DDS; %llu HealthStatus "
+          "(acquisition-self camera-L, camera-R, trigger)\n",
+          static_cast<unsigned long long>(published_), static_cast<unsigned long long>(published_missing_),
+          static_cast<unsigned long long>(publish_failures_), static_cast<unsigned long long>(health_published_));
     }
     std::printf(
         "  checks: paired + missing = triggers: %s; left accepted + lost = triggers: %s; right: %s; "
@@ -316,7 +371,8 @@ class SimulatedAcquisitionRun {
       << ", \"samples\": " << c.samples;
     if (options_.publish) {
       o << ",\n \"published\": " << published_ << ", \"published_missing\": " << published_missing_
-        << ", \"publish_failures\": " << publish_failures_ << ", \"domain\": " << options_.dds.domain_id;
+        << ", \"publish_failures\": " << publish_failures_ << ", \"health_published\": " << health_published_
+        << ", \"domain\": " << options_.dds.domain_id;
     }
     o << ",\n \"trigger_generator\": {\"pulses\": " << c.trigger_generator.pulses
       << ", \"pulses_late\": " << c.trigger_generator.pulses_late
@@ -367,6 +423,12 @@ class SimulatedAcquisitionRun {
   boost::asio::steady_timer settle_{runtime_.context()};
   boost::asio::steady_timer progress_{runtime_.context()};
   boost::asio::steady_timer end_{runtime_.context()};
+  boost::asio::steady_timer stall_{runtime_.context()};
+  // With publish. The thread before the component: run() stops the thread, and the component, whose strand and
+  // timers live on the thread's io_context, is destroyed before that context (ASan found the other order).
+  std::unique_ptr<tools::HealthThread> health_thread_;
+  std::unique_ptr<health::HealthComponent> health_;
+  std::atomic<std::uint64_t> health_published_{0};  // counted on the health thread
   std::uint64_t published_ = 0;
   std::uint64_t published_missing_ = 0;
   std::uint64_t publish_failures_ = 0;
@@ -400,19 +462,25 @@ int run_acquisition(const std::vector<std::string>& args) {
       "the cameras send the blobs of this recording (rsms record) instead of projected ones")(
       "publish", po::bool_switch(&o.publish),
       "also publish every StereoCentroids (MISSING records included) on DDS, for `rsms estimation` and\n"
-      "`rsms health` in other processes (the first trigger after 1.5 s of discovery)")(
+      "`rsms health` in other processes (the first trigger after 1.5 s of discovery), and the HealthStatus of\n"
+      "camera-L, camera-R and trigger judged from the acquisition's own counters (component acquisition-self)")(
       "wait-for-readers", po::value<int>(&o.wait_for_readers)->default_value(0),
       "with --publish: the first trigger once N StereoCentroids readers have matched instead of after 1.5 s\n"
       "(at most 30 s, then exit 1): no record is lost to a discovery slower than the settle time")(
-      "summary-json", po::value<std::string>(), "also write the summary to this JSON file");
+      "stall-camera", po::value<std::string>(),
+      "left or right: that camera stalls (frames made, not written) at --stall-at for --stall-for")(
+      "stall-at", po::value<double>(&o.stall_at_s)->default_value(2.0),
+      "with --stall-camera: seconds after the first trigger")(
+      "stall-for", po::value<double>(&o.stall_for_s)->default_value(1.0),
+      "with --stall-camera: how long, seconds (0: until the end)")("summary-json", po::value<std::string>(),
+                                                                   "also write the summary to this JSON file");
   add_dds_options(options, "acquisition");  // with --publish
   add_realtime_option(options);
   const auto parsed = parse_options(
       "acquisition",
       "--simulate [--duration S] [--rpm R] [--byte-error-rate X] [--drop-rate Y] [--seed N] [--cameras "
       "projected|images | --from-recording FILE] [--blade B] [--publish [--domain N] [--partition P] [--secure DIR]] "
-      "[--summary-json "
-      "FILE]",
+      "[--stall-camera left|right [--stall-at S] [--stall-for S]] [--summary-json FILE]",
       "Runs two simulated smart cameras writing real camera-link frames into pseudo-terminals, and the acquisition\n"
       "reading them like RS-422 devices (1/rev pulses from the virtual rotor, N = 7 triggers per revolution).\n"
       "The cameras see the target projected at the blade pose of the trigger's true azimuth, or, with\n"
@@ -446,6 +514,16 @@ int run_acquisition(const std::vector<std::string>& args) {
     return report_usage_error("acquisition", "--cameras images and --from-recording exclude each other");
   }
   if (o.blade < 0 || o.blade > 4) return report_usage_error("acquisition", "--blade must be in 0..4");
+  if (vm.count("stall-camera") != 0) {
+    const std::string side = vm["stall-camera"].as<std::string>();
+    if (side != "left" && side != "right") {
+      return report_usage_error("acquisition", "--stall-camera must be left or right, not '" + side + "'");
+    }
+    o.stall_camera = side == "left" ? 0 : 1;
+  }
+  if (!(o.stall_at_s >= 0.0 && o.stall_at_s <= 86400.0) || !(o.stall_for_s >= 0.0 && o.stall_for_s <= 86400.0)) {
+    return report_usage_error("acquisition", "--stall-at and --stall-for must be in [0, 86400] s");
+  }
   if (!o.publish && (!vm["domain"].defaulted() || !vm["partition"].defaulted() || vm.count("secure") != 0)) {
     return report_usage_error("acquisition", "--domain, --partition and --secure go with --publish");
   }

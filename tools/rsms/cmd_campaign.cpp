@@ -5,7 +5,10 @@
 // A JSON report at the end; exit 0 only when nothing wrong was marked usable, the counters add up and every
 // injected fault was detected. With "estimation killed" faults in the plan the estimation runs as processes of
 // its own (`rsms estimation --role primary`/`backup`, children of the campaign) that the campaign SIGKILLs and
-// restarts, and the judge and health take the BladeStates from the bus as any subscriber would.
+// restarts, and the judge and health take the BladeStates from the bus as any subscriber would. With a
+// "network partition" in the plan (and root), the estimation processes run on a computer of their own in a
+// network lab on this machine (tools/netlab/netns_lab.hpp: this process moves onto the acquisition computer),
+// and the partition takes the estimation computer's link down, then up.
 #include <boost/asio/steady_timer.hpp>
 
 #include <unistd.h>
@@ -32,6 +35,7 @@
 #include "tools/campaign/campaign_observer.hpp"
 #include "tools/campaign/campaign_report.hpp"
 #include "tools/campaign/estimation_processes.hpp"
+#include "tools/netlab/netns_lab.hpp"
 #include "tools/rsms/command_line.hpp"
 #include "tools/rsms/dds_options.hpp"
 #include "tools/run/health_thread.hpp"
@@ -63,17 +67,27 @@ struct FaultSwitch {
   bool on;
 };
 
-// Faults this campaign can inject: the rig's, and the estimation kills when estimation runs in processes.
-bool injectable(FaultKind kind, bool estimation_processes) {
-  return simulation::is_rig_fault(kind) || (estimation_processes && kind == FaultKind::kEstimationKilled);
-}
+// The network lab of a campaign with a partition: the estimation computer and this one (the acquisition's), on
+// the reference installation's addresses (platform/dds/rsms_dds_profiles.xml).
+const std::vector<netlab::NetnsLab::Host> kPartitionLab{{"estimation", "10.61.0.1"}, {"acquisition", "10.61.0.2"}};
+
+// What this campaign can inject: the rig's faults, the estimation kills when estimation runs in processes, the
+// network partition when those processes run on a computer of the lab.
+struct Injectable {
+  bool estimation_processes = false;
+  bool network_lab = false;
+  bool operator()(FaultKind kind) const {
+    return simulation::is_rig_fault(kind) || (estimation_processes && kind == FaultKind::kEstimationKilled) ||
+           (network_lab && kind == FaultKind::kNetworkPartition);
+  }
+};
 
 std::vector<FaultSwitch> switches_of(const campaign::CampaignObserver& judge, const simulation::FaultPlan& plan,
-                                     bool estimation_processes) {
+                                     const Injectable& injectable) {
   std::vector<FaultSwitch> out;
   const auto& occ = judge.occurrences();
   for (std::size_t i = 0; i < occ.size(); ++i) {
-    if (!injectable(plan.faults[occ[i].index].kind, estimation_processes)) continue;
+    if (!injectable(plan.faults[occ[i].index].kind)) continue;
     out.push_back({occ[i].start_s, i, true});
     out.push_back({occ[i].end_s, i, false});
   }
@@ -96,7 +110,8 @@ int run_campaign(const std::vector<std::string>& args) {
       "campaign", "[--faults FILE] [--duration S] [--report FILE.json] [--config FILE] [--domain N]",
       "The fault campaign: the chain of `rsms run` on the virtual rig with the faults of a plan file injected at\n"
       "their times (camera stall, unplug, corruption, drops, sunlight, spurious blobs, missing disks, rpm steps\n"
-      "and ramps, lost 1/rev pulses). Every BladeState is checked against the rig's truth; per fault the report\n"
+      "and ramps, lost 1/rev pulses, the estimation process killed, and as root a network partition in a lab of\n"
+      "network namespaces on this machine). Every BladeState is checked against the rig's truth; per fault the report\n"
       "says whether it was injected and detected, how fast, and what became of the samples. Exit 0 when nothing\n"
       "wrong was marked usable, the counters add up and every injected fault was detected; else 1.",
       options, args);
@@ -123,20 +138,37 @@ int run_campaign(const std::vector<std::string>& args) {
   config.rig.fault_horizon_s = duration_s + 10.0;
 
   campaign::CampaignObserver judge(*plan, duration_s, config.rig.rpm);
-  bool estimation_processes = false, backup_needed = false;
+  bool backup_needed = false, partition_planned = false;
+  Injectable injectable;
   for (const auto& f : plan->faults) {
+    partition_planned = partition_planned || f.kind == FaultKind::kNetworkPartition;
     if (f.kind != FaultKind::kEstimationKilled) continue;
-    estimation_processes = true;
+    injectable.estimation_processes = true;
     backup_needed = backup_needed || f.with_backup;
   }
+  if (injectable.estimation_processes && vm.count("secure") != 0)
+    throw UsageError{"--secure with estimation processes (an estimation_killed fault) is not supported"};
+  dds::ParticipantOptions dds_options = dds_participant_options(vm, "rsms-campaign");
+
+  // The partition's lab, before any thread exists: this process moves onto the acquisition computer as a whole.
+  std::unique_ptr<netlab::NetnsLab> lab;
+  std::string no_lab_reason;
+  if (partition_planned) {
+    no_lab_reason = vm.count("secure") != 0 ? "not with --secure" : netlab::NetnsLab::unavailable_reason();
+    if (no_lab_reason.empty()) {
+      lab = std::make_unique<netlab::NetnsLab>("cmp" + std::to_string(getpid()), kPartitionLab);
+      lab->enter("acquisition");
+      dds_options.profile = "deployment";
+      dds_options.interfaces = {lab->address("acquisition")};
+      injectable.estimation_processes = injectable.network_lab = true;
+    }
+  }
+  const bool estimation_processes = injectable.estimation_processes;
   std::vector<std::string> not_injected;
   for (const auto& f : plan->faults)
-    if (!injectable(f.kind, estimation_processes)) not_injected.push_back(f.name);
-  if (estimation_processes && vm.count("secure") != 0)
-    throw UsageError{"--secure with estimation processes (an estimation_killed fault) is not supported"};
+    if (!injectable(f.kind)) not_injected.push_back(f.name);
 
   platform::Runtime runtime(1);  // one thread: the judge is only touched from the strands of this context
-  const dds::ParticipantOptions dds_options = dds_participant_options(vm, "rsms-campaign");
   dds::DdsParticipant participant(dds_options);
   const auto installation = simulation::default_virtual_installation();
   const auto target = simulation::target_for(installation, config.rig.pattern);
@@ -181,9 +213,9 @@ int run_campaign(const std::vector<std::string>& args) {
   } else {
     std::vector<std::string> bus{"--domain", std::to_string(dds_options.domain_id)};
     if (!dds_options.partition.empty()) bus.insert(bus.end(), {"--partition", dds_options.partition});
-    processes =
-        std::make_unique<campaign::EstimationProcesses>(std::filesystem::read_symlink("/proc/self/exe").string(), bus,
-                                                        "/tmp/rsms-campaign-" + std::to_string(getpid()));
+    processes = std::make_unique<campaign::EstimationProcesses>(
+        std::filesystem::read_symlink("/proc/self/exe").string(), bus, "/tmp/rsms-campaign-" + std::to_string(getpid()),
+        lab ? lab->launcher("estimation") : std::vector<std::string>{});
     // Reader callbacks only post to the judge's strand (DDS threads do no work).
     states = std::make_unique<dds::TypedReader<BladeStatePubSubType>>(
         participant, dds::kBladeStateTopic,
@@ -213,18 +245,29 @@ int run_campaign(const std::vector<std::string>& args) {
               << (backup_needed ? "primary and backup" : "primary") << "), their output in " << processes->log_dir()
               << "\n";
   }
+  if (lab) {
+    std::cout << "rsms campaign: a network lab on this machine: the estimation on its own computer ("
+              << lab->address("estimation") << "), the rig, acquisition, health and judge on "
+              << lab->address("acquisition") << " (UDP, deployment profile); a partition takes the estimation's link "
+              << "down\n";
+  }
   if (!not_injected.empty()) {
-    std::cout << "rsms campaign: not injected by this campaign (process-level faults):";
+    std::cout << "rsms campaign: not injected by this campaign (process-level faults"
+              << (no_lab_reason.empty() ? "" : "; the network partition: " + no_lab_reason) << "):";
     for (const auto& n : not_injected) std::cout << " '" << n << "'";
     std::cout << "\n";
   }
   std::cout << std::flush;
 
   // The fault switches, one timer walking the sorted list.
-  const std::vector<FaultSwitch> switches = switches_of(judge, *plan, estimation_processes);
+  const std::vector<FaultSwitch> switches = switches_of(judge, *plan, injectable);
   std::size_t next_switch = 0;
   boost::asio::steady_timer switch_timer(runtime.context());
   auto apply = [&](const FaultSwitch& sw) {
+    // The switch's time is taken before it acts: killing and reaping processes can take hundreds of ms on a
+    // loaded machine, and the triggers from here on are the fault's (a 3100 s soak left 28 triggers unaccounted
+    // when the injection was stamped 0.7 s late, after two reaps).
+    const double switched_s = now_s();
     const auto& occ = judge.occurrences()[sw.occurrence];
     const simulation::Fault& f = plan->faults[occ.index];
     auto& cam = rig->camera(f.camera);
@@ -246,22 +289,25 @@ int run_campaign(const std::vector<std::string>& args) {
         break;
       case FaultKind::kEstimationKilled:  // the primary; without a backup every estimation process
         if (sw.on) {
-          processes->kill("primary");
-          if (!f.with_backup) processes->kill("backup");
+          processes->kill(f.with_backup ? std::vector<std::string>{"primary"}
+                                        : std::vector<std::string>{"primary", "backup"});
         } else {
           processes->start("primary");
           if (backup_needed) processes->start("backup");
         }
+        break;
+      case FaultKind::kNetworkPartition:  // the estimation computer's cable, at the switch
+        lab->set_link("estimation", !sw.on);
         break;
       default:  // blob-level and speed faults follow the plan by time inside the rig
         break;
     }
     const std::uint64_t damaged = rig->truth().frames_faulted();
     if (sw.on) {
-      judge.injected(sw.occurrence, now_s(), damaged);
-      if (!quiet) std::cout << "t = " << now_s() << " s: inject '" << f.name << "'\n" << std::flush;
+      judge.injected(sw.occurrence, switched_s, damaged);
+      if (!quiet) std::cout << "t = " << switched_s << " s: inject '" << f.name << "'\n" << std::flush;
     } else {
-      judge.lifted(sw.occurrence, now_s(), damaged);
+      judge.lifted(sw.occurrence, switched_s, damaged);
     }
   };
   std::function<void()> arm_switch = [&] {

@@ -2,8 +2,10 @@
 // (reader callbacks post to its strand), judges acquisition and estimation once per window with the window
 // assessment, runs the watchdogs (its own ping, the per-camera frame watchdogs and the trigger watchdog fed by
 // the records, the bus's deadline and lost-sample reports) and publishes HealthStatus per component and unit
-// (TRANSIENT_LOCAL): on change and once per window. It prints a line per window with every unit's state, and
-// the health log's events (a repeated event counted, not re-logged). It can stroke an external watchdog.
+// (TRANSIENT_LOCAL): on change and once per window. Its camera and trigger units follow the acquisition's own
+// report (acquisition-self, from `rsms acquisition --publish`) while it is heard and records come. It prints a
+// line per window with every unit's state, and the health log's events (a repeated event counted, not
+// re-logged). It can stroke an external watchdog.
 #include <boost/asio/steady_timer.hpp>
 
 #include <chrono>
@@ -93,10 +95,11 @@ int run_health(const std::vector<std::string>& args) {
       "loss_degraded_fraction (1 %) of the window's records are MISSING (acquisition) or INVALID (estimation),\n"
       "FAILED above loss_failed_fraction (50 %), with hysteresis, STALE when none arrived; a BladeState writer that\n"
       "loses liveliness is reported at once. Per camera (camera-L, camera-R) and for the trigger: a frame watchdog\n"
-      "(frame_timeout_s), a trigger watchdog (trigger_timeout_s) and rate monitors over a sliding window; the bus's\n"
-      "deadline-missed and lost-sample reports on both topics, the writer named; its own loop pinged. Publishes\n"
-      "HealthStatus per component and unit (TRANSIENT_LOCAL) on change and once per window, and prints a line per\n"
-      "window, the events and a summary. SIGINT/SIGTERM stop it cleanly (exit 0).",
+      "(frame_timeout_s), a trigger watchdog (trigger_timeout_s) and rate monitors over a sliding window, or, while\n"
+      "heard, the acquisition's own report of them (acquisition-self: the faster signal, from its counters); the\n"
+      "bus's deadline-missed and lost-sample reports on both topics, the writer named; its own loop pinged.\n"
+      "Publishes HealthStatus per component and unit (TRANSIENT_LOCAL) on change and once per window, and prints a\n"
+      "line per window, the events and a summary. SIGINT/SIGTERM stop it cleanly (exit 0).",
       options, args);
   if (parsed.exit_now) return *parsed.exit_now;
   const auto& vm = parsed.values;
@@ -170,7 +173,8 @@ int run_health(const std::vector<std::string>& args) {
       const auto found = latest.find(u);
       if (found == latest.end()) continue;
       units += std::string(units.empty() ? "" : ", ") + (std::string(u).substr(std::string(u).find('/') + 1)) + " " +
-               dds::to_string(found->second.state());
+               dds::to_string(found->second.state()) +
+               (counter(found->second, "from_acquisition") == 1 ? " (acquisition)" : "");
     }
     std::cout << elapsed() << part << "\n" << std::string(13, ' ') << units << "\n" << std::flush;
   };

@@ -56,7 +56,7 @@ RunConfig load_run_config(const std::string& path) {
       throw ConfigError(path, key.name, "is out of range", number_text(v),
                         "[" + number_text(key.min) + ", " + number_text(key.max) + "]");
     }
-    config.rig.*key.field = v;
+    config.rig.*key.field = v == 0.0 ? 0.0 : v;  // -0 (in range) is 0: written back as 0, not as "-0"
   }
   if (const cv::FileNode node = fs["seed"]; !node.empty()) {
     if (!node.isInt() || static_cast<int>(node) < 0)

@@ -40,12 +40,12 @@ org="O=RSMS test PKI,C=DE"   # RFC 2253 order (most specific first): what Fast D
 # one process) and the latency tool's publisher; `replay` republishes recordings, into replay* partitions only.
 roles=(acquisition estimation health pai recorder run replay)
 declare -A publish subscribe partitions
-publish[acquisition]="rsms/StereoCentroids"
+publish[acquisition]="rsms/StereoCentroids rsms/HealthStatus"  # its own camera and trigger health
 subscribe[acquisition]=""
 publish[estimation]="rsms/BladeState rsms/RotorHarmonics"
 subscribe[estimation]="rsms/StereoCentroids"
 publish[health]="rsms/HealthStatus"
-subscribe[health]="rsms/StereoCentroids rsms/BladeState"
+subscribe[health]="rsms/StereoCentroids rsms/BladeState rsms/HealthStatus"  # the acquisition's own
 publish[pai]=""
 subscribe[pai]="rsms/BladeState rsms/RotorHarmonics rsms/HealthStatus rsms/SessionConfiguration"
 publish[recorder]=""

@@ -10,6 +10,7 @@
 #include "components/estimation/disk_matcher.hpp"
 #include "components/estimation/outlier_recovery.hpp"
 #include "components/estimation/sample_estimator.hpp"
+#include "components/estimation/undistorted_blobs.hpp"
 #include "simulation/accuracy_campaign.hpp"
 #include "tests/support/requirement_tag.hpp"
 
@@ -61,6 +62,26 @@ TEST(RecoveryDecisions, TooManyOrTooFewBlobsAreRefusedWithTheCounts) {
   r = rig.recover(left, eleven);
   EXPECT_FALSE(r.recovered);
   EXPECT_EQ(r.reason, "too many blobs (left 8, right 11, at most 10)");
+  // Each image alone, both ways.
+  std::vector<Eigen::Vector2d> eleven_left = left;
+  for (int i = 0; i < 3; ++i) eleven_left.push_back({50.0 + 40 * i, 60.0});
+  EXPECT_EQ(rig.recover(eleven_left, right).reason, "too many blobs (left 11, right 8, at most 10)");
+  const std::vector<Eigen::Vector2d> six_right(right.begin(), right.begin() + 6);
+  EXPECT_EQ(rig.recover(left, six_right).reason, "too few blobs (left 8, right 6, at least 7)");
+  // The same refusal from blobs already undistorted (the estimator's call).
+  const auto& stereo = rig.installation.stereo;
+  r = estimation::recover_sample(stereo, rig.target, rig.layout, estimation::undistort_blobs(stereo.left, six),
+                                 estimation::undistort_blobs(stereo.right, right), {});
+  EXPECT_FALSE(r.recovered);
+  EXPECT_EQ(r.reason, "too few blobs (left 6, right 8, at least 7)");
+}
+
+TEST(RecoveryDecisions, EveryMatchingMethodHasItsName) {
+  RSMS_VERIFIES("LLR-EST-050");
+  EXPECT_STREQ(estimation::matching_method_name(estimation::MatchingMethod::kSplittingLine), "splitting-line");
+  EXPECT_STREQ(estimation::matching_method_name(estimation::MatchingMethod::kHorizontalSpacing), "horizontal-spacing");
+  EXPECT_STREQ(estimation::matching_method_name(estimation::MatchingMethod::kLineFit), "line-fit");
+  EXPECT_EQ(estimation::to_string(estimation::MatchingMethod::kLineFit), "line-fit");
 }
 
 TEST(RecoveryDecisions, ABestPoseOutsideThePlausibleRangeIsInvalid) {

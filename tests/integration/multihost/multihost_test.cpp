@@ -1,9 +1,9 @@
 // Across hosts (issue 6 item 7): the deployment on a flight-test network is one process per computer. Here
 // acquisition, estimation and the PAI each run on a "computer" of their own (a network namespace with only `lo`
-// and an eth0 plugged into a bridge, netns_lab.hpp), with the deployment profile: UDP only, on eth0 only. The
-// data flow must be the one of the same processes on one host (tests/integration/processes): every trigger
-// estimated, BladeState at the PAI. Twice: with SPDP multicast, and on a network that carries no multicast with
-// a Fast DDS discovery server (platform/dds/rsms_discovery_server.xml) on the estimation computer.
+// and an eth0 plugged into a bridge, tools/netlab/netns_lab.hpp), with the deployment profile: UDP only, on
+// eth0 only. The data flow must be the one of the same processes on one host (tests/integration/processes):
+// every trigger estimated, BladeState at the PAI. Twice: with SPDP multicast, and on a network that carries no
+// multicast with a Fast DDS discovery server (platform/dds/rsms_discovery_server.xml) on the estimation computer.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -14,14 +14,14 @@
 #include <string>
 #include <thread>
 
-#include "tests/integration/multihost/netns_lab.hpp"
 #include "tests/support/requirement_tag.hpp"
 #include "tests/support/subprocess.hpp"
 #include "tests/support/text_files.hpp"
+#include "tools/netlab/netns_lab.hpp"
 
 using namespace std::chrono_literals;
+using rsms::netlab::NetnsLab;
 using rsms::test::json_integer;
-using rsms::test::NetnsLab;
 using rsms::test::read_text_file;
 
 namespace {

@@ -17,6 +17,7 @@
 #include "platform/dds/typed_reader.hpp"
 #include "platform/dds/typed_writer.hpp"
 #include "rsms_idl/BladeStatePubSubTypes.h"
+#include "tests/platform/dds/blade_state_delivery.hpp"
 #include "tests/support/requirement_tag.hpp"
 
 namespace {
@@ -65,20 +66,9 @@ TEST(ParticipantProfile, DeploymentTakesTheNamedInterfaceAndCarriesData) {
 
   options.name = "rsms-deploy-sub";
   rsms::dds::DdsParticipant subscriber(options);
-  std::atomic<int> received{0};
-  rsms::dds::TypedReader<rsms::BladeStatePubSubType> reader(subscriber, rsms::dds::kBladeStateTopic,
-                                                            {[&](rsms::BladeState&&) { received.fetch_add(1); }, {}});
-  rsms::dds::TypedWriter<rsms::BladeStatePubSubType> writer(publisher, rsms::dds::kBladeStateTopic);
-  const auto end = std::chrono::steady_clock::now() + 10s;
-  while (writer.matched_readers() < 1 && std::chrono::steady_clock::now() < end) std::this_thread::sleep_for(10ms);
-  ASSERT_EQ(writer.matched_readers(), 1U);
-  rsms::BladeState s;
-  for (std::uint64_t i = 0; i < 5; ++i) {
-    s.seq_no(i);
-    ASSERT_TRUE(writer.write(s));
-  }
-  while (received.load() < 5 && std::chrono::steady_clock::now() < end) std::this_thread::sleep_for(10ms);
-  EXPECT_EQ(received.load(), 5);
+  const auto delivery = rsms::test::deliver_blade_states(publisher, subscriber, 5);
+  ASSERT_EQ(delivery.matched_readers, 1);
+  EXPECT_EQ(delivery.received, 5);
 }
 
 TEST(ParticipantProfile, SelectedByEnvironmentWithoutRecompiling) {
@@ -97,7 +87,7 @@ TEST(ParticipantProfile, DefaultStaysOnLoopback) {
 }
 
 TEST(ParticipantProfile, UnknownProfileAndMisuseAreRefusedNamingThem) {
-  RSMS_VERIFIES("LLR-DDS-006");
+  RSMS_VERIFIES("LLR-DDS-006", "LLR-DDS-008");
   auto options = test_options("rsms-unknown");
   options.profile = "rsms.participant.nowhere";
   try {
@@ -129,6 +119,16 @@ TEST(ParticipantProfile, UnknownProfileAndMisuseAreRefusedNamingThem) {
     FAIL() << "an interface that is not an IPv4 address was accepted";
   } catch (const rsms::dds::DdsError& e) {
     EXPECT_NE(std::string(e.what()).find("eth0"), std::string::npos) << e.what();
+  }
+  // An address no interface of this host has: refused at once (Fast DDS alone would make a deaf participant).
+  options.interfaces = {"10.255.254.253"};
+  try {
+    rsms::dds::DdsParticipant p(options);
+    FAIL() << "an address of no interface was accepted";
+  } catch (const rsms::dds::DdsError& e) {
+    EXPECT_NE(std::string(e.what()).find("10.255.254.253 (RSMS_DDS_INTERFACES) is not an address of this host"),
+              std::string::npos)
+        << e.what();
   }
 }
 

@@ -6,6 +6,7 @@
 
 #include <regex>
 #include <sstream>
+#include <vector>
 
 #include "tests/support/requirement_tag.hpp"
 #include "tests/support/subprocess.hpp"
@@ -32,6 +33,28 @@ double json_number(const std::string& json, const std::string& key) {
   return std::stod(m[1]);
 }
 
+struct CampaignRun {
+  rsms::test::ProcessResult run;
+  std::string report;  // the JSON report
+};
+
+// `rsms campaign` on the plan `plan_yaml` for `duration_s`, with `extra` arguments; the plan and report files
+// are this test process's own, and removed afterwards.
+CampaignRun run_campaign(const std::string& tag, const std::string& plan_yaml, const std::string& duration_s,
+                         const std::vector<std::string>& extra) {
+  const std::string id = std::to_string(getpid());
+  const std::string plan = "/tmp/rsms-campaign-" + tag + "-" + id + ".yaml";
+  const std::string report_path = "/tmp/rsms-campaign-" + tag + "-" + id + ".json";
+  rsms::test::write_text_file(plan, plan_yaml);
+  std::vector<std::string> args{"campaign", "--faults", plan, "--duration", duration_s, "--report", report_path};
+  args.insert(args.end(), extra.begin(), extra.end());
+  CampaignRun r{rsms::test::run_process(RSMS_CLI_PATH, args), ""};
+  std::remove(plan.c_str());
+  r.report = read_text_file(report_path);
+  std::remove(report_path.c_str());
+  return r;
+}
+
 constexpr double kTriggerPeriodMs = 60000.0 / 293.0 / 7.0;  // 29.3 ms at the nominal 293 rpm, N = 7
 // The detection budgets are the issue's, verified by the normal build. Under ASan+UBSan (CI's second phase, two
 // test processes per core) the health loop runs late by itself, so the bound is half as large again there.
@@ -46,9 +69,9 @@ constexpr double kBudgetScale = 1.0;
 TEST(CampaignProcess, EveryRigFaultIsInjectedAndDetectedAndNothingWrongIsMarkedUsable) {
   RSMS_VERIFIES("LLR-CMP-002", "LLR-CMP-005", "HLR-FLT-001", "HLR-REC-002", "HLR-ACT-001");
   const std::string id = std::to_string(getpid());
-  const std::string plan = "/tmp/rsms-campaign-plan-" + id + ".yaml";
-  const std::string report_path = "/tmp/rsms-campaign-report-" + id + ".json";
-  rsms::test::write_text_file(plan, R"(%YAML:1.0
+  const std::string domain = std::to_string(60 + getpid() % 150);
+  const auto [run, report] =
+      run_campaign("rig", R"(%YAML:1.0
 period_s: 30
 faults:
   - {name: stall, kind: camera_stall, camera: left, start_s: 1.0, duration_s: 1.0}
@@ -61,14 +84,8 @@ faults:
   - {name: step, kind: rpm_step, rpm_percent: 150, start_s: 17.5, duration_s: 2.0}
   - {name: ramp, kind: rpm_ramp, rpm_percent: 50, start_s: 20.5, duration_s: 3.0}
   - {name: pulses, kind: lost_pulses, start_s: 24.5, duration_s: 0.6}
-)");
-  const std::string domain = std::to_string(60 + getpid() % 150);
-  const auto run = rsms::test::run_process(
-      RSMS_CLI_PATH, {"campaign", "--faults", plan, "--duration", "27", "--report", report_path, "--domain", domain,
-                      "--partition", "rsms-campaign-test-" + id, "--quiet"});
-  std::remove(plan.c_str());
-  const std::string report = read_text_file(report_path);
-  std::remove(report_path.c_str());
+)",
+                   "27", {"--domain", domain, "--partition", "rsms-campaign-test-" + id, "--quiet"});
   EXPECT_EQ(run.exit_code, 0) << run.output << report;
   EXPECT_NE(report.find("\"counters_add_up\": true"), std::string::npos) << report;
   EXPECT_EQ(json_integer(report, "wrong"), 0) << report;
@@ -112,21 +129,14 @@ TEST(CampaignProcess, ABadFaultPlanStopsTheCampaignBeforeItStarts) {
 TEST(CampaignProcess, KillingTheEstimationProcessIsDetectedWithinTheLeaseAndEveryLostTriggerIsCounted) {
   RSMS_VERIFIES("LLR-CMP-002", "LLR-CMP-004", "HLR-FLT-001", "HLR-ACT-001");
   const std::string id = std::to_string(getpid());
-  const std::string plan = "/tmp/rsms-campaign-kill-" + id + ".yaml";
-  const std::string report_path = "/tmp/rsms-campaign-kill-" + id + ".json";
-  rsms::test::write_text_file(plan, R"(%YAML:1.0
+  const std::string domain = std::to_string(60 + (getpid() + 11) % 150);
+  const auto [run, report] = run_campaign("kill", R"(%YAML:1.0
 period_s: 12
 faults:
   - {name: with backup, kind: estimation_killed, backup: "yes", start_s: 2.0, duration_s: 2.0}
   - {name: alone, kind: estimation_killed, backup: "no", start_s: 7.0, duration_s: 1.0}
-)");
-  const std::string domain = std::to_string(60 + (getpid() + 11) % 150);
-  const auto run =
-      rsms::test::run_process(RSMS_CLI_PATH, {"campaign", "--faults", plan, "--duration", "12", "--report", report_path,
-                                              "--domain", domain, "--partition", "rsms-campaign-kill-" + id});
-  std::remove(plan.c_str());
-  const std::string report = read_text_file(report_path);
-  std::remove(report_path.c_str());
+)",
+                                          "12", {"--domain", domain, "--partition", "rsms-campaign-kill-" + id});
   EXPECT_EQ(run.exit_code, 0) << run.output << report;
   EXPECT_NE(run.output.find("estimation in processes of its own (primary and backup)"), std::string::npos)
       << run.output;
@@ -149,4 +159,56 @@ faults:
       << backup;
   // Alone, every trigger until the restarted process answers is lost, and counted (1 s down and its restart).
   EXPECT_GE(json_integer(alone, "lost_with_process"), 30) << alone;
+}
+
+TEST(CampaignProcess, ANetworkPartitionIsDetectedWithinTheLeaseCountedAndTheStreamResumesByItself) {
+  RSMS_VERIFIES("LLR-CMP-006", "LLR-CMP-002", "LLR-DDS-008", "HLR-FLT-001", "HLR-ACT-001");
+  if (geteuid() != 0) GTEST_SKIP() << "the campaign's network lab needs root (network namespaces)";
+  const auto [run, report] = run_campaign("partition", R"(%YAML:1.0
+period_s: 12
+faults:
+  - {name: partition, kind: network_partition, start_s: 3.0, duration_s: 1.5}
+  - {name: restart, kind: estimation_killed, backup: "no", start_s: 6.5, duration_s: 0.5}
+  - {name: partition at the restart, kind: network_partition, start_s: 7.0, duration_s: 1.0}
+)",
+                                          "11", {"--domain", "9", "--quiet"});
+  EXPECT_EQ(run.exit_code, 0) << run.output << report;
+  EXPECT_NE(run.output.find("the estimation on its own computer (10.61.0.1)"), std::string::npos) << run.output;
+  EXPECT_NE(report.find("\"counters_add_up\": true"), std::string::npos) << report;
+  EXPECT_EQ(json_integer(report, "unaccounted"), 0) << report;
+  EXPECT_EQ(json_integer(report, "wrong"), 0) << report;
+  const std::string line = fault_line(report, "partition");
+  EXPECT_NE(line.find("\"injected\": true"), std::string::npos) << line;
+  EXPECT_NE(line.find("\"detected\": true"), std::string::npos) << line;
+  constexpr double kReaderLeaseMs = 150.0;
+  const double ms = json_number(line, "time_to_detect_ms");
+  EXPECT_GT(ms, 0.0) << line;
+  EXPECT_LE(ms, kReaderLeaseMs * kBudgetScale) << line;
+  EXPECT_NE(line.find("rsms-estimation-primary"), std::string::npos) << "health named the writer: " << line;
+  // 1.5 s without a link at 35 Hz: about 52 triggers, each counted; then the stream is back by itself. How soon
+  // depends on the reliable writers' heartbeats (in-order delivery waits for the repair of what the partition
+  // lost; 80 to 970 ms measured): within the judge's 5 s (kResumeWithinS), else the run fails.
+  const long long lost = json_integer(line, "lost_in_partition");
+  EXPECT_GE(lost, 40) << line;
+  EXPECT_LE(lost, 70) << line;
+  const double resumed = json_number(line, "resumed_after_ms");
+  EXPECT_GE(resumed, 0.0) << line;
+  EXPECT_LE(resumed, 5000.0) << line;
+  // The estimation restarted as its link goes down: its participants wait for the link (LLR-DDS-008), and the
+  // stream is back by itself once it is up, every trigger meanwhile counted.
+  const std::string at_restart = fault_line(report, "partition at the restart");
+  EXPECT_NE(at_restart.find("\"injected\": true"), std::string::npos) << at_restart;
+  const double resumed_at_restart = json_number(at_restart, "resumed_after_ms");
+  EXPECT_GE(resumed_at_restart, 0.0) << at_restart;
+  EXPECT_LE(resumed_at_restart, 5000.0) << at_restart;
+  EXPECT_EQ(json_integer(report, "samples") + json_integer(report, "lost_in_partition") +
+                json_integer(report, "lost_with_process"),
+            json_integer(report, "triggers"));
+  // Nothing of the lab is left behind: a campaign's namespaces (rsms-cmpPID-...) exist only while it runs.
+  const auto netns = rsms::test::run_process("/usr/sbin/ip", {"netns", "list"});
+  const std::regex lab_ns("rsms-cmp([0-9]+)-");
+  for (auto it = std::sregex_iterator(netns.output.begin(), netns.output.end(), lab_ns); it != std::sregex_iterator();
+       ++it) {
+    EXPECT_EQ(access(("/proc/" + (*it)[1].str()).c_str(), F_OK), 0) << "left behind: " << netns.output;
+  }
 }

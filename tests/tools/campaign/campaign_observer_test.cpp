@@ -4,6 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
+#include "tools/campaign/campaign_report.hpp"
+
 #include "tests/support/requirement_tag.hpp"
 
 namespace {
@@ -113,12 +117,28 @@ TEST(CampaignObserver, AUsableSampleOffByMoreThanHalfADegreeIsWrongAndGapsBreakT
   judge.on_sample(sample(3, ss::MISSING), 0.4, 0.8, {});  // the same again: an ownership handover's repeat
   r = judge.report(5);
   EXPECT_EQ(r.repeated, 1U);
+  rsms::BladeState nan_missing = sample(2, ss::MISSING);  // a record without angles carries NaN: still the same
+  nan_missing.lag_deg(std::nan(""));
+  nan_missing.flap_deg(std::nan(""));
+  nan_missing.pitch_deg(std::nan(""));
+  rsms::campaign::CampaignObserver nan_judge(plan, 10.0, 293.0);
+  nan_judge.on_trigger(2, 0.3);
+  nan_judge.on_sample(nan_missing, 0.3, 0.4, {});
+  nan_judge.on_sample(nan_missing, 0.3, 0.5, {});
+  EXPECT_EQ(nan_judge.report(1).repeated, 1U);
+  EXPECT_EQ(nan_judge.report(1).duplicates, 0U);
+  EXPECT_TRUE(nan_judge.report(1).counters_add_up);
   EXPECT_EQ(r.samples, 5U);
   EXPECT_TRUE(r.counters_add_up);
-  judge.on_sample(sample(3, ss::INVALID), 0.4, 0.9, {});  // another answer for the same trigger
+  judge.on_sample(sample(3, ss::INVALID, "left: no frame"), 0.4, 0.9, {});  // another answer for the same trigger
   r = judge.report(5);
   EXPECT_EQ(r.duplicates, 1U);
   EXPECT_FALSE(r.counters_add_up);
+  ASSERT_EQ(r.duplicate_examples.size(), 1U) << "each duplicate is shown, with both answers";
+  EXPECT_EQ(r.duplicate_examples[0].rfind("seq 3 at 0.900 s (trigger 0.400 s): first MISSING", 0), 0U)
+      << r.duplicate_examples[0];
+  EXPECT_NE(r.duplicate_examples[0].find("now INVALID"), std::string::npos) << r.duplicate_examples[0];
+  EXPECT_NE(r.duplicate_examples[0].find("left: no frame"), std::string::npos) << r.duplicate_examples[0];
   EXPECT_FALSE(judge.report(7).counters_add_up) << "two triggers without a sample";
 }
 
@@ -189,4 +209,75 @@ TEST(CampaignObserver, AFaultCutShortByTheEndOfTheRunIsJudgedOnWhatItDid) {
   EXPECT_EQ(r.faults[0].injected, 1U);
   EXPECT_EQ(r.faults[0].detected, 1U);
   EXPECT_EQ(r.faults[0].detected_by, "nothing to detect: no frame damaged");
+}
+
+TEST(CampaignObserver, APartitionIsDetectedByTheWritersLivelinessAndItsUnansweredTriggersAreLostInIt) {
+  RSMS_VERIFIES("LLR-CMP-004", "LLR-CMP-006", "HLR-FLT-001", "HLR-ACT-001");
+  const FaultPlan plan = plan_of({fault(FaultKind::kNetworkPartition, 1.0, 1.0)});
+  CampaignObserver judge(plan, 10.0, 293.0);
+  for (std::uint64_t seq = 0; seq < 10; ++seq) judge.on_trigger(seq, 0.5 * static_cast<double>(seq));  // 0 .. 4.5 s
+  judge.on_sample(sample(0, ss::VALID), 0.0, 0.03, {});
+  judge.on_sample(sample(1, ss::VALID), 0.5, 0.53, {});
+  judge.injected(0, 0.95);
+  // A camera's status names no writer: no evidence of a partition.
+  rsms::HealthStatus camera;
+  camera.component_name("acquisition");
+  camera.unit_name("camera-L");
+  camera.state(rsms::health_state::FAILED);
+  judge.on_health(camera, 1.0);
+  rsms::HealthStatus h;
+  h.component_name("estimation");
+  h.state(rsms::health_state::FAILED);
+  h.reason("no BladeState writer alive (0 of 1 BladeState writers alive; lost: rsms-estimation-primary (01))");
+  judge.on_health(h, 1.1);
+  judge.lifted(0, 2.0);
+  // seq 2 (1.0 s) was retransmitted and arrives late, after the link is back; 3 (1.5 s) and 4 (2.0 s) never do;
+  // from seq 5 (2.5 s) on the stream is back.
+  judge.on_sample(sample(2, ss::VALID), 1.0, 2.12, {});
+  for (std::uint64_t seq = 5; seq < 10; ++seq)
+    judge.on_sample(sample(seq, ss::VALID), 0.5 * static_cast<double>(seq), 0.5 * static_cast<double>(seq) + 0.03, {});
+  const auto r = judge.report(10);
+  EXPECT_EQ(r.samples, 8U);
+  EXPECT_EQ(r.lost_in_partition, 2U);
+  EXPECT_EQ(r.lost_with_process, 0U);
+  EXPECT_EQ(r.unaccounted, 0U);
+  EXPECT_TRUE(r.counters_add_up);
+  const auto& f = r.faults[0];
+  EXPECT_EQ(f.detected, 1U);
+  EXPECT_NEAR(*f.time_to_detect_ms, 150.0, 1e-6);
+  EXPECT_NE(f.detected_by.find("rsms-estimation-primary"), std::string::npos) << f.detected_by;
+  EXPECT_EQ(f.lost_in_partition, 2U);
+  EXPECT_EQ(f.samples_affected, 2U);
+  ASSERT_TRUE(f.resumed_after_ms.has_value());
+  EXPECT_NEAR(*f.resumed_after_ms, 120.0, 1e-6) << "the first BladeState to arrive after the link came back";
+  EXPECT_NE(f.outcome.find("2 triggers without a BladeState"), std::string::npos) << f.outcome;
+  // A trigger unanswered long after the partition is not the partition's.
+  CampaignObserver judge2(plan, 10.0, 293.0);
+  judge2.on_trigger(0, 1.2);
+  judge2.on_trigger(1, 3.0);
+  judge2.on_trigger(2, 4.0);
+  judge2.injected(0, 1.0);
+  judge2.lifted(0, 2.0);
+  judge2.on_sample(sample(1, ss::VALID), 3.0, 3.03, {});
+  judge2.end_of_run(10.0, 0);
+  const auto r2 = judge2.report(3);
+  EXPECT_EQ(r2.lost_in_partition, 1U);
+  EXPECT_EQ(r2.unaccounted, 1U);
+  EXPECT_FALSE(r2.counters_add_up);
+  EXPECT_EQ(r2.not_resumed, 0U) << "BladeState flowed again 1 s after the link was back";
+  // Deaf after the partition: every later trigger is lost in it and the counters add up, but the stream never
+  // came back, and that fails the run.
+  CampaignObserver judge3(plan, 10.0, 293.0);
+  judge3.on_trigger(0, 0.5);
+  judge3.on_sample(sample(0, ss::VALID), 0.5, 0.53, {});
+  judge3.injected(0, 1.0);
+  judge3.lifted(0, 2.0);
+  for (std::uint64_t seq = 1; seq < 10; ++seq) judge3.on_trigger(seq, 0.5 + static_cast<double>(seq));
+  judge3.end_of_run(10.0, 0);
+  const auto r3 = judge3.report(10);
+  EXPECT_TRUE(r3.counters_add_up);
+  EXPECT_EQ(r3.not_resumed, 1U);
+  EXPECT_EQ(r3.faults[0].not_resumed, 1U);
+  EXPECT_NE(r3.faults[0].outcome.find("did not flow again"), std::string::npos) << r3.faults[0].outcome;
+  EXPECT_FALSE(rsms::campaign::passed(r3, rsms::campaign::RunFacts{}));
 }
