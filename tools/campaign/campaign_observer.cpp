@@ -164,8 +164,7 @@ void CampaignObserver::on_sample(const rsms::BladeState& s, double trigger_s, do
       } else {
         std::snprintf(text, sizeof text,
                       "seq %llu at %.3f s (trigger %.3f s), %s: never triggered, or answered more than %zu samples ago",
-                      static_cast<unsigned long long>(seq), seen_s, trigger_s, status_name(s.status()),
-                      recent_.size());
+                      static_cast<unsigned long long>(seq), seen_s, trigger_s, status_name(s.status()), recent_.size());
       }
       totals_.duplicate_examples.emplace_back(text);
     }
