@@ -11,7 +11,7 @@ namespace {
 
 // The ideal pipeline: the true label of every blob, linear triangulation, the SVD fit.
 std::array<double, 3> ideal_error(const estimation::StereoModel& model, const estimation::TargetModel& target,
-                                  const SimulatedSample& s, const BladePose& pose) {
+                                  const SimulatedSample& s, const Table3Pose& pose) {
   std::array<int, estimation::kDiskCount> l{}, r{};
   l.fill(-1);
   r.fill(-1);
@@ -34,7 +34,7 @@ std::array<double, 3> ideal_error(const estimation::StereoModel& model, const es
 
 }  // namespace
 
-ScoredEstimate score_estimate(const estimation::SampleEstimate& e, const BladePose& pose) {
+ScoredEstimate score_estimate(const estimation::SampleEstimate& e, const Table3Pose& pose) {
   ScoredEstimate s;
   s.output = e.status != estimation::SampleStatus::kInvalid;
   if (!s.output) return s;
@@ -51,7 +51,7 @@ CampaignResult run_centroid_campaign(const VirtualInstallation& rig, const Campa
   const estimation::SampleEstimator estimator(rig.stereo, target, params);
   CampaignResult result;
   CampaignSummary& sum = result.summary;
-  for (const BladePose& pose : table3_poses()) {
+  for (const Table3Pose& pose : table3_poses()) {
     ProjectionOptions po;
     po.noise_sigma_px = options.noise_px;
     po.fault = options.fault;

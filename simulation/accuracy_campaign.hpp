@@ -33,10 +33,10 @@ struct ScoredEstimate {
   std::array<double, 3> error_deg{};
   bool wrong = false;
 };
-ScoredEstimate score_estimate(const estimation::SampleEstimate& estimate, const BladePose& pose);
+ScoredEstimate score_estimate(const estimation::SampleEstimate& estimate, const Table3Pose& pose);
 
 struct CaseResult {
-  BladePose pose;
+  Table3Pose pose;
   estimation::SampleEstimate estimate;
   std::array<double, 3> error_deg{};        // estimate - truth: lag, flap, pitch (0 when INVALID)
   std::array<double, 3> ideal_error_deg{};  // the ideal pipeline's error on the same centroids

@@ -52,7 +52,7 @@ TrueLabels label_by_truth(const std::vector<estimation::Blob>& blobs,
 // The ideal pipeline on the same blobs: true labels, linear triangulation with the calibration, SVD fit.
 // NaN when a disk has no blob in one of the images.
 std::array<double, 3> ideal_error(const estimation::StereoModel& calibration, const estimation::TargetModel& target,
-                                  const TrueLabels& l, const TrueLabels& r, const BladePose& pose) {
+                                  const TrueLabels& l, const TrueLabels& r, const Table3Pose& pose) {
   std::vector<Eigen::Vector3d> p0, p;
   for (std::size_t i = 0; i < estimation::kDiskCount; ++i) {
     if (l.blob_of_disk[i] < 0 || r.blob_of_disk[i] < 0) {
@@ -88,7 +88,7 @@ ImageCampaignResult run_image_campaign(const VirtualInstallation& rig, const est
   ImageCampaignResult result;
   ImageCampaignSummary& sum = result.summary;
   sum.min_abs_error_deg.fill(std::numeric_limits<double>::infinity());
-  for (const BladePose& pose : table3_poses()) {
+  for (const Table3Pose& pose : table3_poses()) {
     const auto images = renderer.render(pose.lag_deg, pose.flap_deg, pose.pitch_deg, Eigen::Vector3d::Zero(),
                                         static_cast<std::uint64_t>(pose.case_number));
     const SmartCameraOutput left = camera_blobs(images[0], extractor);

@@ -29,7 +29,7 @@ struct ImageCampaignOptions {
 };
 
 struct ImageCaseResult {
-  BladePose pose;
+  Table3Pose pose;
   estimation::SampleEstimate estimate;
   std::array<double, 3> error_deg{};  // estimate - truth: lag, flap, pitch (0 when INVALID)
   // The ideal pipeline on the same blobs (true labels, linear triangulation with the same calibration, SVD

@@ -7,8 +7,8 @@ namespace rsms::simulation {
 
 // Transcribed from the paper's Table 3. The text of the paper prints the table in two columns (Test# 1-5 and
 // 21-25 side by side, then 6-20 and 26-40); the rows here are in Test# order.
-const std::array<BladePose, kTable3CaseCount>& table3_poses() {
-  static const std::array<BladePose, kTable3CaseCount> poses{{
+const std::array<Table3Pose, kTable3CaseCount>& table3_poses() {
+  static const std::array<Table3Pose, kTable3CaseCount> poses{{
       {1, 3, 0, 0},     {2, -3, 0, 0},    {3, 0, -2, 0},    {4, 0, 8, 0},     {5, 0, 0, -8},   {6, 0, 0, 21},
       {7, 3, -2, 0},    {8, 3, 8, 0},     {9, -3, 8, 0},    {10, -3, -2, 0},  {11, 3, 0, -8},  {12, 3, 0, 21},
       {13, -3, 0, -8},  {14, -3, 0, 21},  {15, 0, -2, -8},  {16, 0, -2, 21},  {17, 0, 8, -8},  {18, 0, 8, 21},
@@ -20,7 +20,7 @@ const std::array<BladePose, kTable3CaseCount>& table3_poses() {
   return poses;
 }
 
-const BladePose& table3_pose(int case_number) {
+const Table3Pose& table3_pose(int case_number) {
   if (case_number < 1 || case_number > kTable3CaseCount) {
     throw std::out_of_range("Table 3 case " + std::to_string(case_number) + " is not in 1.." +
                             std::to_string(kTable3CaseCount));

@@ -5,7 +5,7 @@
 
 namespace rsms::simulation {
 
-struct BladePose {
+struct Table3Pose {
   int case_number = 0;  // the paper's Test# (1..40)
   double lag_deg = 0.0;
   double flap_deg = 0.0;
@@ -15,9 +15,9 @@ struct BladePose {
 inline constexpr int kTable3CaseCount = 40;
 
 // The poses in the paper's order: element i is Test# i + 1.
-const std::array<BladePose, kTable3CaseCount>& table3_poses();
+const std::array<Table3Pose, kTable3CaseCount>& table3_poses();
 
 // Test# `case_number` (1..40); throws std::out_of_range otherwise.
-const BladePose& table3_pose(int case_number);
+const Table3Pose& table3_pose(int case_number);
 
 }  // namespace rsms::simulation

@@ -75,7 +75,7 @@ struct Truth {
 };
 
 Truth truth_at(const simulation::VirtualInstallation& rig, const estimation::TargetModel& target,
-               const simulation::BladePose& pose) {
+               const simulation::Table3Pose& pose) {
   const Eigen::Matrix3d R = simulation::blade_rotation(pose.lag_deg, pose.flap_deg, pose.pitch_deg);
   const Eigen::Vector3d u = R * (target.p_f0_hub[3] - target.p_f0_hub[0]).normalized();
   const Eigen::Vector3d v = R * (target.p_f0_hub[4] - target.p_f0_hub[0]).normalized();
@@ -159,7 +159,7 @@ TEST(ImageRenderer, DiskImagesHaveThePerspectiveTruthsCentroidAndBinaryCentroids
   const double black = white * 0.05 / 0.85;
   const double mid_grey = 0.5 * (white + black);  // 116.5 DN
   double worst_weighted = 0.0, worst_binary = 0.0, worst_offset = 0.0, centre_error_there = 0.0;
-  std::vector<simulation::BladePose> poses{{0, 0.0, 0.0, 0.0}};
+  std::vector<simulation::Table3Pose> poses{{0, 0.0, 0.0, 0.0}};
   for (const int c : {1, 6, 16, 28, 35, 40}) poses.push_back(simulation::table3_pose(c));
   for (const auto& pose : poses) {
     const auto images = renderer.render(pose.lag_deg, pose.flap_deg, pose.pitch_deg);
@@ -203,7 +203,7 @@ TEST(ImageRenderer, EveryDiskIsOneBlobOverTable3AndTheTable1ExtremesWithTheStrob
   const auto rig = simulation::default_virtual_installation();
   const auto target = simulation::target_for(rig, estimation::Pattern::C);
   const simulation::StereoRenderer renderer(rig, target);  // strobe, noise, jitter, no sun
-  std::vector<simulation::BladePose> poses(simulation::table3_poses().begin(), simulation::table3_poses().end());
+  std::vector<simulation::Table3Pose> poses(simulation::table3_poses().begin(), simulation::table3_poses().end());
   for (const double lag : {-13.5, 10.3}) {
     for (const double flap : {-6.0, 18.0}) {
       for (const double pitch : {-22.0, 20.0}) poses.push_back({0, lag, flap, pitch});
@@ -231,7 +231,7 @@ TEST(ImageRenderer, TheStrobesUnevenLightShiftsTheCentroidsUnderTheFixedThreshol
     auto lit = ideal();
     lit.uniform_lighting = false;
     const simulation::StereoRenderer uniform(rig, target, ideal()), strobe(rig, target, lit);
-    const simulation::BladePose pose{0, 0.0, 0.0, 0.0};
+    const simulation::Table3Pose pose{0, 0.0, 0.0, 0.0};
     const auto a = uniform.render(0, 0, 0), b = strobe.render(0, 0, 0);
     const Truth truth = truth_at(rig, target, pose);
     double worst = 0.0;
@@ -258,7 +258,7 @@ TEST(ImageRenderer, MotionBlurOfTheTenMicrosecondExposureIsTinyAndJitterMovesThe
   RSMS_VERIFIES("LLR-IMG-003");
   const auto rig = simulation::default_virtual_installation();
   const auto target = simulation::target_for(rig, estimation::Pattern::C);
-  const simulation::BladePose pose = simulation::table3_pose(6);
+  const simulation::Table3Pose pose = simulation::table3_pose(6);
   const Truth truth = truth_at(rig, target, pose);
   auto centroid_shift = [&](const simulation::RenderOptions& o, std::uint64_t frame) {
     const simulation::StereoRenderer still(rig, target, ideal()), moved(rig, target, o);

@@ -11,7 +11,7 @@ namespace rsms::cli {
 
 // "case", "pose_deg", "status", "disks_used", "dropped", "residual_mm", "error_deg", "ideal_error_deg" (the
 // given JSON value: an angles object or null), "sigma_deg", without braces.
-inline std::string case_fields(const simulation::BladePose& pose, const estimation::SampleEstimate& e,
+inline std::string case_fields(const simulation::Table3Pose& pose, const estimation::SampleEstimate& e,
                                const std::array<double, 3>& error_deg, const std::string& ideal_error_json) {
   return "\"case\": " + std::to_string(pose.case_number) +
          ", \"pose_deg\": " + json::angles(pose.lag_deg, pose.flap_deg, pose.pitch_deg) +

@@ -1,5 +1,4 @@
-// Trimmed-flight poses for the monocular tests. A translation unit of its own: simulation/rotor_model.hpp and
-// simulation/table3_poses.hpp each define a rsms::simulation::BladePose and cannot be included together.
+// Trimmed-flight poses for the monocular tests, from the rotor model (simulation/rotor_model.hpp).
 #include "tests/components/matching/monocular_flight_poses.hpp"
 
 #include <numbers>

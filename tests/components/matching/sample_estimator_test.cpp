@@ -39,7 +39,7 @@ std::vector<std::string> failures(const simulation::VirtualInstallation& rig, Ma
 
 // Cases (with 'L'/'R') where `method` mislabels an image at `pose` (case_number 0 for a pose outside Table 3).
 std::vector<std::string> failures_at(const simulation::VirtualInstallation& rig, MatchingMethod method,
-                                     const simulation::BladePose& p,
+                                     const simulation::Table3Pose& p,
                                      estimation::Pattern pattern = estimation::Pattern::C) {
   const auto target = simulation::target_for(rig, pattern);
   const simulation::CentroidProjector proj(rig.stereo, target);
