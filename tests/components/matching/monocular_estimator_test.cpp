@@ -15,9 +15,9 @@
 #include "components/estimation/monocular_estimator.hpp"
 #include "components/estimation/sample_estimator.hpp"
 #include "simulation/centroid_projector.hpp"
+#include "simulation/rotor_model.hpp"
 #include "simulation/table3_poses.hpp"
 #include "simulation/virtual_installation.hpp"
-#include "tests/components/matching/monocular_flight_poses.hpp"
 #include "tests/support/allocation_counter.hpp"
 #include "tests/support/requirement_tag.hpp"
 
@@ -57,10 +57,14 @@ std::array<double, 3> errors(const est::MonocularEstimate& e, double lag, double
 }
 
 // The poses of the measurement: Table 3 and a trimmed-flight revolution sampled every 5 deg of azimuth.
-std::vector<rsms::test::FlightPose> table3_and_flight() {
-  std::vector<rsms::test::FlightPose> poses;
+std::vector<sim::BladePose> table3_and_flight() {
+  std::vector<sim::BladePose> poses;
   for (const auto& p : sim::table3_poses()) poses.push_back({p.lag_deg, p.flap_deg, p.pitch_deg, {0.3, -0.1, 0.2}});
-  for (const auto& p : rsms::test::trimmed_flight_poses(72)) poses.push_back(p);
+  const sim::BladeMotion trimmed_flight;
+  constexpr int kAzimuths = 72;
+  for (int i = 0; i < kAzimuths; ++i) {
+    poses.push_back(sim::blade_pose_at(trimmed_flight, 2.0 * std::numbers::pi * i / kAzimuths));
+  }
   return poses;
 }
 
