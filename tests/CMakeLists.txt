@@ -19,7 +19,7 @@ function(rsms_add_test name)
   # One XML file per test case (XML_OUTPUT_DIR): with GTEST_OUTPUT=xml:DIR/ parallel cases of one binary raced
   # for the same numbered file name and one overwrote the other's XML with a shorter one (junk after the end).
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 XML_OUTPUT_DIR ${RSMS_TEST_RESULTS_DIR}
-    PROPERTIES TIMEOUT 600 FIXTURES_REQUIRED rsms_results)
+    PROPERTIES TIMEOUT 600 FIXTURES_REQUIRED rsms_results SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
 endfunction()
 
 # The requirement checker: on the sources and data (a test of its own), and on the XML of this run (last).

@@ -7,7 +7,8 @@ another way in a test must not drift apart unnoticed (a lesson from NASA F Prime
 What it checks, and fails (exit 1) on:
   * the requirements data (certification/requirements/*.csv): header, well-formed unique IDs, a component,
     a verification method, a shall-statement, LLR parents that are existing HLRs;
-  * the test sources (tests/**/*.cpp): every TEST names at least one requirement with RSMS_VERIFIES, and
+  * the test sources (tests/**/*.cpp): every TEST names at least one requirement with RSMS_VERIFIES (or
+    RSMS_VERIFIES_INTERFACE_ONLY, for a test that checks only arguments, help text or a DDS profile), and
     every ID it names is well formed and known;
   * optionally the gtest XML results of a run (--results DIR): every test case that ran recorded its
     requirements, and they are known;
@@ -29,7 +30,10 @@ ID_PATTERN = re.compile(r"^(HLR|LLR)-[A-Z]{2,6}-[0-9]{3}$")
 COLUMNS = ["id", "component", "parent", "verification", "text", "rationale"]
 METHODS = {"test", "analysis", "review"}
 TEST_MACRO = re.compile(r"^\s*(TEST|TEST_F|TEST_P|TYPED_TEST|TYPED_TEST_P)\s*\(\s*(\w+)\s*,\s*(\w+)\s*\)", re.M)
-VERIFIES_CALL = re.compile(r"RSMS_VERIFIES\s*\(([^)]*)\)")
+# RSMS_VERIFIES(...) and RSMS_VERIFIES_INTERFACE_ONLY(...): group 1 is "_INTERFACE_ONLY" or empty.
+VERIFIES_CALL = re.compile(r"RSMS_VERIFIES(_INTERFACE_ONLY)?\s*\(([^)]*)\)")
+# The gtest XML properties the two macros record their IDs in (tests/support/requirement_tag.cpp).
+RESULT_PROPERTIES = ("requirements", "interface_only_requirements")
 STRING_LITERAL = re.compile(r'"([^"\\]*)"')
 DOC_ROW = re.compile(r"^\|\s*`?((?:HLR|LLR)-[A-Za-z0-9-]+)`?\s*\|", re.M)
 # Where a component's documentation lives, when it is not the component folder itself.
@@ -100,8 +104,19 @@ def load_requirements(folder, report):
     return requirements
 
 
+def tagged_ids(body):
+    """The IDs a test body names, and those it names only with RSMS_VERIFIES_INTERFACE_ONLY: a test that checks
+    nothing but the interface of a requirement (its arguments, help text, DDS profile) must not be the only
+    evidence that the requirement's function works, so the trace tool needs to tell the two apart."""
+    full, interface = [], []
+    for call in VERIFIES_CALL.finditer(body):
+        (interface if call.group(1) else full).extend(STRING_LITERAL.findall(call.group(2)))
+    return list(dict.fromkeys(full + interface)), [rid for rid in dict.fromkeys(interface) if rid not in full]
+
+
 def scan_test_sources(folder, requirements, report):
-    """Returns {test name: [ids]} for every TEST in folder's C++ sources."""
+    """Returns {path:test name: {"ids": [every ID named], "interface_only": [IDs named only as interface
+    checks]}} for every TEST in folder's C++ sources."""
     tests = {}
     for path in sorted(folder.rglob("*.cpp")):
         text = path.read_text(encoding="utf-8")
@@ -112,12 +127,12 @@ def scan_test_sources(folder, requirements, report):
             body = text[macro.end():body_end]
             line_no = text.count("\n", 0, macro.start()) + 1
             where = f"{path}:{line_no}"
-            ids = [lit for call in VERIFIES_CALL.finditer(body) for lit in STRING_LITERAL.findall(call.group(1))]
+            ids, interface_only = tagged_ids(body)
             if not ids:
                 report.error(where, f"test {name} names no requirement (add RSMS_VERIFIES(\"...\"))")
             for rid in ids:
                 check_id(rid, where, name, requirements, report)
-            tests[f"{path}:{name}"] = ids
+            tests[f"{path}:{name}"] = {"ids": ids, "interface_only": interface_only}
     return tests
 
 
@@ -130,7 +145,8 @@ def check_id(rid, where, test_name, requirements, report):
 
 def read_result_cases(folder, report):
     """Returns one dict per gtest test case in folder's XML files (the trace tool reads them too):
-    name (Suite.Test), ids (the recorded requirements), verdict (passed, failed, skipped), message, file, time."""
+    name (Suite.Test), ids (the recorded requirements, of both macros), verdict (passed, failed, skipped: gtest's
+    GTEST_SKIP or a test not run), message, file, time."""
     cases = []
     for path in sorted(folder.glob("*.xml")):
         try:
@@ -139,9 +155,8 @@ def read_result_cases(folder, report):
             report.error(path, f"unreadable gtest XML: {e}")
             continue
         for case in root.iter("testcase"):
-            values = [p.get("value", "") for p in case.iter("property") if p.get("name") == "requirements"]
-            if case.get("requirements"):
-                values.append(case.get("requirements"))
+            values = [p.get("value", "") for p in case.iter("property") if p.get("name") in RESULT_PROPERTIES]
+            values += [case.get(key) for key in RESULT_PROPERTIES if case.get(key)]  # gtest writing attributes
             failures = [f.get("message", "") or (f.text or "") for f in case if f.tag in ("failure", "error")]
             if failures:
                 verdict = "failed"
@@ -149,8 +164,9 @@ def read_result_cases(folder, report):
                 verdict = "skipped"
             else:
                 verdict = "passed"
-            cases.append({"name": f"{case.get('classname')}.{case.get('name')}", "ids": " ".join(values).split(),
-                          "verdict": verdict, "message": "\n".join(failures).strip(), "file": str(path),
+            cases.append({"name": f"{case.get('classname')}.{case.get('name')}",
+                          "ids": list(dict.fromkeys(" ".join(values).split())), "verdict": verdict,
+                          "message": "\n".join(failures).strip(), "file": str(path),
                           "time": float(case.get("time", "0") or 0)})
     return cases
 
@@ -214,7 +230,7 @@ def main(argv):
     cases = scan_results(args.results, requirements, report) if args.results else 0
     check_docs(args.root, requirements, report)
 
-    named = {rid for ids in tests.values() for rid in ids}
+    named = {rid for test in tests.values() for rid in test["ids"]}
     untested = sorted(rid for rid, req in requirements.items() if req["verification"] == "test" and rid not in named)
     for rid in untested:
         line = f"{requirements[rid]['where']}: {rid} is verified by test but no test names it yet"

@@ -36,13 +36,14 @@ def to_markdown(blocks):
 
 STYLE = """body{font-family:sans-serif;margin:2em;max-width:120em}table{border-collapse:collapse;margin:.5em 0}
 td,th{border:1px solid #999;padding:2px 6px;vertical-align:top;font-size:90%}th{background:#eee}
-.PASSED,.pass,.met{background:#dfd}.FAILED,.fail,.NOT,.gap{background:#fdd}.NOTRUN{background:#ffd}
+.PASSED,.pass,.met{background:#dfd}.FAILED,.fail,.NOT,.INTERFACE,.gap{background:#fdd}.NOTRUN{background:#ffd}
 img{max-width:100%;border:1px solid #ccc}pre{background:#f6f6f6;padding:.5em}"""
 
 
 def verdict_class(cell):
     word = str(cell).split(" ")[0].replace("-", "")
-    return f' class="{word}"' if word in ("PASSED", "FAILED", "NOT", "pass", "fail", "met", "gap") else ""
+    known = ("PASSED", "FAILED", "NOT", "INTERFACE", "pass", "fail", "met", "gap")
+    return f' class="{word}"' if word in known else ""
 
 
 def to_html(blocks, title):

@@ -11,11 +11,17 @@ files, and writes into --out:
   trace-summary.json   the counts (requirements, requirements_without_test, tests_without_requirement,
                        failing_tests, ...) and coverage percentages, for machines
 
-A gap is: a requirement verified by test that no test names; a test that names no requirement (in the sources
-or in the results); a failing test; any error of check_requirements.py or of a record (unknown requirement,
-missing document or section). With --complete (the certification package, on a whole run) also: an analysis or
-review requirement without a passing record, a test of the sources that did not run, coverage data missing, the
-core below its targets, an uncovered region of the core without a justification, a campaign missing or failing.
+Verdict of a requirement verified by test: PASSED only when every test that names it ran and passed (each
+instance of a parameterised test) and at least one of them is not an interface check (RSMS_VERIFIES_INTERFACE_ONLY:
+arguments, help text, a DDS profile); FAILED when one failed; NOT RUN when one was skipped (GTEST_SKIP) or is
+missing from the results; INTERFACE ONLY when all passed but every one is an interface check; NO TEST.
+
+A gap is: a requirement verified by test that no test names, or only interface checks name; a test that names
+no requirement (in the sources or in the results); a failing test; any error of check_requirements.py or of a
+record (unknown requirement, missing document or section). With --complete (the certification package, on a
+whole run) also: a requirement NOT RUN, an analysis or review requirement without a passing record, a test of
+the sources that did not run, coverage data missing, the core below its targets, an uncovered region of the
+core without a justification, a campaign missing or failing.
 A test run (ctest) cannot redo an analysis or a campaign, so it is not judged on them. With --strict the tool exits 1 on any gap (the test
 suite and the certification target use it); without, it writes the report and lists the gaps (exit 0).
 
@@ -50,6 +56,23 @@ def base_name(case_name):
     return f"{suite.split('/')[-1]}.{test.split('/')[0]}"
 
 
+# The verdict of a test whose cases (the instances of a parameterised test) disagree: the worst one.
+CASE_VERDICT_ORDER = ("passed", "skipped", "failed")
+
+
+def merge_case(known, case):
+    """One test of the sources from all its cases in the results: a parameterised test passed only when every
+    instance passed, so its worst verdict counts (before, the last instance read decided)."""
+    if known is None:
+        return dict(case)
+    merged = dict(known)
+    merged["verdict"] = max(known["verdict"], case["verdict"], key=CASE_VERDICT_ORDER.index)
+    merged["ids"] = list(dict.fromkeys(known["ids"] + case["ids"]))
+    merged["message"] = "\n".join(m for m in (known["message"], case["message"]) if m)
+    merged["time"] = known["time"] + case["time"]
+    return merged
+
+
 class Trace:
     """The joined data of one run and its gaps by kind."""
 
@@ -60,19 +83,19 @@ class Trace:
         self.requirements = check_requirements.load_requirements(self.root / "certification" / "requirements",
                                                                  self.check)
         self.sources = {}  # test name -> {"where", "ids"}
-        for key, ids in check_requirements.scan_test_sources(self.root / "tests", self.requirements,
-                                                             self.check).items():
+        for key, tags in check_requirements.scan_test_sources(self.root / "tests", self.requirements,
+                                                              self.check).items():
             path, _, name = key.rpartition(":")
             rel = str(pathlib.Path(path).resolve().relative_to(self.root))
             if name in self.sources:
                 self.check.error(rel, f"test {name} is defined twice (also in {self.sources[name]['where']}): "
                                       "the XML files of the two collide")
-            self.sources[name] = {"where": rel, "ids": ids}
+            self.sources[name] = {"where": rel, "ids": tags["ids"], "interface_only": tags["interface_only"]}
         self.cases = {}
         if args.results:
             check_requirements.scan_results(args.results, self.requirements, self.check)
             for case in check_requirements.read_result_cases(args.results, check_requirements.Report()):
-                self.cases[base_name(case["name"])] = case
+                self.cases[base_name(case["name"])] = merge_case(self.cases.get(base_name(case["name"])), case)
         check_requirements.check_docs(self.root, self.requirements, self.check)
         self.records = review_records.load_records(self.root, self.requirements, self.check)
         self.coverage = (coverage_summary.summarize(self.root, args.coverage_json, self.check)
@@ -91,14 +114,32 @@ class Trace:
 
     def test_verdict(self, name):
         case = self.cases.get(name)
+        """passed, failed, skipped (GTEST_SKIP) or not run (absent from the results)."""
         if case:
             return case["verdict"]
         return "not run"
 
     def verdict(self, rid):
-        """PASSED, FAILED, NOT RUN, NO TEST or NO RECORD, with what it rests on."""
+    def interface_only(self, name, rid):
+        """True when test `name` names `rid` only with RSMS_VERIFIES_INTERFACE_ONLY (it checks the arguments,
+        help text or DDS profile of the requirement, not its function)."""
+        return rid in self.sources.get(name, {}).get("interface_only", [])
+
+    def only_interface_checks(self, rid):
+        """True for a test requirement whose tests are all interface checks: its function is tested nowhere,
+        whatever the results say, so it is a gap of every strict run (like a requirement without a test)."""
+        tests = self.tests_of.get(rid, [])
+        return (self.requirements[rid]["verification"] == "test" and bool(tests)
+                and all(self.interface_only(t, rid) for t in tests))
+
+        """PASSED, FAILED, NOT RUN, INTERFACE ONLY, NO TEST or NO RECORD, with what it rests on.
+
+        A requirement is only as verified as the weakest of its tests: one test passing while another was
+        skipped or did not run says nothing about what the other checks, so PASSED needs every tagged test to
+        have run and passed, and one of them to test more than the interface."""
         req = self.requirements[rid]
-        verdicts = [self.test_verdict(t) for t in self.tests_of.get(rid, [])]
+        tests = self.tests_of.get(rid, [])
+        verdicts = [self.test_verdict(t) for t in tests]
         campaign = self.evidence.get(rid, [])
         if "failed" in verdicts or any(not ok for _, ok in campaign):
             return "FAILED"
@@ -109,12 +150,16 @@ class Trace:
             return "PASSED" if record["outcome"] == "pass" else "FAILED"
         if not verdicts:
             return "NO TEST"
-        return "PASSED" if "passed" in verdicts else "NOT RUN"
+        if any(v != "passed" for v in verdicts):
+            return "NOT RUN"
+        return "INTERFACE ONLY" if self.only_interface_checks(rid) else "PASSED"
 
     def find_gaps(self):
         gaps = {"check": list(self.check.errors)}
         gaps["requirements_without_test"] = [rid for rid, v in self.verdicts.items() if v == "NO TEST"]
         # A test run judges what it ran; records and campaigns belong to the package (--complete).
+        gaps["requirements_only_interface_checked"] = [rid for rid in self.requirements
+                                                       if self.only_interface_checks(rid)]
         gaps["requirements_without_record"] = [rid for rid, v in self.verdicts.items()
                                                if v == "NO RECORD" and self.args.complete]
         untagged = {name for name, t in self.sources.items() if not t["ids"]}
@@ -172,6 +217,7 @@ class Trace:
             "requirements_without_test": len(self.gaps["requirements_without_test"]),
             "requirements_without_record": len(self.gaps["requirements_without_record"]),
             "tests": len(self.sources),
+            "requirements_only_interface_checked": len(self.gaps["requirements_only_interface_checked"]),
             "test_cases_run": len(self.cases),
             "tests_without_requirement": len(self.gaps["tests_without_requirement"]),
             "failing_tests": len(self.gaps["failing_tests"]),
@@ -205,10 +251,13 @@ def matrix_rows(t):
 
 def tests_cell(t, rid):
     names = t.tests_of.get(rid, [])
-    return "\n".join(f"{n} ({t.test_verdict(n)})" for n in names) or "-"
+    return "\n".join(f"{n} ({t.test_verdict(n)}{', interface only' if t.interface_only(n, rid) else ''})"
+                     for n in names) or "-"
 
 
 def evidence_cell(t, rid):
+    """The tests of a requirement with their verdicts; an interface check says so, since it cannot pass the
+    requirement alone."""
     req = t.requirements[rid]
     parts = []
     if req["verification"] != "test":
@@ -237,6 +286,7 @@ def report_blocks(t, config, plots, coverage_html):
                   ["tests without a requirement", s["tests_without_requirement"]],
                   ["failing tests", s["failing_tests"]],
                   ["tests of the sources not run", s["tests_not_run"] if t.args.complete else "not judged (partial run)"],
+                  ["requirements tested only through their interface", s["requirements_only_interface_checked"]],
                   ["statement coverage core / airborne (%)",
                    f"{s['statement_coverage_pct']['core']} / {s['statement_coverage_pct']['airborne']}"],
                   ["branch coverage core / airborne (%)",
@@ -250,9 +300,12 @@ def report_blocks(t, config, plots, coverage_html):
 
     blocks += [("h", 2, "Trace matrix: high-level requirements -> low-level requirements -> tests"),
                ("p", "Each HLR, then the LLRs that refine it (an LLR with two parents appears under both). Verdict "
-                     "of a requirement: PASSED when a test naming it passed and none failed (or, for analysis and "
-                     "review, its record passed); FAILED when a test or a campaign check failed; NOT RUN when its "
-                     "tests did not run; NO TEST / NO RECORD are gaps. The same links are in trace-matrix.csv.")]
+                     "of a requirement: PASSED when every test naming it ran and passed and at least one of them "
+                     "is not an interface check (arguments, help text, a DDS profile; or, for analysis and review, "
+                     "its record passed); FAILED when a test or a campaign check failed; NOT RUN when one of its "
+                     "tests was skipped or did not run; INTERFACE ONLY when its tests are all interface checks; "
+                     "NO TEST / NO RECORD / INTERFACE ONLY are gaps, and NOT RUN is one of the package. The same "
+                     "links are in trace-matrix.csv.")]
     rows = []
     for hlr in sorted(r for r in t.requirements if r.startswith("HLR")):
         rows.append([hlr, "", t.requirements[hlr]["text"], t.requirements[hlr]["verification"], tests_cell(t, hlr),

@@ -25,7 +25,7 @@ TEST(ChainScaling, ThreeBladesAreEachAcquiredAndEstimatedWithNoLossAndTheirCostR
 }
 
 TEST(ChainScaling, ABadOptionIsAUsageError) {
-  RSMS_VERIFIES("LLR-BENCH-003");
+  RSMS_VERIFIES_INTERFACE_ONLY("LLR-BENCH-003");
   const auto r = rsms::test::run_process(RSMS_THROUGHPUT_PATH, {"--blades", "0"});
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("usage: rsms_acquisition_throughput"), std::string::npos) << r.output;

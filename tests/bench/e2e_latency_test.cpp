@@ -96,7 +96,7 @@ TEST(E2eLatencyTool, TwoProcessReportsBothPathsWithOrderedPercentiles) {
 }
 
 TEST(E2eLatencyTool, HelpAndUsageErrors) {
-  RSMS_VERIFIES("LLR-BENCH-001");
+  RSMS_VERIFIES_INTERFACE_ONLY("LLR-BENCH-001");
   const auto help = rsms::test::run_process(RSMS_E2E_LATENCY_PATH, {"--help"});
   EXPECT_EQ(help.exit_code, 0);
   EXPECT_NE(help.output.find("--mode"), std::string::npos) << help.output;

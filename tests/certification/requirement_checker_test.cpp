@@ -122,3 +122,22 @@ TEST_F(CheckerTree, UnknownIdInGtestXmlFails) {
   EXPECT_NE(r.output.find("names unknown requirement HLR-NOPE-001"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("result cases checked: 1"), std::string::npos) << r.output;
 }
+
+// RSMS_VERIFIES_INTERFACE_ONLY names requirements as RSMS_VERIFIES does (known, well formed; in the XML under
+// its own property), so a test with only interface checks is tagged, not untagged.
+TEST_F(CheckerTree, InterfaceOnlyTagNamesRequirementsInTheSourcesAndTheXml) {
+  RSMS_VERIFIES("LLR-CERT-002", "LLR-CERT-010");
+  write_test("RSMS_VERIFIES(\"HLR-ACC-001\");\n  RSMS_VERIFIES_INTERFACE_ONLY(\"LLR-EST-001\", \"LLR-EST-999\");");
+  auto r = check();
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("names unknown requirement LLR-EST-999"), std::string::npos) << r.output;
+  write_test("RSMS_VERIFIES_INTERFACE_ONLY(\"HLR-ACC-001\", \"LLR-EST-001\");");
+  write_text_file(root_ / "results/solver_test.xml",
+                  "<?xml version=\"1.0\"?><testsuites><testsuite name=\"Solver\">"
+                  "<testcase name=\"Fits\" classname=\"Solver\" status=\"run\" result=\"completed\"><properties>"
+                  "<property name=\"interface_only_requirements\" value=\"HLR-ACC-001 LLR-EST-001\"/></properties>"
+                  "</testcase></testsuite></testsuites>");
+  r = check({"--strict", "--results", (root_ / "results").string()});
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("result cases checked: 1"), std::string::npos) << r.output;
+}

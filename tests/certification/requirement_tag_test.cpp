@@ -60,3 +60,26 @@ TEST(RequirementTag, WellFormedIds) {
   EXPECT_FALSE(rsms::test::is_well_formed_requirement_id("LLR-ESTIMATE-001"));
   EXPECT_FALSE(rsms::test::is_well_formed_requirement_id(" HLR-ACC-001"));
 }
+
+// What the trace tool reads (certification/tools/check_requirements.py, read_result_cases): the interface-only IDs
+// in their own property beside "requirements", and a GTEST_SKIP as result="skipped", never a pass.
+TEST(RequirementTag, InterfaceChecksAndSkipsAppearInGtestXml) {
+  RSMS_VERIFIES("LLR-CERT-010", "LLR-CERT-009");
+  const auto dir = fresh_dir("tag-interface-skip");
+  const auto xml = dir / "probe.xml";
+  const auto r = rsms::test::run_process(RSMS_TAG_PROBE_PATH,
+                                         {"--gtest_filter=TagProbe.RecordsInterfaceChecksApart:TagProbe.SkipsWhenAsked",
+                                          "--gtest_output=xml:" + xml.string()},
+                                         {"RSMS_PROBE_SKIP=1"});
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string text = read_file(xml);
+  EXPECT_NE(text.find(R"(<property name="requirements" value="LLR-CERT-001"/>)"), std::string::npos) << text;
+  EXPECT_NE(text.find(R"(<property name="interface_only_requirements" value="LLR-CERT-010"/>)"), std::string::npos)
+      << text;
+  const auto skipped = text.find(R"(name="SkipsWhenAsked")");
+  ASSERT_NE(skipped, std::string::npos) << text;
+  EXPECT_NE(text.find(R"(result="skipped")", skipped), std::string::npos) << text;
+  EXPECT_NE(r.output.find("[  SKIPPED ] TagProbe.SkipsWhenAsked"), std::string::npos)
+      << "the line CTest's SKIP_REGULAR_EXPRESSION matches: " << r.output;
+  std::filesystem::remove_all(dir);
+}

@@ -10,3 +10,13 @@ TEST(TagProbe, RecordsAnIdGivenAtRunTime) {
   RSMS_VERIFIES("LLR-CERT-001");
   if (const char* id = std::getenv("RSMS_PROBE_ID")) rsms::test::record_requirements({id});
 }
+
+TEST(TagProbe, RecordsInterfaceChecksApart) {
+  RSMS_VERIFIES("LLR-CERT-001");
+  RSMS_VERIFIES_INTERFACE_ONLY("LLR-CERT-010");
+}
+
+TEST(TagProbe, SkipsWhenAsked) {
+  RSMS_VERIFIES("LLR-CERT-009");
+  if (std::getenv("RSMS_PROBE_SKIP")) GTEST_SKIP() << "asked to skip";
+}

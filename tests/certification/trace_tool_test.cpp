@@ -1,8 +1,10 @@
 // The trace tool (certification/tools/trace_matrix.py) on small project trees made here: it must trace a
 // consistent tree without a gap, count what it finds in trace-summary.json, and fail in strict mode on each
-// kind of gap (a tag removed, a failing test, a requirement without a test or record, coverage, campaigns).
+// kind of gap (a tag removed, a failing test, a requirement without a test or record, coverage, campaigns), and
+// give a requirement PASSED only when each of its tests ran and passed and one is more than an interface check.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 
 #include "tests/support/requirement_tag.hpp"
@@ -15,12 +17,20 @@ namespace {
 
 using rsms::test::write_text_file;
 
+// How a test case ended, as gtest writes it: passed, failed (a <failure>) or skipped (GTEST_SKIP: result="skipped"
+// and a <skipped> element; RequirementTag.SkippedTestIsRecordedAsSkipped shows gtest writing it).
+enum class Outcome { kPassed, kFailed, kSkipped };
+
+// `property` is the tag macro's XML property: "requirements" (RSMS_VERIFIES) or "interface_only_requirements".
 std::string testcase_xml(const std::string& suite, const std::string& name, const std::string& ids,
-                         const std::string& failure = "") {
+                         Outcome outcome = Outcome::kPassed, const std::string& message = "",
+                         const std::string& property = "requirements") {
+  const bool skipped = outcome == Outcome::kSkipped;
   return "<?xml version=\"1.0\"?><testsuites><testsuite name=\"" + suite + "\"><testcase name=\"" + name +
-         "\" classname=\"" + suite + "\" status=\"run\" result=\"completed\" time=\"0.01\"><properties>" +
-         "<property name=\"requirements\" value=\"" + ids + "\"/></properties>" +
-         (failure.empty() ? "" : "<failure message=\"" + failure + "\"/>") + "</testcase></testsuite></testsuites>";
+         "\" classname=\"" + suite + "\" status=\"run\" result=\"" + (skipped ? "skipped" : "completed") +
+         "\" time=\"0.01\"><properties><property name=\"" + property + "\" value=\"" + ids + "\"/></properties>" +
+         (outcome == Outcome::kFailed ? "<failure message=\"" + message + "\"/>" : "") +
+         (skipped ? "<skipped message=\"" + message + "\"/>" : "") + "</testcase></testsuite></testsuites>";
 }
 
 // One HLR, two LLRs (one by test, one by review with its record), two tests and their passing results.
@@ -55,8 +65,12 @@ class TraceTree : public ::testing::Test {
                     "TEST(" + suite + ", " + name + ") {\n  " + tag_line + "\n  EXPECT_TRUE(true);\n}\n");
   }
   void write_result(const std::string& suite, const std::string& name, const std::string& ids,
-                    const std::string& failure = "") {
-    write_text_file(root_ / "results" / (suite + "." + name + ".xml"), testcase_xml(suite, name, ids, failure));
+                    Outcome outcome = Outcome::kPassed, const std::string& message = "",
+                    const std::string& property = "requirements") {
+    // File names as XML_OUTPUT_DIR makes them; '/' of a parameterised test's name becomes '.'.
+    std::string file = suite + "." + name + ".xml";
+    std::replace(file.begin(), file.end(), '/', '.');
+    write_text_file(root_ / "results" / file, testcase_xml(suite, name, ids, outcome, message, property));
   }
 
   rsms::test::ProcessResult trace(std::vector<std::string> extra = {}) {
@@ -66,6 +80,12 @@ class TraceTree : public ::testing::Test {
     return rsms::test::run_process(RSMS_PYTHON, args);
   }
   std::string summary() const { return rsms::test::read_text_file((root_ / "out/trace-summary.json").string()); }
+  // trace-matrix.csv holds `row` (HLR,LLR,method,test,test verdict,requirement verdict); the matrix is the message.
+  ::testing::AssertionResult matrix_has(const std::string& row) const {
+    const std::string matrix = rsms::test::read_text_file((root_ / "out/trace-matrix.csv").string());
+    if (matrix.find(row) != std::string::npos) return ::testing::AssertionSuccess();
+    return ::testing::AssertionFailure() << "no row " << row << " in\n" << matrix;
+  }
 
   fs::path root_;
 };
@@ -126,7 +146,7 @@ TEST_F(TraceTree, RemovingTheOnlyTagOfARequirementLeavesItWithoutATest) {
 
 TEST_F(TraceTree, AFailingTestInTheResultsFails) {
   RSMS_VERIFIES("HLR-EVD-001", "LLR-CERT-004");
-  write_result("Solver", "FitsAgain", "LLR-EST-001", "Expected equality of these values");
+  write_result("Solver", "FitsAgain", "LLR-EST-001", Outcome::kFailed, "Expected equality of these values");
   const auto r = trace();
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_NE(r.output.find("failing_tests: Solver.FitsAgain"), std::string::npos) << r.output;
@@ -227,4 +247,68 @@ TEST_F(TraceTree, CampaignsAreShownBesideThePaperAndAFailingOneFailsItsRequireme
   r = trace({"--complete", "--campaign", (root_ / "bad.json").string()});
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_NE(r.output.find("failing_requirements: HLR-ACC-001"), std::string::npos) << r.output;
+}
+
+// One test of LLR-EST-001 passes, the other was skipped (GTEST_SKIP), then did not run at all: a requirement is
+// only as verified as its weakest test, so it is NOT RUN, not PASSED; a test run does not judge that (it may be
+// partial, or lack root), the package does.
+TEST_F(TraceTree, ARequirementWithOneTestPassedAndOneSkippedIsNotRunAndAGapOfThePackage) {
+  RSMS_VERIFIES("HLR-EVD-001", "LLR-CERT-009", "LLR-CERT-005");
+  write_result("Solver", "FitsAgain", "LLR-EST-001", Outcome::kSkipped, "needs root");
+  auto r = trace();
+  EXPECT_EQ(r.exit_code, 0) << "a test run is not judged on what it skipped: " << r.output;
+  EXPECT_TRUE(matrix_has("HLR-ACC-001,LLR-EST-001,test,Solver.FitsAgain,skipped,NOT RUN"));
+  EXPECT_TRUE(matrix_has("HLR-ACC-001,LLR-EST-001,test,Solver.Fits,passed,NOT RUN"));
+  EXPECT_TRUE(matrix_has("HLR-ACC-001,-,test,Solver.Fits,passed,PASSED"));
+  EXPECT_NE(summary().find("\"NOT RUN\": 1"), std::string::npos) << summary();
+  r = trace({"--complete"});
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("requirements_not_verified: LLR-EST-001"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("requirements_not_verified: HLR-ACC-001"), std::string::npos) << r.output;
+  fs::remove(root_ / "results/Solver.FitsAgain.xml");
+  r = trace();
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(matrix_has("HLR-ACC-001,LLR-EST-001,test,Solver.FitsAgain,not run,NOT RUN"));
+}
+
+// A parameterised test is one test of the sources with a case per instance: it passed only if every instance
+// passed (the last instance read used to decide).
+TEST_F(TraceTree, EveryInstanceOfAParameterisedTestMustPass) {
+  RSMS_VERIFIES("HLR-EVD-001", "LLR-CERT-009", "LLR-CERT-004");
+  fs::remove(root_ / "results/Solver.FitsAgain.xml");
+  write_result("Widths/Solver", "FitsAgain/0", "LLR-EST-001", Outcome::kFailed, "instance 0 is off");
+  write_result("Widths/Solver", "FitsAgain/1", "LLR-EST-001");
+  auto r = trace();
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("failing_tests: Solver.FitsAgain"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("failing_requirements: LLR-EST-001"), std::string::npos) << r.output;
+  write_result("Widths/Solver", "FitsAgain/0", "LLR-EST-001", Outcome::kSkipped);
+  r = trace();
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(matrix_has("HLR-ACC-001,LLR-EST-001,test,Solver.FitsAgain,skipped,NOT RUN"));
+}
+
+// Both tests of LLR-EST-001 check only its interface (RSMS_VERIFIES_INTERFACE_ONLY): they pass, yet nothing
+// tested its function, so it is INTERFACE ONLY and a gap of every strict run; one test of the function passes it.
+TEST_F(TraceTree, ARequirementCheckedOnlyThroughItsInterfaceIsNotPassed) {
+  RSMS_VERIFIES("HLR-EVD-001", "LLR-CERT-010", "LLR-CERT-004");
+  write_test("solver_test.cpp", "Solver", "Fits",
+             "RSMS_VERIFIES(\"HLR-ACC-001\");\n  RSMS_VERIFIES_INTERFACE_ONLY(\"LLR-EST-001\");");
+  write_test("solver_more_test.cpp", "Solver", "FitsAgain", "RSMS_VERIFIES_INTERFACE_ONLY(\"LLR-EST-001\");");
+  write_result("Solver", "FitsAgain", "LLR-EST-001", Outcome::kPassed, "", "interface_only_requirements");
+  auto r = trace();
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("requirements_only_interface_checked: LLR-EST-001"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("tests_without_requirement"), std::string::npos)
+      << "an interface check names its requirement: " << r.output;
+  EXPECT_TRUE(matrix_has("HLR-ACC-001,LLR-EST-001,test,Solver.FitsAgain,passed,INTERFACE ONLY"));
+  EXPECT_TRUE(matrix_has("HLR-ACC-001,-,test,Solver.Fits,passed,PASSED"));
+  EXPECT_EQ(rsms::test::json_integer(summary(), "requirements_only_interface_checked"), 1) << summary();
+  const std::string md = rsms::test::read_text_file((root_ / "out/report.md").string());
+  EXPECT_NE(md.find("Solver.FitsAgain (passed, interface only)"), std::string::npos) << md;
+  write_test("solver_more_test.cpp", "Solver", "FitsAgain", "RSMS_VERIFIES(\"LLR-EST-001\");");
+  write_result("Solver", "FitsAgain", "LLR-EST-001");
+  r = trace();
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(matrix_has("HLR-ACC-001,LLR-EST-001,test,Solver.FitsAgain,passed,PASSED"));
 }

@@ -18,7 +18,7 @@ bool is_well_formed_requirement_id(std::string_view id) {
   return true;
 }
 
-void record_requirements(std::initializer_list<std::string_view> ids) {
+void record_requirements(std::initializer_list<std::string_view> ids, const char* property) {
   std::string joined;
   for (std::string_view id : ids) {
     if (!is_well_formed_requirement_id(id)) {
@@ -28,7 +28,7 @@ void record_requirements(std::initializer_list<std::string_view> ids) {
     joined += id;
   }
   if (ids.size() == 0) ADD_FAILURE() << "RSMS_VERIFIES needs at least one requirement ID";
-  ::testing::Test::RecordProperty("requirements", joined);
+  ::testing::Test::RecordProperty(property, joined);
 }
 
 }  // namespace rsms::test

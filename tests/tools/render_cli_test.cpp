@@ -36,7 +36,7 @@ TEST(RenderCli, WritesTwo640x480EightBitImagesOfThePose) {
 }
 
 TEST(RenderCli, ABadPoseOrSunIsAUsageErrorNamingTheValue) {
-  RSMS_VERIFIES("LLR-CLI-101");
+  RSMS_VERIFIES_INTERFACE_ONLY("LLR-CLI-101");
   const std::string left = temp("render_bad_left.png"), right = temp("render_bad_right.png");
   const auto pose =
       run_process(RSMS_CLI_PATH, {"render", "--pose", "2,x,-8", "--out-left", left, "--out-right", right});

@@ -58,7 +58,8 @@ TEST(AcquisitionProcess, SimulatedRunOf20SecondsAccountsForEveryTriggerInItsJson
 }
 
 TEST(AcquisitionProcess, RefusesToRunWithoutSimulateOrWithABadRate) {
-  RSMS_VERIFIES("LLR-ACQ-024", "LLR-CLI-002");
+  RSMS_VERIFIES("LLR-CLI-002");
+  RSMS_VERIFIES_INTERFACE_ONLY("LLR-ACQ-024");
   auto r = rsms::test::run_process(RSMS_CLI_PATH, {"acquisition"});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("--simulate is required"), std::string::npos) << r.output;

@@ -48,7 +48,7 @@ TEST(Realtime, EveryThreadOfTheProcessRunsAtTheRequestedFifoPriority) {
 }
 
 TEST(Realtime, APriorityOutOfRangeIsAUsageError) {
-  RSMS_VERIFIES("LLR-PRC-005");
+  RSMS_VERIFIES_INTERFACE_ONLY("LLR-PRC-005");
   for (const std::vector<std::string>& command :
        {std::vector<std::string>{"run"}, {"acquisition", "--simulate"}, {"estimation"}, {"health"}}) {
     auto args = command;
