@@ -113,13 +113,12 @@ class Trace:
         self.gaps = self.find_gaps()
 
     def test_verdict(self, name):
-        case = self.cases.get(name)
         """passed, failed, skipped (GTEST_SKIP) or not run (absent from the results)."""
+        case = self.cases.get(name)
         if case:
             return case["verdict"]
         return "not run"
 
-    def verdict(self, rid):
     def interface_only(self, name, rid):
         """True when test `name` names `rid` only with RSMS_VERIFIES_INTERFACE_ONLY (it checks the arguments,
         help text or DDS profile of the requirement, not its function)."""
@@ -132,6 +131,7 @@ class Trace:
         return (self.requirements[rid]["verification"] == "test" and bool(tests)
                 and all(self.interface_only(t, rid) for t in tests))
 
+    def verdict(self, rid):
         """PASSED, FAILED, NOT RUN, INTERFACE ONLY, NO TEST or NO RECORD, with what it rests on.
 
         A requirement is only as verified as the weakest of its tests: one test passing while another was
@@ -157,9 +157,9 @@ class Trace:
     def find_gaps(self):
         gaps = {"check": list(self.check.errors)}
         gaps["requirements_without_test"] = [rid for rid, v in self.verdicts.items() if v == "NO TEST"]
-        # A test run judges what it ran; records and campaigns belong to the package (--complete).
         gaps["requirements_only_interface_checked"] = [rid for rid in self.requirements
                                                        if self.only_interface_checks(rid)]
+        # A test run judges what it ran; records and campaigns belong to the package (--complete).
         gaps["requirements_without_record"] = [rid for rid, v in self.verdicts.items()
                                                if v == "NO RECORD" and self.args.complete]
         untagged = {name for name, t in self.sources.items() if not t["ids"]}
@@ -215,9 +215,9 @@ class Trace:
             "low_level": sum(1 for r in self.requirements if r.startswith("LLR")),
             "requirements_by_verdict": dict(sorted(by_verdict.items())),
             "requirements_without_test": len(self.gaps["requirements_without_test"]),
+            "requirements_only_interface_checked": len(self.gaps["requirements_only_interface_checked"]),
             "requirements_without_record": len(self.gaps["requirements_without_record"]),
             "tests": len(self.sources),
-            "requirements_only_interface_checked": len(self.gaps["requirements_only_interface_checked"]),
             "test_cases_run": len(self.cases),
             "tests_without_requirement": len(self.gaps["tests_without_requirement"]),
             "failing_tests": len(self.gaps["failing_tests"]),
@@ -250,14 +250,14 @@ def matrix_rows(t):
 
 
 def tests_cell(t, rid):
+    """The tests of a requirement with their verdicts; an interface check says so, since it cannot pass the
+    requirement alone."""
     names = t.tests_of.get(rid, [])
     return "\n".join(f"{n} ({t.test_verdict(n)}{', interface only' if t.interface_only(n, rid) else ''})"
                      for n in names) or "-"
 
 
 def evidence_cell(t, rid):
-    """The tests of a requirement with their verdicts; an interface check says so, since it cannot pass the
-    requirement alone."""
     req = t.requirements[rid]
     parts = []
     if req["verification"] != "test":
@@ -281,12 +281,12 @@ def report_blocks(t, config, plots, coverage_html):
                   ["requirements", f"{s['requirements']} ({s['high_level']} high level, {s['low_level']} low level)"],
                   ["requirements by verdict", ", ".join(f"{k} {v}" for k, v in s["requirements_by_verdict"].items())],
                   ["requirements without a test", s["requirements_without_test"]],
+                  ["requirements tested only through their interface", s["requirements_only_interface_checked"]],
                   ["analysis/review requirements without a record", s["requirements_without_record"]],
                   ["tests in the sources / test cases in the results", f"{s['tests']} / {s['test_cases_run']}"],
                   ["tests without a requirement", s["tests_without_requirement"]],
                   ["failing tests", s["failing_tests"]],
                   ["tests of the sources not run", s["tests_not_run"] if t.args.complete else "not judged (partial run)"],
-                  ["requirements tested only through their interface", s["requirements_only_interface_checked"]],
                   ["statement coverage core / airborne (%)",
                    f"{s['statement_coverage_pct']['core']} / {s['statement_coverage_pct']['airborne']}"],
                   ["branch coverage core / airborne (%)",
