@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "components/estimation/attitude_solver.hpp"
 #include "components/estimation/triangulator.hpp"
@@ -33,6 +34,22 @@ std::array<double, 3> ideal_error(const estimation::StereoModel& model, const es
 }
 
 }  // namespace
+
+std::string bound_verdict(int cases, int invalid, const std::array<double, 3>& max_abs_error_deg, double bound_deg) {
+  char why[96];
+  if (cases == 0) return "NOT met: no case";
+  if (invalid > 0) {
+    std::snprintf(why, sizeof why, "NOT met: %d of %d cases INVALID", invalid, cases);
+    return why;
+  }
+  double worst = 0.0;
+  for (const double e : max_abs_error_deg) worst = std::isnan(e) ? e : std::max(worst, e);  // NaN is never within
+  if (!(worst <= bound_deg)) {
+    std::snprintf(why, sizeof why, "NOT met: max |error| %.3f deg > %g", worst, bound_deg);
+    return why;
+  }
+  return "met";
+}
 
 ScoredEstimate score_estimate(const estimation::SampleEstimate& e, const Table3Pose& pose) {
   ScoredEstimate s;

@@ -56,6 +56,12 @@ struct CampaignResult {
   CampaignSummary summary;
 };
 
+// The verdict on one accuracy bound (deg) over a campaign: "met" only when every case gave an output (none
+// INVALID) and the largest |error| of any angle is within the bound. An INVALID case is a pose for which the
+// bound was not shown, so leaving it out of the verdict would let a campaign pass on the cases it managed.
+// Otherwise "NOT met" with why ("NOT met: 2 of 40 cases INVALID", "NOT met: max |error| 0.132 deg > 0.1").
+std::string bound_verdict(int cases, int invalid, const std::array<double, 3>& max_abs_error_deg, double bound_deg);
+
 CampaignResult run_centroid_campaign(const VirtualInstallation& rig, const CampaignOptions& options,
                                      const estimation::EstimatorParameters& params = {});
 

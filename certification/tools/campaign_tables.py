@@ -92,10 +92,14 @@ def requirement_evidence(rows, fault):
     for r in clean:
         label = f"{r['mode']} {r['pattern']}"
         w = worst(r["max_abs"])
-        add("HLR-ACC-001", f"{label}: max |error| {fmt(w)} deg <= {MANDATORY_DEG}", w is not None and w <= MANDATORY_DEG)
+        # A bound holds only over every case: an INVALID pose is one the bound was not shown for (issue 20 item 4).
+        every = r["invalid"] == 0
+        add("HLR-ACC-001", f"{label}: max |error| {fmt(w)} deg <= {MANDATORY_DEG} over all {r['cases']} cases "
+            f"({r['invalid']} INVALID)", every and w is not None and w <= MANDATORY_DEG)
         add("HLR-RNG-001", f"{label}: {r['invalid']} of {r['cases']} Table 3 poses INVALID", r["invalid"] == 0)
         if r["pattern"] == "C":  # the paper's chosen pattern (§6.2.1) and the delivered target
-            add("HLR-ACC-002", f"{label}: max |error| {fmt(w)} deg <= {DESIRED_DEG}", w is not None and w <= DESIRED_DEG)
+            add("HLR-ACC-002", f"{label}: max |error| {fmt(w)} deg <= {DESIRED_DEG} over all {r['cases']} cases "
+                f"({r['invalid']} INVALID)", every and w is not None and w <= DESIRED_DEG)
     for r in rows:
         if r["condition"] in ("spurious", "missing"):
             add("HLR-REC-001", f"{r['mode']} {r['pattern']} ({r['condition']} disk per frame): {r['invalid']} INVALID, "

@@ -220,30 +220,39 @@ TEST_F(TraceTree, CampaignsAreShownBesideThePaperAndAFailingOneFailsItsRequireme
   write_text_file(root_ / "docs/requirements.md", "| ID |\n| --- |\n| HLR-ACC-001 |\n| HLR-RNG-001 |\n");
   write_test("solver_test.cpp", "Solver", "Fits", "RSMS_VERIFIES(\"HLR-ACC-001\", \"HLR-RNG-001\", \"LLR-EST-001\");");
   write_result("Solver", "Fits", "HLR-ACC-001 HLR-RNG-001 LLR-EST-001");
-  auto campaign = [&](const std::string& name, double pitch_error) {
-    write_text_file(
-        root_ / name,
-        "{\"mode\": \"images\", \"pattern\": \"C\", \"sun\": \"none\", \"cases\": ["
-        "{\"case\": 1, \"status\": \"VALID\", \"error_deg\": {\"lag\": -0.02, \"flap\": 0.01, \"pitch\": " +
-            std::to_string(pitch_error) +
-            "}},"
-            "{\"case\": 2, \"status\": \"INVALID\", \"error_deg\": {\"lag\": 9, \"flap\": 9, \"pitch\": 9}}],"
-            "\"summary\": {\"cases\": 2, \"valid\": 1, \"recovered\": 0, \"invalid\": 1, \"wrong\": 0, "
-            "\"max_abs_error_deg\": {\"lag\": 0.02, \"flap\": 0.01, \"pitch\": " +
-            std::to_string(pitch_error) + "}, \"raw_blobs_wrong\": 0}}");
+  auto campaign = [&](const std::string& name, double pitch_error, bool second_case_invalid) {
+    const std::string second =
+        second_case_invalid
+            ? "{\"case\": 2, \"status\": \"INVALID\", \"error_deg\": {\"lag\": 9, \"flap\": 9, \"pitch\": 9}}"
+            : "{\"case\": 2, \"status\": \"VALID\", \"error_deg\": {\"lag\": 0, \"flap\": 0, \"pitch\": 0}}";
+    write_text_file(root_ / name,
+                    "{\"mode\": \"images\", \"pattern\": \"C\", \"sun\": \"none\", \"cases\": ["
+                    "{\"case\": 1, \"status\": \"VALID\", \"error_deg\": {\"lag\": -0.02, \"flap\": 0.01, \"pitch\": " +
+                        std::to_string(pitch_error) + "}}," + second +
+                        "],"
+                        "\"summary\": {\"cases\": 2, \"valid\": " +
+                        (second_case_invalid ? "1" : "2") +
+                        ", \"recovered\": 0, \"invalid\": " + (second_case_invalid ? "1" : "0") +
+                        ", \"wrong\": 0, "
+                        "\"max_abs_error_deg\": {\"lag\": 0.02, \"flap\": 0.01, \"pitch\": " +
+                        std::to_string(pitch_error) + "}, \"raw_blobs_wrong\": 0}}");
   };
-  campaign("good.json", 0.05);
+  campaign("good.json", 0.05, false);
   auto r = trace({"--complete", "--campaign", (root_ / "good.json").string()});
+  EXPECT_EQ(r.output.find("failing_requirements:"), std::string::npos) << r.output;
+  campaign("one-invalid.json", 0.05, true);
+  r = trace({"--complete", "--campaign", (root_ / "one-invalid.json").string()});
   const std::string md = rsms::test::read_text_file((root_ / "out/report.md").string());
   // Our signed max/min/mean over the cases not INVALID, the paper's Table 4 row for pattern C beside them.
   EXPECT_NE(md.find("| images C | sun none | max | -0.020 / 0.010 / 0.050 | 0.00 / 0.13 / 0.19 |"), std::string::npos)
       << md;
   EXPECT_NE(md.find("Not yet run: the fault campaign"), std::string::npos) << md;
-  // One pose INVALID: the range requirement fails on it (every Table 3 pose must be measured).
+  // One pose INVALID: the range requirement fails on it (every Table 3 pose must be measured), and so does the
+  // accuracy bound, which the other pose's good error does not show for that pose (issue 20 item 4).
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_NE(r.output.find("failing_requirements: HLR-RNG-001"), std::string::npos) << r.output;
-  EXPECT_EQ(r.output.find("failing_requirements: HLR-ACC-001"), std::string::npos) << r.output;
-  campaign("bad.json", 0.7);
+  EXPECT_NE(r.output.find("failing_requirements: HLR-ACC-001"), std::string::npos) << r.output;
+  campaign("bad.json", 0.7, false);
   r = trace({"--complete", "--campaign", (root_ / "bad.json").string()});
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_NE(r.output.find("failing_requirements: HLR-ACC-001"), std::string::npos) << r.output;

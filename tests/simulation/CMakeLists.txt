@@ -1,6 +1,6 @@
 # rsms_simulation_tests: the virtual rig (installation, Table 3, centroid projector).
 rsms_add_test(rsms_simulation_tests
-  SOURCES virtual_rig_test.cpp centroid_projector_test.cpp
+  SOURCES virtual_rig_test.cpp centroid_projector_test.cpp accuracy_verdict_test.cpp
   DEPS rsms_simulation rsms_estimation)
 rsms_add_test(rsms_rotor_model_tests SOURCES rotor_model_test.cpp DEPS rsms_rotor_model)
 rsms_add_test(rsms_simulated_camera_tests SOURCES simulated_camera_test.cpp DEPS rsms_simulated_cameras)

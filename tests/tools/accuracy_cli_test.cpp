@@ -91,12 +91,13 @@ std::vector<std::string> lines_of(const std::string& text, const std::string& st
 }  // namespace
 
 TEST(RsmsAccuracy, CentroidsPatternCWritesTheSummaryJson) {
-  RSMS_VERIFIES("LLR-CLI-010");
+  RSMS_VERIFIES("LLR-CLI-010", "LLR-CLI-030");
   const std::string json = temp("accuracy_cli_summary.json");
   std::remove(json.c_str());
   const auto r = run_process(RSMS_CLI_PATH, {"accuracy", "--mode", "centroids", "--pattern", "C", "--json", json});
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("summary"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("0.5 deg mandatory met, 0.1 deg desired met\n"), std::string::npos) << r.output;
   const std::string text = read_text(json);
   const auto s = text.find("\"summary\":");
   ASSERT_NE(s, std::string::npos) << text;

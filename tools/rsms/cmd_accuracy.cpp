@@ -169,9 +169,9 @@ int run_accuracy(const std::vector<std::string>& args) {
               s.ideal_max_abs_error_deg[1], s.ideal_max_abs_error_deg[2]);
   std::printf("mean error     %+10.4f %+10.4f %+10.4f  deg\n", s.mean_error_deg[0], s.mean_error_deg[1],
               s.mean_error_deg[2]);
-  const double worst = std::max({s.max_abs_error_deg[0], s.max_abs_error_deg[1], s.max_abs_error_deg[2]});
   std::printf("requirement (paper Table 1): 0.5 deg mandatory %s, 0.1 deg desired %s\n",
-              worst <= 0.5 ? "met" : "NOT met", worst <= 0.1 ? "met" : "NOT met");
+              simulation::bound_verdict(s.cases, s.invalid, s.max_abs_error_deg, 0.5).c_str(),
+              simulation::bound_verdict(s.cases, s.invalid, s.max_abs_error_deg, 0.1).c_str());
 
   if (vm.count("plot") != 0) {
     std::vector<PlottedCase> cases;

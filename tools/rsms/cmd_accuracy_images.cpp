@@ -144,10 +144,10 @@ int run_accuracy_images(const AccuracyImagesOptions& o) {
   }
   for (const auto& [p, run] : runs) {
     const auto& s = run.summary;
-    const double worst = std::max({s.max_abs_error_deg[0], s.max_abs_error_deg[1], s.max_abs_error_deg[2]});
     std::printf("pattern %c: 0.5 deg mandatory %s, 0.1 deg desired %s; %d INVALID, %d wrong\n",
-                estimation::pattern_letter(p), worst <= 0.5 ? "met" : "NOT met", worst <= 0.1 ? "met" : "NOT met",
-                s.invalid, s.wrong);
+                estimation::pattern_letter(p),
+                simulation::bound_verdict(s.cases, s.invalid, s.max_abs_error_deg, 0.5).c_str(),
+                simulation::bound_verdict(s.cases, s.invalid, s.max_abs_error_deg, 0.1).c_str(), s.invalid, s.wrong);
   }
 
   if (!o.plot_path.empty()) {

@@ -3,6 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+#include <vector>
+
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core/eigen.hpp>
 
@@ -101,6 +104,27 @@ TEST(LensModel, ReportsNonConvergenceWhereTheModelFolds) {
   cam.D << -0.9, 0.0, 0.0, 0.0, 0.0;  // r_d = r (1 - 0.9 r^2) peaks at r_d = 0.38
   EXPECT_TRUE(undistort_pixel(cam, Eigen::Vector2d(400.0, 240.0)).converged);
   EXPECT_FALSE(undistort_pixel(cam, Eigen::Vector2d(320.0 + 0.5 * 600.0, 240.0)).converged);
+}
+
+// Each way Newton's method can fail, on purpose (issue 22: the coverage of this decision depended on what the
+// integration tests happened to feed it): the residual stays finite but above the bound (the model folds over),
+// or it is not a number at all (a pixel that is NaN or infinite, as a corrupted centroid would give).
+TEST(LensModel, NonConvergenceIsReportedForAFiniteAndForANonFiniteResidual) {
+  RSMS_VERIFIES("LLR-EST-006", "LLR-EST-012");
+  CameraIntrinsics cam;
+  cam.K << 600.0, 0.0, 320.0, 0.0, 600.0, 240.0, 0.0, 0.0, 1.0;
+  cam.D << -0.9, 0.0, 0.0, 0.0, 0.0;
+  const NormalizedPoint folded = undistort_pixel(cam, Eigen::Vector2d(320.0 + 0.5 * 600.0, 240.0));
+  EXPECT_TRUE(folded.xy.allFinite()) << "the fold must leave a finite residual for this case to mean anything";
+  EXPECT_FALSE(folded.converged);
+  for (const double bad : {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {
+    EXPECT_FALSE(undistort_pixel(cam, Eigen::Vector2d(bad, 240.0)).converged) << bad;
+    std::vector<NormalizedPoint> two(2);
+    const std::vector<Eigen::Vector2d> uv = {Eigen::Vector2d(400.0, 240.0), Eigen::Vector2d(400.0, bad)};
+    undistort_pixels(cam, uv, two);
+    EXPECT_TRUE(two[0].converged);
+    EXPECT_FALSE(two[1].converged) << bad;
+  }
 }
 
 // undistort_pixels advances two pixels at a time for speed: each must still come out bit for bit as
