@@ -1,8 +1,8 @@
 # health: watchdogs and monitors (airborne). The pure parts (window assessment with hysteresis, keyed pings,
-# arrival watchdogs, rate monitors, bus monitors, the event log) and the component that runs them on a strand
-# and publishes HealthStatus (`rsms run`, `rsms health`).
+# arrival watchdogs, rate monitors, bus monitors, the event log, and the assessor that judges with them all) and
+# the component that runs the assessor on a strand and publishes HealthStatus (`rsms run`, `rsms health`).
 rsms_add_library(rsms_health SOURCES window_health.cpp writer_liveliness.cpp ping_watchdog.cpp arrival_watchdog.cpp
-                 rate_monitors.cpp bus_monitor.cpp event_log.cpp external_watchdog.cpp DEPS)
+                 rate_monitors.cpp bus_monitor.cpp event_log.cpp external_watchdog.cpp health_assessor.cpp DEPS)
 rsms_add_library(rsms_health_component SOURCES health_component.cpp
                  DEPS rsms_health rsms_platform_dds rsms_platform_runtime)
 # The configuration of the health monitoring: every key with unit, default, bounds (YAML through the estimation

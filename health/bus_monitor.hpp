@@ -23,6 +23,7 @@ class BusMonitor {
   void data(std::chrono::nanoseconds now);
 
   Assessment assess(std::chrono::nanoseconds now) const;
+  const std::string& topic() const { return topic_; }
   std::uint64_t deadlines_missed() const { return deadlines_; }
   std::uint64_t samples_lost() const { return lost_; }
 

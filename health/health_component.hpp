@@ -1,6 +1,6 @@
 #pragma once
-// The health component: the imperative shell around the health monitoring's pure parts. It owns a strand of
-// the process's io_context and runs two loops on it:
+// The health component: the imperative shell around the health assessment (health_assessor.hpp, which does all
+// the judging). It reads the clock, owns a strand of the process's io_context and runs two loops on it:
 //  - the window loop (window_health.hpp): once per window it judges acquisition (MISSING records) and
 //    estimation (INVALID samples) over the window and publishes every HealthStatus it keeps (the periodic
 //    publication; TRANSIENT_LOCAL: a late joiner sees the last state);
@@ -19,24 +19,15 @@
 // its units (kAcquisitionSelf), which its units camera-L, camera-R and trigger then follow.
 #include <boost/asio/steady_timer.hpp>
 
-#include <array>
 #include <chrono>
 #include <cstdint>
 #include <functional>
 #include <memory>
-#include <optional>
 #include <string>
 #include <vector>
 
-#include "health/arrival_watchdog.hpp"
-#include "health/bus_monitor.hpp"
-#include "health/event_log.hpp"
 #include "health/external_watchdog.hpp"
-#include "health/ping_watchdog.hpp"
-#include "health/rate_monitors.hpp"
-#include "health/sliding_window.hpp"
-#include "health/window_health.hpp"
-#include "health/writer_liveliness.hpp"
+#include "health/health_assessor.hpp"
 #include "platform/dds/participant.hpp"
 #include "platform/dds/typed_reader.hpp"
 #include "platform/dds/typed_writer.hpp"
@@ -47,64 +38,8 @@
 
 namespace rsms::health {
 
-// Cumulative counts of what the component has been handed.
-struct ComponentCounts {
-  std::uint64_t records = 0;  // acquisition: StereoCentroids records; estimation: BladeState samples
-  std::uint64_t valid = 0;    // estimation only
-  std::uint64_t recovered = 0;
-  std::uint64_t degraded = 0;
-  std::uint64_t invalid = 0;
-  std::uint64_t missing = 0;  // acquisition: incomplete records; estimation: MISSING samples
-  std::uint64_t paired = 0;   // acquisition only: complete records
-};
-
-// What one camera's channel has done so far, as the acquisition component counts it (cumulative).
-struct CameraActivity {
-  std::uint64_t frames = 0;       // valid frames decoded
-  std::uint64_t crc_rejects = 0;  // frames rejected by their CRC
-  std::uint64_t rejects = 0;      // frames rejected for any reason (CRC, length, count, truncated)
-};
-// A snapshot of the acquisition's counters taken on its strand at `time` (host steady clock): the fastest
-// signal of frame and trigger arrival in the same process (a record of a lost frame closes only at the
-// assembler timeout, 60 ms after its trigger).
-struct AcquisitionSnapshot {
-  std::chrono::nanoseconds time{0};
-  std::uint64_t triggers = 0;  // triggers issued
-  std::array<CameraActivity, 2> cameras{};
-};
 // Takes a snapshot (on the acquisition's strand) and hands it to the callback, from any thread.
 using AcquisitionReader = std::function<void(std::function<void(const AcquisitionSnapshot&)>)>;
-
-struct WatchdogOptions {
-  std::chrono::milliseconds tick{5};          // the watchdog loop's period
-  std::chrono::milliseconds ping_period{10};  // a ping to each strand at most this often
-  PingThresholds acquisition_ping{std::chrono::milliseconds(20), std::chrono::milliseconds(100)};
-  PingThresholds estimation_ping{std::chrono::milliseconds(50), std::chrono::milliseconds(200)};
-  PingThresholds health_ping{std::chrono::milliseconds(20), std::chrono::milliseconds(100)};
-  // 1.5 trigger periods at 35 Hz: a stall is reported within 2 trigger periods (57 ms) of the last frame.
-  std::chrono::nanoseconds frame_timeout{std::chrono::microseconds(43000)};
-  std::chrono::nanoseconds trigger_timeout{std::chrono::milliseconds(100)};
-  std::chrono::milliseconds stroke_period{100};  // the external watchdog's stroke period
-};
-
-// The component name under which the acquisition's own process publishes the units it judges from the
-// acquisition's counters (camera-L, camera-R, trigger): a subscriber tells that report from the one a health
-// process derives from the StereoCentroids records ("acquisition/camera-L").
-inline constexpr const char* kAcquisitionSelf = "acquisition-self";
-
-// What the component publishes. kAll: every component and unit (rsms health, rsms run). kAcquisitionUnits: in the
-// acquisition's own process (rsms acquisition --publish), only camera-L, camera-R and trigger, as kAcquisitionSelf,
-// each with the counter window_ms (its periodic publication period).
-enum class Publication { kAll, kAcquisitionUnits };
-
-struct HealthComponentOptions {
-  std::chrono::milliseconds window{1000};  // > 0; also the span of the sliding-window monitors
-  Publication publication = Publication::kAll;
-  WindowThresholds thresholds;
-  WatchdogOptions watchdogs;
-  CameraThresholds cameras;
-  EstimationThresholds estimation;
-};
 
 rsms::health_state::HealthState to_wire(HealthLevel level);
 
@@ -158,47 +93,28 @@ class HealthComponent {
   void stop(std::function<void()> done = {});
 
   // Read on the strand, or after the io_context has stopped.
-  const ComponentCounts& acquisition() const { return acquisition_; }
-  const ComponentCounts& estimation() const { return estimation_; }
-  std::uint64_t windows() const { return windows_; }
+  const ComponentCounts& acquisition() const { return assessor_.acquisition(); }
+  const ComponentCounts& estimation() const { return assessor_.estimation(); }
+  std::uint64_t windows() const { return assessor_.windows(); }
   std::uint64_t published() const { return published_; }
-  const WriterLiveliness& blade_state_writers() const { return blade_state_writers_; }
-  std::uint64_t strokes() const { return strokes_; }
-  const std::vector<PingWatchdog>& pings() const { return pings_; }
-  const BusMonitor& blade_state_bus() const { return blade_state_bus_; }
-  const BusMonitor& centroids_bus() const { return centroids_bus_; }
+  const WriterLiveliness& blade_state_writers() const { return assessor_.blade_state_writers(); }
+  std::uint64_t strokes() const { return assessor_.strokes(); }
+  const std::vector<PingWatchdog>& pings() const { return assessor_.pings(); }
+  const BusMonitor& blade_state_bus() const { return assessor_.blade_state_bus(); }
+  const BusMonitor& centroids_bus() const { return assessor_.centroids_bus(); }
 
  private:
-  struct Unit;
-  struct CameraCounts {
-    std::uint64_t triggers = 0, frames = 0, missing = 0, crc_rejects = 0;
-  };
-  struct EstimationCounts {
-    std::uint64_t samples = 0, recovered = 0;
-  };
-
   void schedule();
   void schedule_tick();
-  void judge();
   void tick();
-  void send_pings(std::chrono::nanoseconds now);
-  void stroke(std::chrono::nanoseconds now);
-  void count(const rsms::StereoCentroids& record, std::chrono::nanoseconds now);
-  void snapshot(const AcquisitionSnapshot& s);
   void bus_event(const dds::BusEvent& event, const std::string& writer_name);
-  void acquisition_report(const rsms::HealthStatus& h, std::chrono::nanoseconds now);
-  // The acquisition's own report of unit `index` (3..5) in place of `own`, when it is to be followed.
-  Assessment followed(std::size_t index, const Assessment& own, bool records_come, std::chrono::nanoseconds now);
-  WindowCounts acquisition_window() const;
-  WindowCounts estimation_window() const;
-  Assessment ping_assessment(const std::string& component, std::chrono::nanoseconds now) const;
-  Assessment camera_stall(int camera, std::chrono::nanoseconds now) const;
-  // Every unit's assessment at `now`; published when changed, or all of them when `periodic`.
-  void evaluate(std::chrono::nanoseconds now, bool periodic);
-  void publish(Unit& unit, const Assessment& assessment, std::chrono::nanoseconds now);
+  void acquisition_report(const rsms::HealthStatus& h);
+  // Logs the assessment's lines and writes the HealthStatus it publishes.
+  void publish(const HealthAssessment& assessment);
+  void log(const std::vector<std::string>& lines) const;
 
   platform::Strand strand_;
-  HealthComponentOptions options_;
+  HealthAssessor assessor_;
   Observer observer_;
   boost::asio::steady_timer timer_;
   boost::asio::steady_timer tick_timer_;
@@ -206,53 +122,12 @@ class HealthComponent {
   std::unique_ptr<dds::TypedReader<StereoCentroidsPubSubType>> centroids_;
   std::unique_ptr<dds::TypedReader<BladeStatePubSubType>> states_;
   std::unique_ptr<dds::TypedReader<HealthStatusPubSubType>> acquisition_reports_;
-  // The acquisition's own last report of camera-L, camera-R and trigger, when heard and until when it holds.
-  struct Report {
-    Assessment assessment{HealthLevel::kOk, ""};
-    std::chrono::nanoseconds valid_until{0};
-    bool heard = false;
-  };
-  std::array<Report, 3> reports_{};
-  ComponentCounts acquisition_, estimation_;
-  ComponentCounts acquisition_before_, estimation_before_;  // at the start of the window
-  HealthLevel acquisition_level_ = HealthLevel::kOk, estimation_level_ = HealthLevel::kOk;  // last windows'
-  Assessment acquisition_window_{HealthLevel::kOk, ""}, estimation_window_{HealthLevel::kOk, ""};
-  std::uint64_t acquisition_window_records_ = 0, estimation_window_records_ = 0;
-  WriterLiveliness blade_state_writers_{"BladeState"};
   std::function<void(const std::string&)> on_bus_change_;
   EventLine event_line_;
-  EventLog event_log_;
-
-  // Watchdogs.
-  std::vector<PingWatchdog> pings_;  // [0] the health loop's own
-  std::vector<platform::Strand> ping_strands_;
+  std::vector<platform::Strand> ping_strands_;  // [i] answers the assessor's ping i ([0] this strand)
   AcquisitionReader acquisition_reader_;
-  bool read_outstanding_ = false;
-  std::chrono::nanoseconds read_posted_{0};
-  std::optional<AcquisitionSnapshot> last_snapshot_;
-  ArrivalWatchdog trigger_watchdog_;
-  std::array<ArrivalWatchdog, 2> camera_watchdogs_;
   std::unique_ptr<ExternalWatchdog> external_;
-  std::chrono::nanoseconds last_stroke_{0};
-  std::uint64_t strokes_ = 0;
-  std::uint64_t stroke_failures_ = 0;
-  std::string stroke_error_;
-  BusMonitor blade_state_bus_, centroids_bus_;
-
-  // Monitors over the sliding window.
-  std::array<CameraCounts, 2> camera_counts_{};
-  std::array<SlidingWindow<CameraCounts>, 2> camera_windows_;
-  std::array<CameraLevels, 2> camera_levels_{};
-  EstimationCounts estimation_counts_{};
-  SlidingWindow<EstimationCounts> estimation_sliding_;
-  EstimationLevels estimation_levels_{};
-  double latency_max_ms_ = 0.0;  // the worst host latency since the last tick
-
-  std::vector<std::unique_ptr<Unit>> units_;  // acquisition, estimation, health, camera-L, camera-R, trigger
-  std::chrono::nanoseconds started_at_{0};
-  std::optional<std::chrono::nanoseconds> first_trigger_at_;  // the first trigger (or record) seen
-  std::optional<std::chrono::nanoseconds> last_record_at_;    // when the last StereoCentroids record was handled
-  std::uint64_t windows_ = 0;
+  PerUnit<std::uint64_t> seq_{};  // the next HealthStatus seq_no of each unit
   std::uint64_t published_ = 0;
   bool running_ = false;
 };
