@@ -20,3 +20,10 @@ rsms_add_test(rsms_accuracy_images_cli_tests SOURCES accuracy_images_cli_test.cp
 add_dependencies(rsms_accuracy_images_cli_tests rsms)
 target_compile_definitions(rsms_accuracy_images_cli_tests PRIVATE RSMS_CLI_PATH="$<TARGET_FILE:rsms>")
 add_subdirectory(campaign)
+
+# rsms_inspect_cli_tests: rsms info on real recordings and rsms topic list|echo|hz against real publishers
+# (LLR-CLI-050..056; tools/docs/inspect.md).
+rsms_add_test(rsms_inspect_cli_tests SOURCES info_cli_test.cpp DEPS rsms_recording rsms_platform_dds)
+add_dependencies(rsms_inspect_cli_tests rsms)
+target_compile_definitions(rsms_inspect_cli_tests PRIVATE RSMS_CLI_PATH="$<TARGET_FILE:rsms>"
+                           RSMS_RECORDING_DOC="${PROJECT_SOURCE_DIR}/tools/docs/recording.md")

@@ -16,6 +16,7 @@ int run_calibrate(const std::vector<std::string>& args);    // cmd_calibrate.cpp
 int run_render(const std::vector<std::string>& args);       // cmd_render.cpp
 int run_health(const std::vector<std::string>& args);       // cmd_health.cpp
 int run_campaign(const std::vector<std::string>& args);     // cmd_campaign.cpp
+int run_info(const std::vector<std::string>& args);         // cmd_info.cpp
 
 std::span<const Subcommand> subcommands() {
   static const Subcommand table[] = {
@@ -36,6 +37,7 @@ std::span<const Subcommand> subcommands() {
       {"record", "record every RSMS topic from DDS into a SQLite file (WAL, batched commits)", run_record},
       {"replay", "republish a recording on DDS with its timing, or --reprocess it through estimation", run_replay},
       {"export", "export a recording as one CSV file per topic: rsms export FILE --csv DIR", run_export},
+      {"info", "what a recording holds: duration, rows per topic, schema version, session identity", run_info},
   };
   return table;
 }
