@@ -53,9 +53,9 @@ bool has_rate(FaultKind k) {
 }
 bool changes_speed(FaultKind k) { return k == FaultKind::kRpmStep || k == FaultKind::kRpmRamp; }
 
-// The keys a fault of `kind` may have, beyond name, kind, start_s and duration_s.
+// The keys a fault of `kind` may have, beyond name, kind, start_s, duration_s and optional.
 std::set<std::string> keys_of(FaultKind k) {
-  std::set<std::string> keys{"name", "kind", "start_s", "duration_s"};
+  std::set<std::string> keys{"name", "kind", "start_s", "duration_s", "optional"};
   if (is_camera_fault(k)) keys.insert("camera");
   if (has_rate(k)) keys.insert("rate");
   if (k == FaultKind::kSun) keys.insert("position");
@@ -136,6 +136,9 @@ Fault read_fault(const std::string& path, const cv::FileNode& node, std::size_t 
   if (f.name.empty() || f.name.size() > 64) r.fail("name", "has a bad length", f.name, "1..64 characters");
   f.start_s = r.number("start_s", 0.0, 0.0, 86400.0);
   f.duration_s = r.number("duration_s", 1.0, 0.05, 3600.0);
+  const std::string optional = r.text("optional", "false");
+  if (optional != "true" && optional != "false") r.fail("optional", "is not true or false", optional, "true or false");
+  f.optional = optional == "true";
   if (is_camera_fault(f.kind)) {
     const std::string cam = r.text("camera", "left");
     if (cam != "left" && cam != "right") r.fail("camera", "is not a camera", cam, "left or right");

@@ -56,6 +56,10 @@ struct Fault {
   SunPosition sun = SunPosition::kNone;
   double rpm_percent = 100.0;  // rpm faults, of the nominal speed
   bool with_backup = false;    // estimation_killed: a backup estimation is running
+  // The campaign may skip it (it cannot always be injected, e.g. the network partition needs root): when it is
+  // not injected the report says so and the campaign is not complete, but it still passes. Not optional (the
+  // default), a fault that was not injected fails the campaign.
+  bool optional = false;
   double end_s() const { return start_s + duration_s; }
 };
 

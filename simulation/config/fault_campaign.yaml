@@ -2,6 +2,11 @@
 # The default fault campaign of `rsms campaign` (issue 7 item 6): every fault the issue names, one after the
 # other with quiet time between them, so that each one's effects are its own. The plan repeats every period_s:
 # a longer --duration runs it again and again (the long soak). Keys: simulation/docs/faults.md.
+# No fault is `optional`: this is the qualification campaign (the certification package runs it), and a fault
+# of it that was not injected fails it. The network partition needs root (its lab of network namespaces); CI
+# runs as root and injects it. Run as another user, the campaign says NOT INJECTED for the partition, complete:
+# false, and FAILED, which is the truth: the partition was not qualified. Marking it optional would let a
+# campaign without it pass silently (a plan of your own can say `optional: true` to try the rest as a user).
 period_s: 75
 faults:
   - name: left camera stalled

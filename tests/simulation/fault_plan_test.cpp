@@ -87,6 +87,25 @@ TEST(FaultPlan, ABadFileIsRefusedNamingTheKeyTheValueAndTheBound) {
   EXPECT_EQ(e.key(), "faults[1].name");
   e = error_of("fault:\n  - kind: lost_pulses\n");
   EXPECT_EQ(e.key(), "fault");
+  e = error_of("faults:\n  - kind: network_partition\n    optional: maybe\n");
+  EXPECT_EQ(e.key(), "faults[0].optional");
+  EXPECT_EQ(e.value(), "maybe");
+  EXPECT_EQ(e.bound(), "true or false");
+}
+
+TEST(FaultPlan, AFaultMayBeMarkedOptionalAndIsNotByDefault) {
+  RSMS_VERIFIES("LLR-CMP-007", "LLR-CMP-001", "HLR-CFG-001");
+  const std::string path = plan_file(
+      "faults:\n  - {name: partition, kind: network_partition, optional: true}\n"
+      "  - {name: stall, kind: camera_stall, start_s: 2, optional: false}\n  - {name: pulses, kind: lost_pulses}\n");
+  const auto plan = load_fault_plan(path);
+  std::remove(path.c_str());
+  ASSERT_EQ(plan.faults.size(), 3U);
+  EXPECT_TRUE(plan.faults[0].optional);
+  EXPECT_FALSE(plan.faults[1].optional);
+  EXPECT_FALSE(plan.faults[2].optional) << "not optional unless the plan says so";
+  // The shipped qualification campaign skips nothing silently: not even the partition, which needs root.
+  for (const auto& f : load_fault_plan(RSMS_DEFAULT_FAULTS).faults) EXPECT_FALSE(f.optional) << f.name;
 }
 
 TEST(FaultPlan, ThePlanRepeatsWithItsPeriod) {

@@ -105,8 +105,13 @@ const char* camera_unit(int camera) { return camera == 0 ? "camera-L" : "camera-
 CampaignObserver::CampaignObserver(const simulation::FaultPlan& plan, double until_s, double nominal_rpm)
     : plan_(plan),
       nominal_rpm_(nominal_rpm),
+      not_injectable_(plan.faults.size()),
       occurrences_(simulation::occurrences_until(plan, until_s)),
       tracks_(occurrences_.size()) {}
+
+void CampaignObserver::not_injectable(std::size_t fault_index, const std::string& reason) {
+  not_injectable_.at(fault_index) = reason.empty() ? "this campaign cannot inject it" : reason;
+}
 
 void CampaignObserver::injected(std::size_t i, double t_s, std::uint64_t frames_damaged_before) {
   Track& t = tracks_.at(i);
@@ -289,6 +294,8 @@ CampaignReport CampaignObserver::report(std::uint64_t triggers) const {
   for (std::size_t f = 0; f < plan_.faults.size(); ++f) {
     r.faults[f].name = plan_.faults[f].name;
     r.faults[f].kind = std::string(simulation::fault_kind_name(plan_.faults[f].kind));
+    r.faults[f].optional = plan_.faults[f].optional;
+    r.faults[f].not_injected_reason = not_injectable_[f];
   }
   std::vector<bool> first_seen(plan_.faults.size(), false);
   for (std::size_t i = 0; i < occurrences_.size(); ++i) {
@@ -330,10 +337,23 @@ CampaignReport CampaignObserver::report(std::uint64_t triggers) const {
       ++res.not_resumed;
     }
   }
+  r.complete = true;
   for (auto& res : r.faults) {
+    if (res.occurrences == 0) {
+      res.verdict = kNotScheduled;
+      r.not_scheduled.push_back(res.name);
+    } else if (res.injected < res.occurrences) {
+      res.verdict = kNotInjected;
+      r.not_injected.push_back(res.name);
+      if (res.not_injected_reason.empty()) res.not_injected_reason = "not switched on by the campaign";
+    } else {
+      res.verdict = res.detected == res.injected ? kDetected : kNotDetected;
+    }
+    r.complete = r.complete && res.verdict != kNotScheduled && res.verdict != kNotInjected;
     std::string o;
     if (res.injected == 0) {
-      o = res.occurrences == 0 ? "not scheduled within the run's duration" : "not injected";
+      o = res.occurrences == 0 ? "not scheduled within the run's duration"
+                               : "not injected: " + res.not_injected_reason + (res.optional ? " (optional)" : "");
     } else {
       o = std::to_string(res.detected) + " of " + std::to_string(res.injected) + " occurrences detected";
       if (res.time_to_detect_ms) o += " (worst " + ms_text(*res.time_to_detect_ms) + ")";

@@ -51,6 +51,13 @@ inline constexpr double kInFlightAtKillS = 0.1;
 // end (a restart, a link back): the stream resumes by itself, or the run fails.
 inline constexpr double kResumeWithinS = 5.0;
 
+// A fault's verdict in the report: what became of it, over its occurrences.
+inline constexpr const char* kDetected = "DETECTED";               // every occurrence that damaged something was
+inline constexpr const char* kNotDetected = "NOT DETECTED";        // an occurrence damaged something, unreported
+inline constexpr const char* kNotInjected = "NOT INJECTED";        // an occurrence was not injected (the reason)
+inline constexpr const char* kNothingDamaged = "NOTHING DAMAGED";  // injected, and it changed no frame
+inline constexpr const char* kNotScheduled = "NOT SCHEDULED";      // it starts after the end of the run
+
 struct StatusCounts {
   std::uint64_t valid = 0, recovered = 0, degraded = 0, invalid = 0, missing = 0;
   std::uint64_t total() const { return valid + recovered + degraded + invalid + missing; }
@@ -59,6 +66,9 @@ struct StatusCounts {
 struct FaultResult {
   std::string name;
   std::string kind;
+  bool optional = false;                    // the plan's `optional`: not injected, it does not fail the run
+  std::string verdict;                      // kDetected, kNotDetected, kNotInjected, kNothingDamaged, kNotScheduled
+  std::string not_injected_reason;          // why the campaign could not inject it (kNotInjected)
   std::uint64_t occurrences = 0;            // scheduled in the run
   std::uint64_t injected = 0;               // of those, injected
   std::uint64_t detected = 0;               // of those injected, detected
@@ -94,6 +104,10 @@ struct CampaignReport {
   std::vector<double> unaccounted_trigger_s;  // the first 20 of them: their trigger times, for the diagnosis
   std::uint64_t triggers = 0;                 // as the acquisition counted them (set by the shell)
   bool counters_add_up = false;
+  // Complete: every fault of the plan was scheduled within the run and injected at every occurrence.
+  bool complete = false;
+  std::vector<std::string> not_injected;   // names of the faults NOT INJECTED (optional ones included)
+  std::vector<std::string> not_scheduled;  // names of the faults NOT SCHEDULED (the run ended before them)
   std::vector<FaultResult> faults;
 };
 
@@ -104,13 +118,17 @@ class CampaignObserver {
 
   const std::vector<simulation::FaultOccurrence>& occurrences() const { return occurrences_; }
 
+  // Fault `fault_index` of the plan cannot be injected by this campaign (e.g. the partition without root): none
+  // of its occurrences will be; the report says NOT INJECTED with `reason`.
+  void not_injectable(std::size_t fault_index, const std::string& reason);
+
   // Occurrence i (index into occurrences()) was injected at t_s; `frames_damaged_before`: the rig's count of
   // frames changed by blob-level faults at that moment (blob faults only, else 0).
   void injected(std::size_t i, double t_s, std::uint64_t frames_damaged_before = 0);
   // Occurrence i ended (was lifted) at t_s, with the rig's count of damaged frames then.
   void lifted(std::size_t i, double t_s, std::uint64_t frames_damaged_after = 0);
   // The end of the run lifts every occurrence still on (cut short by the run's end).
-  void end_of_run(double t_s, std::uint64_t frames_damaged);
+  void end_of_run(double t_s, std::uint64_t frames_damaged = 0);
 
   // A trigger the acquisition closed (its StereoCentroids), before any BladeState for it can arrive.
   void on_trigger(std::uint64_t seq, double trigger_s);
@@ -143,6 +161,7 @@ class CampaignObserver {
 
   const simulation::FaultPlan& plan_;
   double nominal_rpm_;
+  std::vector<std::string> not_injectable_;  // per fault of the plan: why it cannot be injected (empty: it can)
   std::vector<simulation::FaultOccurrence> occurrences_;
   std::vector<Track> tracks_;
   CampaignReport totals_;

@@ -22,12 +22,23 @@ std::string counts(const StatusCounts& c) {
 bool all_injected(const FaultResult& f) { return f.occurrences > 0 && f.injected == f.occurrences; }
 bool all_detected(const FaultResult& f) { return f.injected > 0 && f.detected == f.injected; }
 
+std::string names(const std::vector<std::string>& list) {
+  std::string s = "[";
+  for (std::size_t i = 0; i < list.size(); ++i) s += (i ? ", " : "") + json::string(list[i]);
+  return s + "]";
+}
+
 }  // namespace
+
+bool fault_passed(const FaultResult& f) {
+  if (f.verdict == kNotInjected) return f.optional;
+  return f.verdict != kNotDetected;
+}
 
 bool passed(const CampaignReport& r, const RunFacts& facts) {
   bool ok =
       r.wrong == 0 && r.counters_add_up && facts.corrupted_frames_accepted == 0 && r.samples > 0 && r.not_resumed == 0;
-  for (const auto& f : r.faults) ok = ok && f.detected == f.injected;
+  for (const auto& f : r.faults) ok = ok && fault_passed(f);
   return ok;
 }
 
@@ -35,7 +46,9 @@ std::string to_json(const CampaignReport& r, const RunFacts& facts) {
   std::ostringstream s;
   s << "{\n  \"faults_file\": " << json::string(facts.faults_file)
     << ",\n  \"duration_s\": " << json::number(facts.duration_s)
-    << ",\n  \"nominal_rpm\": " << json::number(facts.nominal_rpm) << ",\n  \"triggers\": " << r.triggers
+    << ",\n  \"nominal_rpm\": " << json::number(facts.nominal_rpm)
+    << ",\n  \"complete\": " << (r.complete ? "true" : "false") << ",\n  \"not_injected\": " << names(r.not_injected)
+    << ",\n  \"not_scheduled\": " << names(r.not_scheduled) << ",\n  \"triggers\": " << r.triggers
     << ",\n  \"samples\": " << r.samples << ",\n  \"statuses\": " << counts(r.statuses) << ",\n  \"wrong\": " << r.wrong
     << ",\n  \"wrong_threshold_deg\": " << json::number(kWrongThresholdDeg)
     << ",\n  \"max_usable_error_deg\": " << json::number(r.max_usable_error_deg)
@@ -55,9 +68,10 @@ std::string to_json(const CampaignReport& r, const RunFacts& facts) {
   for (std::size_t i = 0; i < r.faults.size(); ++i) {
     const FaultResult& f = r.faults[i];
     s << (i == 0 ? "\n" : ",\n") << "    {\"name\": " << json::string(f.name) << ", \"kind\": " << json::string(f.kind)
-      << ", \"occurrences\": " << f.occurrences << ", \"injected\": " << (all_injected(f) ? "true" : "false")
-      << ", \"occurrences_injected\": " << f.injected << ", \"detected\": " << (all_detected(f) ? "true" : "false")
-      << ", \"occurrences_detected\": " << f.detected
+      << ", \"optional\": " << (f.optional ? "true" : "false") << ", \"verdict\": " << json::string(f.verdict)
+      << ", \"not_injected_reason\": " << json::string(f.not_injected_reason) << ", \"occurrences\": " << f.occurrences
+      << ", \"injected\": " << (all_injected(f) ? "true" : "false") << ", \"occurrences_injected\": " << f.injected
+      << ", \"detected\": " << (all_detected(f) ? "true" : "false") << ", \"occurrences_detected\": " << f.detected
       << ", \"time_to_detect_ms\": " << optional_number(f.time_to_detect_ms)
       << ", \"detected_by\": " << json::string(f.detected_by) << ", \"outcome\": " << json::string(f.outcome)
       << ", \"samples_affected\": " << f.samples_affected << ", \"samples_during\": " << counts(f.during)

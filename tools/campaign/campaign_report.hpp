@@ -19,8 +19,13 @@ struct RunFacts {
 
 std::string to_json(const CampaignReport& report, const RunFacts& facts);
 
-// True when the run passed: nothing wrong, every sample accounted for, every injected fault detected, no
-// corrupted frame accepted, and BladeState flowing again after every kill and partition.
+// True when the fault does not fail the run: DETECTED, NOTHING DAMAGED or NOT SCHEDULED, or NOT INJECTED and
+// optional in the plan.
+bool fault_passed(const FaultResult& fault);
+
+// True when the run passed: nothing wrong, every sample accounted for, every fault passed (fault_passed: every
+// fault injected unless optional, every injected one detected unless it damaged nothing), no corrupted frame
+// accepted, and BladeState flowing again after every kill and partition.
 bool passed(const CampaignReport& report, const RunFacts& facts);
 
 }  // namespace rsms::campaign

@@ -113,7 +113,8 @@ int run_campaign(const std::vector<std::string>& args) {
       "and ramps, lost 1/rev pulses, the estimation process killed, and as root a network partition in a lab of\n"
       "network namespaces on this machine). Every BladeState is checked against the rig's truth; per fault the report\n"
       "says whether it was injected and detected, how fast, and what became of the samples. Exit 0 when nothing\n"
-      "wrong was marked usable, the counters add up and every injected fault was detected; else 1.",
+      "wrong was marked usable, the counters add up and every fault was injected (unless `optional: true` in the\n"
+      "plan) and detected (unless it damaged nothing); else 1.",
       options, args);
   if (parsed.exit_now) return *parsed.exit_now;
   const auto& vm = parsed.values;
@@ -165,8 +166,14 @@ int run_campaign(const std::vector<std::string>& args) {
   }
   const bool estimation_processes = injectable.estimation_processes;
   std::vector<std::string> not_injected;
-  for (const auto& f : plan->faults)
-    if (!injectable(f.kind)) not_injected.push_back(f.name);
+  for (std::size_t i = 0; i < plan->faults.size(); ++i) {
+    const simulation::Fault& f = plan->faults[i];
+    if (injectable(f.kind)) continue;
+    not_injected.push_back(f.name);
+    judge.not_injectable(i, f.kind == FaultKind::kNetworkPartition
+                                ? "the network partition's lab: " + no_lab_reason
+                                : "a process-level fault this campaign cannot inject");
+  }
 
   platform::Runtime runtime(1);  // one thread: the judge is only touched from the strands of this context
   dds::DdsParticipant participant(dds_options);
@@ -413,11 +420,19 @@ int run_campaign(const std::vector<std::string>& args) {
   const bool ok = campaign::passed(report, facts);
 
   for (const auto& f : report.faults) {
-    std::printf("  %-28s %-18s %s\n", f.name.c_str(), f.kind.c_str(), f.outcome.c_str());
+    std::printf("  %-28s %-18s %-15s %s%s\n", f.name.c_str(), f.kind.c_str(), f.verdict.c_str(),
+                f.optional ? "(optional) " : "", f.outcome.c_str());
+  }
+  std::string completeness = report.complete ? "complete" : "NOT complete";
+  for (const auto* list : {&report.not_injected, &report.not_scheduled}) {
+    if (list->empty()) continue;
+    completeness += list == &report.not_injected ? " (not injected:" : " (not scheduled:";
+    for (const auto& n : *list) completeness += " '" + n + "'";
+    completeness += ")";
   }
   std::printf(
       "rsms campaign: %llu triggers, %llu samples (valid %llu, recovered %llu, degraded %llu, invalid %llu, missing "
-      "%llu), wrong %llu (max usable error %.3f deg), counters add up: %s, corrupted frames accepted %llu: %s\n",
+      "%llu), wrong %llu (max usable error %.3f deg), counters add up: %s, corrupted frames accepted %llu, %s: %s\n",
       static_cast<unsigned long long>(report.triggers), static_cast<unsigned long long>(report.samples),
       static_cast<unsigned long long>(report.statuses.valid),
       static_cast<unsigned long long>(report.statuses.recovered),
@@ -425,7 +440,7 @@ int run_campaign(const std::vector<std::string>& args) {
       static_cast<unsigned long long>(report.statuses.invalid),
       static_cast<unsigned long long>(report.statuses.missing), static_cast<unsigned long long>(report.wrong),
       report.max_usable_error_deg, report.counters_add_up ? "yes" : "NO",
-      static_cast<unsigned long long>(facts.corrupted_frames_accepted), ok ? "PASSED" : "FAILED");
+      static_cast<unsigned long long>(facts.corrupted_frames_accepted), completeness.c_str(), ok ? "PASSED" : "FAILED");
   std::fflush(stdout);
   if (vm.count("report") != 0) {
     const std::string path = vm["report"].as<std::string>();

@@ -212,3 +212,43 @@ faults:
     EXPECT_EQ(access(("/proc/" + (*it)[1].str()).c_str(), F_OK), 0) << "left behind: " << netns.output;
   }
 }
+
+TEST(CampaignProcess, ANetworkPartitionThatCouldNotBeInjectedFailsTheCampaignUnlessOptional) {
+  RSMS_VERIFIES("LLR-CMP-007", "LLR-CMP-005", "LLR-CMP-006", "HLR-FLT-001");
+  // Without root there is no network lab: the partition is not injected. As root, the campaign runs as nobody.
+  std::vector<std::string> as_user;
+  if (geteuid() == 0) as_user = {"/usr/bin/setpriv", "--reuid=65534", "--regid=65534", "--clear-groups"};
+  const std::string id = std::to_string(getpid());
+  for (const bool optional : {false, true}) {
+    const std::string tag = optional ? "partition-optional" : "partition-required";
+    const std::string plan = "/tmp/rsms-campaign-" + tag + "-" + id + ".yaml";
+    const std::string report_path = "/tmp/rsms-campaign-" + tag + "-" + id + ".json";
+    rsms::test::write_text_file(plan, std::string(R"(%YAML:1.0
+period_s: 5
+faults:
+  - {name: stall, kind: camera_stall, camera: left, start_s: 1.0, duration_s: 1.0}
+  - {name: partition, kind: network_partition, start_s: 3.0, duration_s: 0.5, optional: )") +
+                                          (optional ? "true" : "false") + "}\n");
+    std::remove(report_path.c_str());
+    std::vector<std::string> args = as_user;
+    args.insert(args.end(), {RSMS_CLI_PATH, "campaign", "--faults", plan, "--duration", "4.5", "--report", report_path,
+                             "--quiet", "--domain", std::to_string(60 + (getpid() + (optional ? 23 : 37)) % 150),
+                             "--partition", "rsms-campaign-" + tag + "-" + id});
+    const std::string program = args.front();
+    args.erase(args.begin());
+    const auto run = rsms::test::run_process(program, args);
+    std::remove(plan.c_str());
+    const std::string report = read_text_file(report_path);
+    std::remove(report_path.c_str());
+    EXPECT_EQ(run.exit_code, optional ? 0 : 1) << run.output << report;
+    EXPECT_NE(run.output.find(optional ? ": PASSED" : ": FAILED"), std::string::npos) << run.output;
+    EXPECT_NE(run.output.find("NOT complete (not injected: 'partition')"), std::string::npos) << run.output;
+    EXPECT_NE(report.find("\"complete\": false"), std::string::npos) << report;
+    EXPECT_NE(report.find("\"not_injected\": [\"partition\"]"), std::string::npos) << report;
+    EXPECT_NE(report.find(optional ? "\"passed\": true" : "\"passed\": false"), std::string::npos) << report;
+    const std::string line = fault_line(report, "partition");
+    EXPECT_NE(line.find("\"verdict\": \"NOT INJECTED\""), std::string::npos) << line;
+    EXPECT_NE(line.find("needs root"), std::string::npos) << "the reason: " << line;
+    EXPECT_NE(fault_line(report, "stall").find("\"verdict\": \"DETECTED\""), std::string::npos) << report;
+  }
+}

@@ -281,3 +281,57 @@ TEST(CampaignObserver, APartitionIsDetectedByTheWritersLivelinessAndItsUnanswere
   EXPECT_NE(r3.faults[0].outcome.find("did not flow again"), std::string::npos) << r3.faults[0].outcome;
   EXPECT_FALSE(rsms::campaign::passed(r3, rsms::campaign::RunFacts{}));
 }
+
+TEST(CampaignObserver, AFaultThatWasNotInjectedFailsTheCampaignUnlessThePlanMarksItOptional) {
+  RSMS_VERIFIES("LLR-CMP-007", "LLR-CMP-005", "HLR-FLT-001");
+  // The partition without root: every occurrence skipped. The old judge said detected == injected (0 == 0).
+  for (const bool optional : {false, true}) {
+    Fault partition = fault(FaultKind::kNetworkPartition, 2.0, 1.0);
+    partition.optional = optional;
+    const FaultPlan plan = plan_of({fault(FaultKind::kLostPulses, 1.0, 0.5), partition});
+    CampaignObserver judge(plan, 10.0, 293.0);
+    judge.not_injectable(1, "needs root");
+    judge.on_trigger(0, 1.2);
+    judge.injected(0, 1.0);
+    rsms::BladeState s = sample(0, ss::VALID);
+    s.trigger_extrapolated(true);
+    judge.on_sample(s, 1.2, 1.25, {});
+    judge.lifted(0, 1.5);
+    judge.end_of_run(10.0);
+    const auto r = judge.report(1);
+    EXPECT_TRUE(r.counters_add_up);
+    EXPECT_EQ(r.faults[0].verdict, rsms::campaign::kDetected);
+    EXPECT_EQ(r.faults[1].verdict, rsms::campaign::kNotInjected);
+    EXPECT_EQ(r.faults[1].not_injected_reason, "needs root");
+    EXPECT_EQ(r.faults[1].optional, optional);
+    EXPECT_NE(r.faults[1].outcome.find("needs root"), std::string::npos) << r.faults[1].outcome;
+    EXPECT_FALSE(r.complete);
+    EXPECT_EQ(r.not_injected, std::vector<std::string>{"network_partition"});
+    EXPECT_EQ(rsms::campaign::passed(r, rsms::campaign::RunFacts{}), optional);
+    const std::string json = rsms::campaign::to_json(r, rsms::campaign::RunFacts{});
+    EXPECT_NE(json.find("\"complete\": false"), std::string::npos) << json;
+    EXPECT_NE(json.find("\"not_injected\": [\"network_partition\"]"), std::string::npos) << json;
+    EXPECT_NE(json.find("\"verdict\": \"NOT INJECTED\""), std::string::npos) << json;
+    EXPECT_NE(json.find(optional ? "\"passed\": true" : "\"passed\": false"), std::string::npos) << json;
+  }
+  // Everything injected: complete. A fault the run ended before is not scheduled: not complete, not failed.
+  const FaultPlan plan = plan_of({fault(FaultKind::kLostPulses, 1.0, 0.5), fault(FaultKind::kCameraStall, 20.0, 1.0)});
+  CampaignObserver judge(plan, 10.0, 293.0);
+  judge.on_trigger(0, 1.2);
+  judge.injected(0, 1.0);
+  rsms::BladeState s = sample(0, ss::VALID);
+  s.trigger_extrapolated(true);
+  judge.on_sample(s, 1.2, 1.25, {});
+  judge.end_of_run(10.0);
+  auto r = judge.report(1);
+  EXPECT_FALSE(r.complete);
+  EXPECT_EQ(r.faults[1].verdict, rsms::campaign::kNotScheduled);
+  EXPECT_EQ(r.not_scheduled, std::vector<std::string>{"camera_stall"});
+  EXPECT_TRUE(r.not_injected.empty());
+  EXPECT_TRUE(rsms::campaign::passed(r, rsms::campaign::RunFacts{}));
+  CampaignObserver whole(plan, 30.0, 293.0);
+  whole.injected(0, 1.0);
+  whole.injected(1, 20.0);
+  r = whole.report(0);
+  EXPECT_TRUE(r.complete);
+}
