@@ -41,7 +41,8 @@ Assessment ArrivalWatchdog::assess(std::chrono::nanoseconds now) const {
   std::snprintf(reason, sizeof reason, "no %s for %.0f ms (timeout %.0f ms)%s", what_.c_str(),
                 std::chrono::duration<double, std::milli>(silent).count(),
                 std::chrono::duration<double, std::milli>(timeout_).count(), last_arrival_ ? "" : ", none since start");
-  return {expects_demand_ ? HealthLevel::kFailed : HealthLevel::kStale, reason};
+  if (expects_demand_) return {HealthLevel::kFailed, reason, ReasonCode::kFrameTimeout};
+  return {HealthLevel::kStale, reason, ReasonCode::kTriggerTimeout};
 }
 
 }  // namespace rsms::health

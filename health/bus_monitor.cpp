@@ -19,12 +19,16 @@ void BusMonitor::data(std::chrono::nanoseconds) { in_deadline_ = false; }
 Assessment BusMonitor::assess(std::chrono::nanoseconds now) const {
   Assessment out{HealthLevel::kOk, ""};
   if (in_deadline_) {
-    out = {HealthLevel::kDegraded, "deadline missed on " + topic_ + " (writer " +
-                                       (deadline_writer_.empty() ? "unknown" : deadline_writer_) + ")"};
+    out = {
+        HealthLevel::kDegraded,
+        "deadline missed on " + topic_ + " (writer " + (deadline_writer_.empty() ? "unknown" : deadline_writer_) + ")",
+        ReasonCode::kDeadlineMissed};
   }
   if (last_loss_ && now - *last_loss_ <= hold_) {
-    out = worse_of(out, {HealthLevel::kDegraded, std::to_string(lost_) + " samples lost on " + topic_ + " (writer " +
-                                                     (loss_writer_.empty() ? "unknown" : loss_writer_) + ")"});
+    out = worse_of(out, {HealthLevel::kDegraded,
+                         std::to_string(lost_) + " samples lost on " + topic_ + " (writer " +
+                             (loss_writer_.empty() ? "unknown" : loss_writer_) + ")",
+                         ReasonCode::kSamplesLost});
   }
   return out;
 }

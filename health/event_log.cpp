@@ -21,23 +21,30 @@ std::string reason_signature(const std::string& reason) {
   return out;
 }
 
+EventKey event_key(const Assessment& a) {
+  return {a.level, a.codes, a.codes.empty() ? reason_signature(a.reason) : std::string()};
+}
+
 std::string EventLog::line(const std::string& source, HealthLevel level, const std::string& reason) {
   return source + " " + to_string(level) + (reason.empty() ? "" : ": " + reason);
 }
 
-std::vector<std::string> EventLog::record(const std::string& source, HealthLevel level, const std::string& reason) {
+std::vector<std::string> EventLog::record(const std::string& source, const Assessment& event) {
   std::vector<std::string> lines;
   Current& c = current_[source];
-  const std::string signature = reason_signature(reason);
-  if (c.count != 0 && c.level == level && c.signature == signature) {
+  EventKey key = event_key(event);
+  const HealthLevel level = event.level;
+  if (c.count != 0 && c.key == key) {
     ++c.count;
     ++c.unlogged;
-    c.text = line(source, level, reason);
+    c.text = line(source, level, event.reason);
     return lines;
   }
-  if (c.unlogged > 0 && c.level != HealthLevel::kOk) lines.push_back(c.text + " (x" + std::to_string(c.count) + ")");
-  const bool quiet = level == HealthLevel::kOk && (c.count == 0 || c.level == HealthLevel::kOk);
-  c = {level, signature, line(source, level, reason), 1, 0};
+  if (c.unlogged > 0 && c.key.level != HealthLevel::kOk) {
+    lines.push_back(c.text + " (x" + std::to_string(c.count) + ")");
+  }
+  const bool quiet = level == HealthLevel::kOk && (c.count == 0 || c.key.level == HealthLevel::kOk);
+  c = {std::move(key), line(source, level, event.reason), 1, 0};
   if (!quiet) lines.push_back(c.text);
   return lines;
 }
@@ -45,7 +52,7 @@ std::vector<std::string> EventLog::record(const std::string& source, HealthLevel
 std::vector<std::string> EventLog::flush() {
   std::vector<std::string> lines;
   for (auto& [source, c] : current_) {
-    if (c.unlogged == 0 || c.level == HealthLevel::kOk) continue;
+    if (c.unlogged == 0 || c.key.level == HealthLevel::kOk) continue;
     lines.push_back(c.text + " (x" + std::to_string(c.count) + ")");
     c.unlogged = 0;
   }

@@ -171,7 +171,7 @@ BusReportResult HealthAssessor::bus_report(const BusReport& report, nanoseconds 
   if (report.kind == BusReport::Kind::kDeadlineMissed || report.kind == BusReport::Kind::kSampleLost) {
     // Each report is an event of the health log: the repeats of a stopped stream are counted, not re-logged.
     const Assessment a = bus.assess(now);
-    out.log = event_log_.record("bus " + bus.topic(), a.level, a.reason);
+    out.log = event_log_.record("bus " + bus.topic(), a);
   }
   return out;
 }
@@ -301,7 +301,7 @@ Assessment HealthAssessor::camera_stall(int c, nanoseconds now) const {
   if (other_since) return a;
   if (mine.silent_for(now) > 2 * options_.watchdogs.frame_timeout &&
       other.silent_for(now) > 2 * options_.watchdogs.frame_timeout) {
-    return {a.level, a.reason + ", nor from the other camera"};
+    return {a.level, a.reason + ", nor from the other camera", ReasonCode::kCamerasSilent};
   }
   return {HealthLevel::kOk, ""};
 }
@@ -341,7 +341,8 @@ void HealthAssessor::assess_estimation_unit(UnitReport& r, nanoseconds now) {
 void HealthAssessor::assess_health(UnitReport& r, nanoseconds now) {
   r.assessment = ping_assessment("health", now);
   if (stroke_failures_ != 0 && !stroke_error_.empty()) {
-    r.assessment = worse_of(r.assessment, {HealthLevel::kDegraded, "external watchdog: " + stroke_error_});
+    r.assessment = worse_of(
+        r.assessment, {HealthLevel::kDegraded, "external watchdog: " + stroke_error_, ReasonCode::kExternalWatchdog});
     stroke_error_.clear();
   }
   r.counters = {{"strokes", strokes_}, {"stroke_failures", stroke_failures_}};
@@ -359,7 +360,7 @@ void HealthAssessor::assess_health(UnitReport& r, nanoseconds now) {
 void HealthAssessor::assess_trigger(UnitReport& r, nanoseconds now) const {
   if (trigger_watchdog_.arrivals() == 0) {
     if (now - started_at_ > options_.watchdogs.trigger_timeout) {
-      r.assessment = {HealthLevel::kStale, "no trigger since start"};
+      r.assessment = {HealthLevel::kStale, "no trigger since start", ReasonCode::kNoTriggerSinceStart};
     }
   } else {
     r.assessment = trigger_watchdog_.assess(now);
@@ -392,7 +393,8 @@ void HealthAssessor::assess_camera_unit(int c, UnitReport& r, const Assessment& 
   if (a.level != HealthLevel::kFailed) {
     if (counters_stale) {
       a = {HealthLevel::kStale,
-           "no counters from acquisition for " + std::to_string(whole_ms(now - read_posted_)) + " ms"};
+           "no counters from acquisition for " + std::to_string(whole_ms(now - read_posted_)) + " ms",
+           ReasonCode::kCountersStale};
     } else if (trigger.level == HealthLevel::kStale) {
       a = worse_of(a, trigger);
     }
@@ -454,12 +456,11 @@ HealthAssessment HealthAssessor::assess(nanoseconds now, bool periodic) {
     if (!all && !acquisition_unit(u)) continue;
     UnitReport& report = r[u];
     const Assessment& a = report.assessment;
-    Published& last = published_[u];
-    const std::string signature = reason_signature(a.reason);
-    if (!periodic && a.level == last.level && signature == last.signature) continue;
+    EventKey key = event_key(a);
+    if (!periodic && key == published_[u]) continue;  // the same event: its numbers alone changed
     const std::string source = report.component + (report.name.empty() ? "" : "/" + report.name);
-    report.log = event_log_.record(source, a.level, a.reason);
-    last = {a.level, signature};
+    report.log = event_log_.record(source, a);
+    published_[u] = std::move(key);
     out.publish.push_back(std::move(report));
   }
   return out;

@@ -214,11 +214,6 @@ class HealthAssessor {
     std::chrono::nanoseconds valid_until{0};
     bool heard = false;
   };
-  // A unit as last published.
-  struct Published {
-    HealthLevel level = HealthLevel::kOk;
-    std::string signature;  // its reason without the numbers
-  };
 
   WindowCounts acquisition_window() const;
   WindowCounts estimation_window() const;
@@ -233,8 +228,8 @@ class HealthAssessor {
   void follow(UnitReport& r, bool records_come, std::chrono::nanoseconds now) const;
 
   HealthComponentOptions options_;
-  PerUnit<Report> reports_;  // for the acquisition units
-  PerUnit<Published> published_;
+  PerUnit<Report> reports_;      // for the acquisition units
+  PerUnit<EventKey> published_;  // each unit's event as last published (never published: OK)
   ComponentCounts acquisition_, estimation_;
   ComponentCounts acquisition_before_, estimation_before_;  // at the start of the window
   HealthLevel acquisition_level_ = HealthLevel::kOk, estimation_level_ = HealthLevel::kOk;  // last windows'

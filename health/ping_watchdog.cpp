@@ -66,7 +66,7 @@ Assessment PingWatchdog::assess(std::chrono::nanoseconds now) const {
                   ms(d), level == HealthLevel::kFailed ? "fatal" : "warn",
                   ms(level == HealthLevel::kFailed ? thresholds_.fatal : thresholds_.warn));
   }
-  return {level, reason};
+  return {level, reason, outstanding_ ? ReasonCode::kPingUnanswered : ReasonCode::kPingLate};
 }
 
 }  // namespace rsms::health

@@ -22,10 +22,10 @@ double share(std::uint64_t part, std::uint64_t whole) {
 
 // One monitor: its level through the hysteresis rule, and its reason when not OK.
 Assessment monitor(double value, double degraded, double failed, double hysteresis, HealthLevel& previous,
-                   const std::string& reason) {
+                   const std::string& reason, ReasonCode code) {
   previous = level_with_hysteresis(value, degraded, failed, hysteresis, previous);
   if (previous == HealthLevel::kOk) return {HealthLevel::kOk, ""};
-  return {previous, reason};
+  return {previous, reason, code};
 }
 
 std::string format(const char* pattern, double a, double b) {
@@ -57,21 +57,25 @@ Assessment assess_camera(const CameraWindow& w, const CameraThresholds& t, doubl
   const double trigger_rate = static_cast<double>(w.triggers) / w.seconds;
   const double deviation = std::abs(frame_rate - trigger_rate) / trigger_rate;
   Assessment rate = monitor(deviation, t.frame_rate_tolerance, 1.0e300, hysteresis, levels.rate,
-                            format("frame rate %.1f Hz, triggers %.1f Hz", frame_rate, trigger_rate));
+                            format("frame rate %.1f Hz, triggers %.1f Hz", frame_rate, trigger_rate),
+                            ReasonCode::kFrameRateDeviation);
   if (w.full && (frame_rate < t.frame_rate_min_hz || frame_rate > t.frame_rate_max_hz)) {
-    rate = worse_of(rate,
-                    {HealthLevel::kDegraded, format("frame rate %.1f Hz outside [%g", frame_rate, t.frame_rate_min_hz) +
-                                                 format(", %g] Hz", t.frame_rate_max_hz, 0.0)});
+    rate = worse_of(rate, {HealthLevel::kDegraded,
+                           format("frame rate %.1f Hz outside [%g", frame_rate, t.frame_rate_min_hz) +
+                               format(", %g] Hz", t.frame_rate_max_hz, 0.0),
+                           ReasonCode::kFrameRateRange});
   }
   out = worse_of(out, rate);
   const double missing = share(w.missing, w.triggers);
   out = worse_of(out, monitor(missing, t.missing_degraded, t.missing_failed, hysteresis, levels.missing,
                               format("%.1f %% of %.0f triggers without its frame", 100.0 * missing,
-                                     static_cast<double>(w.triggers))));
+                                     static_cast<double>(w.triggers)),
+                              ReasonCode::kMissingFrames));
   const double crc = share(w.crc_rejects, w.frames + w.crc_rejects);
   out = worse_of(out, monitor(crc, t.crc_degraded, t.crc_failed, hysteresis, levels.crc,
                               format("%.1f %% of %.0f frames rejected by CRC", 100.0 * crc,
-                                     static_cast<double>(w.frames + w.crc_rejects))));
+                                     static_cast<double>(w.frames + w.crc_rejects)),
+                              ReasonCode::kCrcRejects));
   return out;
 }
 
@@ -81,11 +85,13 @@ Assessment assess_estimation(const EstimationWindow& w, const EstimationThreshol
   const double recovered = share(w.recovered, w.samples);
   Assessment out = monitor(
       recovered, t.recovered_degraded, t.recovered_failed, hysteresis, levels.recovered,
-      format("%.1f %% of %.0f samples RECOVERED (7 of 8 disks)", 100.0 * recovered, static_cast<double>(w.samples)));
+      format("%.1f %% of %.0f samples RECOVERED (7 of 8 disks)", 100.0 * recovered, static_cast<double>(w.samples)),
+      ReasonCode::kRecoveredShare);
   return worse_of(
       out, monitor(w.worst_latency_ms, t.latency_degraded_ms, t.latency_failed_ms, hysteresis, levels.latency,
                    format("host latency up to %.1f ms (threshold %.0f ms)", w.worst_latency_ms,
-                          w.worst_latency_ms > t.latency_failed_ms ? t.latency_failed_ms : t.latency_degraded_ms)));
+                          w.worst_latency_ms > t.latency_failed_ms ? t.latency_failed_ms : t.latency_degraded_ms),
+                   ReasonCode::kHostLatency));
 }
 
 }  // namespace rsms::health

@@ -38,7 +38,7 @@ int severity(HealthLevel level) {
 Assessment worse_of(const Assessment& a, const Assessment& b) {
   if (severity(a.level) != severity(b.level)) return severity(a.level) > severity(b.level) ? a : b;
   if (a.reason.empty() || b.reason.empty()) return a.reason.empty() ? b : a;
-  return {a.level, a.reason + "; " + b.reason};
+  return {a.level, a.reason + "; " + b.reason, a.codes | b.codes};
 }
 
 HealthLevel level_with_hysteresis(double value, double degraded_above, double failed_above, double hysteresis,
@@ -60,7 +60,8 @@ Assessment assess_window(const WindowCounts& w, const WindowThresholds& t, Healt
     throw std::invalid_argument("health thresholds: hysteresis fraction outside [0, 1)");
   }
   if (w.triggers < t.min_triggers) {
-    return {HealthLevel::kStale, "no records in the window (" + std::to_string(w.triggers) + ")"};
+    return {HealthLevel::kStale, "no records in the window (" + std::to_string(w.triggers) + ")",
+            ReasonCode::kWindowStale};
   }
   const double lost = static_cast<double>(w.missing + w.invalid) / static_cast<double>(w.triggers);
   char reason[200];
@@ -72,12 +73,12 @@ Assessment assess_window(const WindowCounts& w, const WindowThresholds& t, Healt
   if (level == HealthLevel::kOk) return {HealthLevel::kOk, ""};
   const bool held =
       level_with_hysteresis(lost, t.degraded_loss_fraction, t.failed_loss_fraction, 0.0, HealthLevel::kOk) != level;
-  if (!held) return {level, reason};
+  if (!held) return {level, reason, ReasonCode::kWindowLoss};
   const double leave_at = (level == HealthLevel::kFailed ? t.failed_loss_fraction : t.degraded_loss_fraction) *
                           (1.0 - t.hysteresis_fraction);
   char hold[80];
   std::snprintf(hold, sizeof hold, "; held %s until %.2f %% or less", to_string(level), 100.0 * leave_at);
-  return {level, std::string(reason) + hold};
+  return {level, std::string(reason) + hold, ReasonCode::kWindowLoss};
 }
 
 }  // namespace rsms::health

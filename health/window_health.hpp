@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <string>
 
+#include "health/reason_code.hpp"
+
 namespace rsms::health {
 
 enum class HealthLevel { kOk, kDegraded, kFailed, kStale };
@@ -34,10 +36,12 @@ HealthLevel level_with_hysteresis(double value, double degraded_above, double fa
 
 struct Assessment {
   HealthLevel level = HealthLevel::kStale;
-  std::string reason;  // empty when OK
+  std::string reason;   // empty when OK
+  ReasonCodes codes{};  // of the reason (reason_code.hpp); empty when OK, and for a report heard from another process
 };
 
-// The more serious of two assessments (FAILED > STALE > DEGRADED > OK); on a tie both reasons, joined.
+// The more serious of two assessments (FAILED > STALE > DEGRADED > OK); on a tie both reasons and their codes,
+// joined.
 Assessment worse_of(const Assessment& a, const Assessment& b);
 
 // Judges one window, `previous` being the level the last window gave (for the hysteresis). Throws

@@ -38,8 +38,9 @@ Assessment WriterLiveliness::assessment() const {
   if (alive >= most_alive_) return {HealthLevel::kOk, ""};
   const std::string counts = std::to_string(alive) + " of " + std::to_string(most_alive_) + " " + topic_ +
                              " writers alive; lost: " + last_loss_;
-  if (alive == 0) return {HealthLevel::kFailed, "no " + topic_ + " writer alive (" + counts + ")"};
-  return {HealthLevel::kDegraded, "redundancy lost: " + counts};
+  if (alive == 0)
+    return {HealthLevel::kFailed, "no " + topic_ + " writer alive (" + counts + ")", ReasonCode::kNoWriterAlive};
+  return {HealthLevel::kDegraded, "redundancy lost: " + counts, ReasonCode::kRedundancyLost};
 }
 
 }  // namespace rsms::health

@@ -1,5 +1,6 @@
 rsms_add_test(rsms_health_tests SOURCES window_health_test.cpp writer_liveliness_test.cpp watchdog_parts_test.cpp
-              monitors_test.cpp DEPS rsms_health)
+              monitors_test.cpp reason_codes_test.cpp DEPS rsms_health)
+target_compile_definitions(rsms_health_tests PRIVATE RSMS_HEALTH_DOCS="${PROJECT_SOURCE_DIR}/health/docs/README.md")
 rsms_add_test(rsms_health_component_tests SOURCES health_component_test.cpp health_watchdogs_test.cpp
               health_bus_test.cpp DEPS rsms_health_component)
 rsms_add_test(rsms_health_config_tests SOURCES health_config_test.cpp DEPS rsms_health_config)
