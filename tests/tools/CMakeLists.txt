@@ -23,7 +23,7 @@ add_subdirectory(campaign)
 
 # rsms_inspect_cli_tests: rsms info on real recordings and rsms topic list|echo|hz against real publishers
 # (LLR-CLI-050..056; tools/docs/inspect.md).
-rsms_add_test(rsms_inspect_cli_tests SOURCES info_cli_test.cpp DEPS rsms_recording rsms_platform_dds)
+rsms_add_test(rsms_inspect_cli_tests SOURCES info_cli_test.cpp topic_cli_test.cpp DEPS rsms_recording rsms_platform_dds)
 add_dependencies(rsms_inspect_cli_tests rsms)
 target_compile_definitions(rsms_inspect_cli_tests PRIVATE RSMS_CLI_PATH="$<TARGET_FILE:rsms>"
                            RSMS_RECORDING_DOC="${PROJECT_SOURCE_DIR}/tools/docs/recording.md")

@@ -13,7 +13,7 @@ target_link_libraries(rsms PRIVATE rsms_cli_framework rsms_simulation rsms_estim
 set_target_properties(rsms PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 target_sources(rsms PRIVATE cmd_record.cpp cmd_replay.cpp cmd_replay_reprocess.cpp cmd_export.cpp)  # recorder
 target_link_libraries(rsms PRIVATE rsms_recording)  # record, replay, export
-target_sources(rsms PRIVATE cmd_info.cpp)  # info FILE (tools/docs/inspect.md)
+target_sources(rsms PRIVATE cmd_info.cpp cmd_topic.cpp)  # info FILE, topic list|echo|hz (tools/docs/inspect.md)
 target_sources(rsms PRIVATE cmd_acquisition.cpp)  # acquisition --simulate
 target_link_libraries(rsms PRIVATE rsms_acquisition_component rsms_simulated_cameras rsms_rendered_cameras rsms_run)  # acquisition
 target_sources(rsms PRIVATE cmd_calibrate.cpp)  # calibrate: Zhang stereo calibration + hub registration

@@ -17,6 +17,7 @@ int run_render(const std::vector<std::string>& args);       // cmd_render.cpp
 int run_health(const std::vector<std::string>& args);       // cmd_health.cpp
 int run_campaign(const std::vector<std::string>& args);     // cmd_campaign.cpp
 int run_info(const std::vector<std::string>& args);         // cmd_info.cpp
+int run_topic(const std::vector<std::string>& args);        // cmd_topic.cpp
 
 std::span<const Subcommand> subcommands() {
   static const Subcommand table[] = {
@@ -38,6 +39,7 @@ std::span<const Subcommand> subcommands() {
       {"replay", "republish a recording on DDS with its timing, or --reprocess it through estimation", run_replay},
       {"export", "export a recording as one CSV file per topic: rsms export FILE --csv DIR", run_export},
       {"info", "what a recording holds: duration, rows per topic, schema version, session identity", run_info},
+      {"topic", "the RSMS topics live on DDS: rsms topic list | echo TOPIC | hz TOPIC", run_topic},
   };
   return table;
 }
