@@ -146,14 +146,24 @@ void CampaignObserver::evidence(std::size_t i, double seen_s, const std::string&
   t.evidence = what;
 }
 
-void CampaignObserver::on_trigger(std::uint64_t seq, double trigger_s) { pending_[seq] = trigger_s; }
+void CampaignObserver::on_trigger(std::uint64_t seq, double trigger_s, bool paired) {
+  pending_[seq] = {trigger_s, paired};
+  ++totals_.records_seen;
+  if (!paired) ++totals_.records_incomplete_seen;
+}
 
 void CampaignObserver::on_sample(const rsms::BladeState& s, double trigger_s, double seen_s,
                                  const std::array<double, 3>& error_deg) {
   // Every trigger exactly once; the same answer again (an ownership handover) is not a second sample.
   const std::uint64_t seq = s.seq_no();
   Answer& slot = recent_[seq % recent_.size()];
-  if (pending_.erase(seq) == 0) {
+  if (const auto it = pending_.find(seq); it != pending_.end()) {
+    // The record and its answer are counted on two sides of the bus: a status its record cannot give is a
+    // sample for another record, or a record counted wrong.
+    const bool stereo = s.status() == ss::VALID || s.status() == ss::RECOVERED;
+    if (it->second.paired ? s.status() == ss::MISSING : stereo) ++totals_.inconsistent;
+    pending_.erase(it);
+  } else {
     const bool same = slot.used && slot.seq == seq && slot.status == s.status() && same_angle(slot.lag, s.lag_deg()) &&
                       same_angle(slot.flap, s.flap_deg()) && same_angle(slot.pitch, s.pitch_deg());
     ++(same ? totals_.repeated : totals_.duplicates);
@@ -259,8 +269,14 @@ void CampaignObserver::on_harmonics(const rsms::RotorHarmonics& h, double seen_s
 }
 
 CampaignReport CampaignObserver::report(std::uint64_t triggers) const {
+  return report(ChainCounts{triggers, triggers, totals_.records_incomplete_seen, triggers, 0});
+}
+
+CampaignReport CampaignObserver::report(const ChainCounts& chain) const {
   CampaignReport r = totals_;
-  r.triggers = triggers;
+  r.triggers = chain.triggers;
+  r.records = chain.records;
+  r.records_incomplete = chain.records_incomplete;
   // A trigger never answered is lost with the process when it came between a kill (less the triggers in flight)
   // and the first trigger answered after it: without a backup until the restarted process answers, with one during the
   // handover (the backup's samples count only once the primary's liveliness is lost). It is lost in the partition
@@ -268,7 +284,8 @@ CampaignReport CampaignObserver::report(std::uint64_t triggers) const {
   // was back (the samples of the partition may still arrive late, retransmitted: those count as answered).
   // Anything else is unaccounted.
   std::vector<Track> tracks = tracks_;
-  for (const auto& [seq, trigger_s] : pending_) {
+  for (const auto& [seq, pending] : pending_) {
+    const double trigger_s = pending.trigger_s;
     std::uint64_t* explained_by = nullptr;
     for (std::size_t i = 0; i < occurrences_.size() && explained_by == nullptr; ++i) {
       Track& t = tracks[i];
@@ -286,8 +303,29 @@ CampaignReport CampaignObserver::report(std::uint64_t triggers) const {
     ++(explained_by != nullptr ? *explained_by : r.unaccounted);
     if (explained_by == nullptr && r.unaccounted_trigger_s.size() < 20) r.unaccounted_trigger_s.push_back(trigger_s);
   }
-  r.counters_add_up = r.samples + r.lost_with_process + r.lost_in_partition == triggers &&
-                      r.statuses.total() == r.samples && r.duplicates == 0 && r.unaccounted == 0;
+  // Only counts kept apart: the trigger generator's, the acquisition's, the audit's, the judge's records and the
+  // samples from the bus.
+  auto check = [&](bool ok, const std::string& what) {
+    if (!ok) r.counter_mismatches.push_back(what);
+  };
+  auto n = [](std::uint64_t v) { return std::to_string(v); };
+  check(chain.records == chain.triggers,
+        "the acquisition's records " + n(chain.records) + " != the trigger generator's triggers " + n(chain.triggers));
+  check(chain.seq_in_order == chain.triggers && chain.seq_duplicates == 0,
+        "the audit's seq nos: published in order up to " + n(chain.seq_in_order) + " of " + n(chain.triggers) + ", " +
+            n(chain.seq_duplicates) + " twice");
+  check(r.records_seen == chain.records,
+        "records the judge saw " + n(r.records_seen) + " != the acquisition's records " + n(chain.records));
+  check(r.records_incomplete_seen == chain.records_incomplete,
+        "incomplete records the judge saw " + n(r.records_incomplete_seen) + " != the acquisition's " +
+            n(chain.records_incomplete));
+  check(r.samples + r.lost_with_process + r.lost_in_partition == chain.triggers,
+        "samples " + n(r.samples) + " + lost with the process " + n(r.lost_with_process) + " + lost in the partition " +
+            n(r.lost_in_partition) + " != triggers " + n(chain.triggers));
+  check(r.duplicates == 0, n(r.duplicates) + " duplicate samples");
+  check(r.unaccounted == 0, n(r.unaccounted) + " triggers unaccounted for");
+  check(r.inconsistent == 0, n(r.inconsistent) + " samples whose status contradicts their record");
+  r.counters_add_up = r.counter_mismatches.empty();
 
   // One result per fault of the plan, over its occurrences.
   r.faults.resize(plan_.faults.size());

@@ -102,13 +102,32 @@ struct CampaignReport {
   std::uint64_t not_resumed = 0;        // kills and partitions after which no BladeState came within kResumeWithinS
   std::uint64_t unaccounted = 0;        // triggers without a BladeState, and no fault explains it
   std::vector<double> unaccounted_trigger_s;  // the first 20 of them: their trigger times, for the diagnosis
-  std::uint64_t triggers = 0;                 // as the acquisition counted them (set by the shell)
+  std::uint64_t triggers = 0;                 // as the trigger generator counted them (set by the shell)
+  std::uint64_t records = 0;                  // records (StereoCentroids) as the acquisition counted them
+  std::uint64_t records_seen = 0;             // records the judge was handed (on_trigger), its own count
+  std::uint64_t records_incomplete = 0;       // records without both frames, as the acquisition counted them
+  std::uint64_t records_incomplete_seen = 0;  // the same, as the judge saw them
+  // Samples whose status contradicts their record: MISSING for a record with both frames, VALID or RECOVERED
+  // (stereo) for a record without both.
+  std::uint64_t inconsistent = 0;
+  // counters_add_up: every check of independent counts held (the list says which did not, with the numbers).
   bool counters_add_up = false;
+  std::vector<std::string> counter_mismatches;
   // Complete: every fault of the plan was scheduled within the run and injected at every occurrence.
   bool complete = false;
   std::vector<std::string> not_injected;   // names of the faults NOT INJECTED (optional ones included)
   std::vector<std::string> not_scheduled;  // names of the faults NOT SCHEDULED (the run ended before them)
   std::vector<FaultResult> faults;
+};
+
+// What the chain counted, each part on its own (the shell reads them at the end): the judge's report checks them
+// against each other and against what it saw.
+struct ChainCounts {
+  std::uint64_t triggers = 0;            // the trigger generator's count of triggers issued
+  std::uint64_t records = 0;             // the acquisition's count of records handed out (one per trigger)
+  std::uint64_t records_incomplete = 0;  // of those, without both frames (the acquisition's count)
+  std::uint64_t seq_in_order = 0;        // the acquisition audit's: every seq no below this was published
+  std::uint64_t seq_duplicates = 0;      // the acquisition audit's: seq nos published twice
 };
 
 class CampaignObserver {
@@ -130,15 +149,19 @@ class CampaignObserver {
   // The end of the run lifts every occurrence still on (cut short by the run's end).
   void end_of_run(double t_s, std::uint64_t frames_damaged = 0);
 
-  // A trigger the acquisition closed (its StereoCentroids), before any BladeState for it can arrive.
-  void on_trigger(std::uint64_t seq, double trigger_s);
+  // A trigger the acquisition closed (its StereoCentroids; `paired`: with both frames), before any BladeState for
+  // it can arrive.
+  void on_trigger(std::uint64_t seq, double trigger_s, bool paired);
   // A sample, triggered at trigger_s and observed at seen_s; error_deg = estimate - truth (lag, flap, pitch).
   void on_sample(const rsms::BladeState& s, double trigger_s, double seen_s, const std::array<double, 3>& error_deg);
   void on_health(const rsms::HealthStatus& h, double seen_s);
   void on_link(int camera, bool up, const std::string& detail, double seen_s);
   void on_harmonics(const rsms::RotorHarmonics& h, double seen_s);
 
-  // The report; `triggers` is the acquisition's count of triggers issued.
+  // The report, with the chain's own counts.
+  CampaignReport report(const ChainCounts& chain) const;
+  // The report against the judge's own view of the chain (`triggers` issued, each closed as one record, the
+  // records it saw): for the progress lines and unit tests; the campaign's verdict uses the chain's counts.
   CampaignReport report(std::uint64_t triggers) const;
 
  private:
@@ -165,7 +188,11 @@ class CampaignObserver {
   std::vector<simulation::FaultOccurrence> occurrences_;
   std::vector<Track> tracks_;
   CampaignReport totals_;
-  std::map<std::uint64_t, double> pending_;  // triggers not answered yet: seq no -> trigger time
+  struct Pending {
+    double trigger_s = 0.0;
+    bool paired = false;
+  };
+  std::map<std::uint64_t, Pending> pending_;  // triggers not answered yet, by seq no
   struct Answer {
     std::uint64_t seq = 0;
     rsms::sample_status::SampleStatus status{};

@@ -36,8 +36,8 @@ bool fault_passed(const FaultResult& f) {
 }
 
 bool passed(const CampaignReport& r, const RunFacts& facts) {
-  bool ok =
-      r.wrong == 0 && r.counters_add_up && facts.corrupted_frames_accepted == 0 && r.samples > 0 && r.not_resumed == 0;
+  bool ok = r.wrong == 0 && r.counters_add_up && facts.corrupted_frames_accepted == 0 &&
+            facts.unverifiable_frames == 0 && r.samples > 0 && r.not_resumed == 0;
   for (const auto& f : r.faults) ok = ok && fault_passed(f);
   return ok;
 }
@@ -49,7 +49,10 @@ std::string to_json(const CampaignReport& r, const RunFacts& facts) {
     << ",\n  \"nominal_rpm\": " << json::number(facts.nominal_rpm)
     << ",\n  \"complete\": " << (r.complete ? "true" : "false") << ",\n  \"not_injected\": " << names(r.not_injected)
     << ",\n  \"not_scheduled\": " << names(r.not_scheduled) << ",\n  \"triggers\": " << r.triggers
-    << ",\n  \"samples\": " << r.samples << ",\n  \"statuses\": " << counts(r.statuses) << ",\n  \"wrong\": " << r.wrong
+    << ",\n  \"records\": " << r.records << ",\n  \"records_seen\": " << r.records_seen
+    << ",\n  \"records_incomplete\": " << r.records_incomplete
+    << ",\n  \"records_incomplete_seen\": " << r.records_incomplete_seen << ",\n  \"samples\": " << r.samples
+    << ",\n  \"statuses\": " << counts(r.statuses) << ",\n  \"wrong\": " << r.wrong
     << ",\n  \"wrong_threshold_deg\": " << json::number(kWrongThresholdDeg)
     << ",\n  \"max_usable_error_deg\": " << json::number(r.max_usable_error_deg)
     << ",\n  \"duplicates\": " << r.duplicates << ",\n  \"duplicate_examples\": [";
@@ -61,8 +64,11 @@ std::string to_json(const CampaignReport& r, const RunFacts& facts) {
   for (std::size_t i = 0; i < r.unaccounted_trigger_s.size(); ++i)
     s << (i ? ", " : "") << json::number(r.unaccounted_trigger_s[i]);
   s << "]"
+    << ",\n  \"inconsistent\": " << r.inconsistent
     << ",\n  \"corrupted_frames_accepted\": " << facts.corrupted_frames_accepted
+    << ",\n  \"unverifiable_frames\": " << facts.unverifiable_frames
     << ",\n  \"counters_add_up\": " << (r.counters_add_up ? "true" : "false")
+    << ",\n  \"counter_mismatches\": " << names(r.counter_mismatches)
     << ",\n  \"memory_kb\": {\"rss_growth_after_10s\": " << facts.rss_growth_kb << ", \"peak\": " << facts.rss_peak_kb
     << "},\n  \"passed\": " << (passed(r, facts) ? "true" : "false") << ",\n  \"faults\": [";
   for (std::size_t i = 0; i < r.faults.size(); ++i) {

@@ -13,6 +13,7 @@ struct RunFacts {
   double duration_s = 0.0;
   double nominal_rpm = 0.0;
   std::uint64_t corrupted_frames_accepted = 0;  // the acquisition audit's (must be 0)
+  std::uint64_t unverifiable_frames = 0;        // the acquisition audit's: accepted, not checkable (must be 0)
   long rss_growth_kb = 0;                       // after the first 10 s
   long rss_peak_kb = 0;
 };
@@ -25,7 +26,7 @@ bool fault_passed(const FaultResult& fault);
 
 // True when the run passed: nothing wrong, every sample accounted for, every fault passed (fault_passed: every
 // fault injected unless optional, every injected one detected unless it damaged nothing), no corrupted frame
-// accepted, and BladeState flowing again after every kill and partition.
+// accepted, no accepted frame the audit could not verify, and BladeState flowing again after every kill and partition.
 bool passed(const CampaignReport& report, const RunFacts& facts);
 
 }  // namespace rsms::campaign

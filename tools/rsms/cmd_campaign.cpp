@@ -377,7 +377,7 @@ int run_campaign(const std::vector<std::string>& args) {
     rig = std::make_unique<tools::SimulatedAcquisition>(
         runtime.context(), config.rig,
         [&](const StereoCentroids& s) {
-          judge.on_trigger(s.seq_no(), seconds_since_t0(s.trigger_time_ns()));
+          judge.on_trigger(s.seq_no(), seconds_since_t0(s.trigger_time_ns()), s.complete());
           centroids_writer.write(s);
           if (estimation) {
             estimation->post(s);
@@ -414,9 +414,13 @@ int run_campaign(const std::vector<std::string>& args) {
   facts.duration_s = duration_s;
   facts.nominal_rpm = config.rig.rpm;
   facts.corrupted_frames_accepted = audit.camera[0].corrupted_accepted + audit.camera[1].corrupted_accepted;
+  facts.unverifiable_frames = audit.camera[0].unverifiable + audit.camera[1].unverifiable;
   facts.rss_growth_kb = memory_warm.rss_kb > 0 ? memory_end.rss_kb - memory_warm.rss_kb : 0;
   facts.rss_peak_kb = memory_end.peak_kb;
-  const campaign::CampaignReport report = judge.report(rig->final_counters().triggers);
+  // The chain's counts, each from its own part: the judge checks them against each other (counters_add_up).
+  const acquisition::AcquisitionCounters& acq = rig->final_counters();
+  const campaign::CampaignReport report = judge.report(campaign::ChainCounts{
+      acq.trigger_generator.triggers, acq.samples, acq.missing, audit.next_seq, audit.duplicate_seq});
   const bool ok = campaign::passed(report, facts);
 
   for (const auto& f : report.faults) {
@@ -432,7 +436,8 @@ int run_campaign(const std::vector<std::string>& args) {
   }
   std::printf(
       "rsms campaign: %llu triggers, %llu samples (valid %llu, recovered %llu, degraded %llu, invalid %llu, missing "
-      "%llu), wrong %llu (max usable error %.3f deg), counters add up: %s, corrupted frames accepted %llu, %s: %s\n",
+      "%llu), wrong %llu (max usable error %.3f deg), counters add up: %s, corrupted frames accepted %llu, "
+      "unverifiable %llu, %s: %s\n",
       static_cast<unsigned long long>(report.triggers), static_cast<unsigned long long>(report.samples),
       static_cast<unsigned long long>(report.statuses.valid),
       static_cast<unsigned long long>(report.statuses.recovered),
@@ -440,7 +445,10 @@ int run_campaign(const std::vector<std::string>& args) {
       static_cast<unsigned long long>(report.statuses.invalid),
       static_cast<unsigned long long>(report.statuses.missing), static_cast<unsigned long long>(report.wrong),
       report.max_usable_error_deg, report.counters_add_up ? "yes" : "NO",
-      static_cast<unsigned long long>(facts.corrupted_frames_accepted), completeness.c_str(), ok ? "PASSED" : "FAILED");
+      static_cast<unsigned long long>(facts.corrupted_frames_accepted),
+      static_cast<unsigned long long>(facts.unverifiable_frames), completeness.c_str(), ok ? "PASSED" : "FAILED");
+  for (const auto& m : report.counter_mismatches)
+    std::printf("rsms campaign: the counters do not add up: %s\n", m.c_str());
   std::fflush(stdout);
   if (vm.count("report") != 0) {
     const std::string path = vm["report"].as<std::string>();

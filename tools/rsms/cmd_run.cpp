@@ -182,13 +182,15 @@ int run_run(const std::vector<std::string>& args) {
   const auto& est = estimation.counters();
   const auto& audit = rig.audit().counters();
   const std::uint64_t corrupted = audit.camera[0].corrupted_accepted + audit.camera[1].corrupted_accepted;
+  // Accepted frames the audit could no longer find in the camera's log: not checked, so not known to be intact.
+  const std::uint64_t unverifiable = audit.camera[0].unverifiable + audit.camera[1].unverifiable;
   const bool adds_up = est.triggers == est.valid + est.recovered + est.degraded + est.invalid + est.missing &&
                        est.triggers == acq.triggers && acq.paired + acq.missing == acq.triggers;
   std::cout << "rsms run: " << acq.triggers << " triggers, " << est.triggers << " samples (valid " << est.valid
             << ", recovered " << est.recovered << ", degraded " << est.degraded << ", invalid " << est.invalid
             << ", missing " << est.missing << "), " << est.harmonics_published << " revolutions, "
             << centroids_published << " centroid samples published, corrupted frames accepted " << corrupted
-            << ", counters add up: " << (adds_up ? "yes" : "NO") << "\n";
+            << ", unverifiable frames " << unverifiable << ", counters add up: " << (adds_up ? "yes" : "NO") << "\n";
   std::cout << "rsms run: memory: RSS " << memory_warm.rss_kb << " kB after 10 s, " << memory_end.rss_kb
             << " kB at the end (growth " << growth_kb << " kB), peak " << memory_end.peak_kb << " kB"
             << (memory_warm.rss_kb > 0 ? "" : " (run shorter than 10 s: no growth measured)") << "\n";
@@ -200,7 +202,7 @@ int run_run(const std::vector<std::string>& args) {
         << ", \"invalid\": " << est.invalid << ", \"missing\": " << est.missing
         << "}, \"samples_published\": " << est.triggers << ", \"revolutions\": " << est.harmonics_published
         << ", \"centroids_published\": " << centroids_published << ", \"corrupted_frames_accepted\": " << corrupted
-        << ", \"counters_add_up\": " << (adds_up ? "true" : "false")
+        << ", \"unverifiable_frames\": " << unverifiable << ", \"counters_add_up\": " << (adds_up ? "true" : "false")
         << ", \"memory_kb\": {\"rss_after_10s\": " << memory_warm.rss_kb << ", \"rss_end\": " << memory_end.rss_kb
         << ", \"rss_growth_after_10s\": " << growth_kb << ", \"peak\": " << memory_end.peak_kb << "}}\n";
     if (!out) {
@@ -208,7 +210,7 @@ int run_run(const std::vector<std::string>& args) {
       return kExitFailure;
     }
   }
-  return adds_up && corrupted == 0 && acq.triggers > 0 ? kExitOk : kExitFailure;
+  return adds_up && corrupted == 0 && unverifiable == 0 && acq.triggers > 0 ? kExitOk : kExitFailure;
 }
 
 }  // namespace rsms::cli

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 
 #include "tools/campaign/campaign_report.hpp"
 
@@ -49,7 +50,8 @@ TEST(CampaignObserver, ACameraFaultIsDetectedByTheFirstReportNamingThatCamera) {
   RSMS_VERIFIES("LLR-CMP-004", "HLR-FLT-001");
   const FaultPlan plan = plan_of({fault(FaultKind::kCameraStall, 1.0, 1.0, 0)});
   CampaignObserver judge(plan, 10.0, 293.0);
-  for (std::uint64_t seq = 0; seq < 4; ++seq) judge.on_trigger(seq, 1.0 + 0.01 * static_cast<double>(seq));
+  for (std::uint64_t seq = 0; seq < 4; ++seq)
+    judge.on_trigger(seq, 1.0 + 0.01 * static_cast<double>(seq), seq != 1 && seq != 2);  // 1, 2: no left frame
   judge.injected(0, 1.0);
   judge.on_sample(sample(0, ss::VALID), 1.01, 1.05, {});
   judge.on_sample(sample(1, ss::MISSING, "right: no frame within the timeout"), 1.03, 1.07, {});  // other camera
@@ -81,8 +83,8 @@ TEST(CampaignObserver, AFaultNobodyReportedIsNotDetected) {
   RSMS_VERIFIES("LLR-CMP-004");
   const FaultPlan plan = plan_of({fault(FaultKind::kLostPulses, 1.0, 1.0), fault(FaultKind::kSpuriousBlobs, 3.0, 1.0)});
   CampaignObserver judge(plan, 10.0, 293.0);
-  judge.on_trigger(0, 1.5);
-  judge.on_trigger(1, 2.5);
+  judge.on_trigger(0, 1.5, true);
+  judge.on_trigger(1, 2.5, true);
   judge.injected(0, 1.0);
   judge.on_sample(sample(0, ss::VALID), 1.5, 1.52, {});  // not flagged trigger_extrapolated
   judge.lifted(0, 2.0);
@@ -100,7 +102,7 @@ TEST(CampaignObserver, AUsableSampleOffByMoreThanHalfADegreeIsWrongAndGapsBreakT
   RSMS_VERIFIES("LLR-CMP-004", "HLR-REC-002", "HLR-ACT-001");
   const FaultPlan plan = plan_of({fault(FaultKind::kMissingDisk, 1.0, 1.0)});
   CampaignObserver judge(plan, 10.0, 293.0);
-  for (std::uint64_t seq = 0; seq < 5; ++seq) judge.on_trigger(seq, 0.1 * static_cast<double>(seq + 1));
+  for (std::uint64_t seq = 0; seq < 5; ++seq) judge.on_trigger(seq, 0.1 * static_cast<double>(seq + 1), seq != 3);
   judge.on_sample(sample(0, ss::VALID), 0.1, 0.2, {0.1, -0.2, 0.3});
   judge.on_sample(sample(1, ss::RECOVERED), 0.2, 0.3, {0.0, 0.6, 0.0});  // wrong
   judge.on_sample(sample(2, ss::INVALID), 0.3, 0.4, {5.0, 5.0, 5.0});    // marked: not wrong
@@ -122,7 +124,7 @@ TEST(CampaignObserver, AUsableSampleOffByMoreThanHalfADegreeIsWrongAndGapsBreakT
   nan_missing.flap_deg(std::nan(""));
   nan_missing.pitch_deg(std::nan(""));
   rsms::campaign::CampaignObserver nan_judge(plan, 10.0, 293.0);
-  nan_judge.on_trigger(2, 0.3);
+  nan_judge.on_trigger(2, 0.3, false);
   nan_judge.on_sample(nan_missing, 0.3, 0.4, {});
   nan_judge.on_sample(nan_missing, 0.3, 0.5, {});
   EXPECT_EQ(nan_judge.report(1).repeated, 1U);
@@ -163,7 +165,8 @@ TEST(CampaignObserver, TriggersWithoutABladeStateWhileNoEstimationWasAliveAreLos
   kill.with_backup = false;
   const FaultPlan plan = plan_of({kill});
   CampaignObserver judge(plan, 10.0, 293.0);
-  for (std::uint64_t seq = 0; seq < 10; ++seq) judge.on_trigger(seq, 0.5 * static_cast<double>(seq));  // 0 .. 4.5 s
+  for (std::uint64_t seq = 0; seq < 10; ++seq)
+    judge.on_trigger(seq, 0.5 * static_cast<double>(seq), true);  // 0 .. 4.5 s
   judge.on_sample(sample(0, ss::VALID), 0.0, 0.03, {});
   judge.on_sample(sample(1, ss::VALID), 0.5, 0.53, {});
   judge.injected(0, 0.9);  // seq 2 (1.0 s) .. 5 (2.5 s) never answered
@@ -187,9 +190,9 @@ TEST(CampaignObserver, TriggersWithoutABladeStateWhileNoEstimationWasAliveAreLos
   with_backup.with_backup = true;
   const FaultPlan plan2 = plan_of({with_backup});
   CampaignObserver judge2(plan2, 10.0, 293.0);
-  judge2.on_trigger(0, 0.5);
-  judge2.on_trigger(1, 1.0);
-  judge2.on_trigger(2, 1.1);
+  judge2.on_trigger(0, 0.5, true);
+  judge2.on_trigger(1, 1.0, true);
+  judge2.on_trigger(2, 1.1, true);
   judge2.injected(0, 0.9);
   judge2.on_sample(sample(2, ss::VALID), 1.1, 1.2, {});  // the backup took over from seq 2
   judge2.lifted(0, 2.0);
@@ -215,7 +218,8 @@ TEST(CampaignObserver, APartitionIsDetectedByTheWritersLivelinessAndItsUnanswere
   RSMS_VERIFIES("LLR-CMP-004", "LLR-CMP-006", "HLR-FLT-001", "HLR-ACT-001");
   const FaultPlan plan = plan_of({fault(FaultKind::kNetworkPartition, 1.0, 1.0)});
   CampaignObserver judge(plan, 10.0, 293.0);
-  for (std::uint64_t seq = 0; seq < 10; ++seq) judge.on_trigger(seq, 0.5 * static_cast<double>(seq));  // 0 .. 4.5 s
+  for (std::uint64_t seq = 0; seq < 10; ++seq)
+    judge.on_trigger(seq, 0.5 * static_cast<double>(seq), true);  // 0 .. 4.5 s
   judge.on_sample(sample(0, ss::VALID), 0.0, 0.03, {});
   judge.on_sample(sample(1, ss::VALID), 0.5, 0.53, {});
   judge.injected(0, 0.95);
@@ -253,9 +257,9 @@ TEST(CampaignObserver, APartitionIsDetectedByTheWritersLivelinessAndItsUnanswere
   EXPECT_NE(f.outcome.find("2 triggers without a BladeState"), std::string::npos) << f.outcome;
   // A trigger unanswered long after the partition is not the partition's.
   CampaignObserver judge2(plan, 10.0, 293.0);
-  judge2.on_trigger(0, 1.2);
-  judge2.on_trigger(1, 3.0);
-  judge2.on_trigger(2, 4.0);
+  judge2.on_trigger(0, 1.2, true);
+  judge2.on_trigger(1, 3.0, true);
+  judge2.on_trigger(2, 4.0, true);
   judge2.injected(0, 1.0);
   judge2.lifted(0, 2.0);
   judge2.on_sample(sample(1, ss::VALID), 3.0, 3.03, {});
@@ -268,11 +272,11 @@ TEST(CampaignObserver, APartitionIsDetectedByTheWritersLivelinessAndItsUnanswere
   // Deaf after the partition: every later trigger is lost in it and the counters add up, but the stream never
   // came back, and that fails the run.
   CampaignObserver judge3(plan, 10.0, 293.0);
-  judge3.on_trigger(0, 0.5);
+  judge3.on_trigger(0, 0.5, true);
   judge3.on_sample(sample(0, ss::VALID), 0.5, 0.53, {});
   judge3.injected(0, 1.0);
   judge3.lifted(0, 2.0);
-  for (std::uint64_t seq = 1; seq < 10; ++seq) judge3.on_trigger(seq, 0.5 + static_cast<double>(seq));
+  for (std::uint64_t seq = 1; seq < 10; ++seq) judge3.on_trigger(seq, 0.5 + static_cast<double>(seq), true);
   judge3.end_of_run(10.0, 0);
   const auto r3 = judge3.report(10);
   EXPECT_TRUE(r3.counters_add_up);
@@ -291,7 +295,7 @@ TEST(CampaignObserver, AFaultThatWasNotInjectedFailsTheCampaignUnlessThePlanMark
     const FaultPlan plan = plan_of({fault(FaultKind::kLostPulses, 1.0, 0.5), partition});
     CampaignObserver judge(plan, 10.0, 293.0);
     judge.not_injectable(1, "needs root");
-    judge.on_trigger(0, 1.2);
+    judge.on_trigger(0, 1.2, true);
     judge.injected(0, 1.0);
     rsms::BladeState s = sample(0, ss::VALID);
     s.trigger_extrapolated(true);
@@ -317,7 +321,7 @@ TEST(CampaignObserver, AFaultThatWasNotInjectedFailsTheCampaignUnlessThePlanMark
   // Everything injected: complete. A fault the run ended before is not scheduled: not complete, not failed.
   const FaultPlan plan = plan_of({fault(FaultKind::kLostPulses, 1.0, 0.5), fault(FaultKind::kCameraStall, 20.0, 1.0)});
   CampaignObserver judge(plan, 10.0, 293.0);
-  judge.on_trigger(0, 1.2);
+  judge.on_trigger(0, 1.2, true);
   judge.injected(0, 1.0);
   rsms::BladeState s = sample(0, ss::VALID);
   s.trigger_extrapolated(true);
@@ -334,4 +338,55 @@ TEST(CampaignObserver, AFaultThatWasNotInjectedFailsTheCampaignUnlessThePlanMark
   whole.injected(1, 20.0);
   r = whole.report(0);
   EXPECT_TRUE(r.complete);
+}
+
+TEST(CampaignObserver, TheCountersAddUpOnlyWhenCountsKeptApartAgree) {
+  RSMS_VERIFIES("LLR-CMP-009", "LLR-CMP-004", "HLR-ACT-001");
+  const FaultPlan plan = plan_of({fault(FaultKind::kLostPulses, 20.0, 1.0)});  // after the run: not scheduled
+  using rsms::campaign::ChainCounts;
+  // Three triggers, each closed as a record and answered: every count agrees.
+  auto judged = [&](bool missing_for_a_pair) {
+    auto judge = std::make_unique<CampaignObserver>(plan, 10.0, 293.0);
+    judge->on_trigger(0, 0.1, true);
+    judge->on_trigger(1, 0.2, false);  // one frame only
+    judge->on_trigger(2, 0.3, true);
+    judge->on_sample(sample(0, ss::VALID), 0.1, 0.15, {});
+    judge->on_sample(sample(1, ss::DEGRADED, "left: no frame"), 0.2, 0.25, {});
+    judge->on_sample(sample(2, missing_for_a_pair ? ss::MISSING : ss::RECOVERED), 0.3, 0.35, {});
+    return judge;
+  };
+  const auto judge = judged(false);
+  const ChainCounts agree{3, 3, 1, 3, 0};
+  auto r = judge->report(agree);
+  EXPECT_TRUE(r.counters_add_up);
+  EXPECT_TRUE(r.counter_mismatches.empty());
+  EXPECT_EQ(r.records_seen, 3U);
+  EXPECT_EQ(r.records_incomplete_seen, 1U);
+  // The old check (statuses sum to the samples) could not fail: it was one count twice. Each of these can.
+  struct Case {
+    ChainCounts chain;
+    const char* named;
+  };
+  for (const Case& c : {Case{{3, 2, 1, 3, 0}, "the acquisition's records 2 != the trigger generator's triggers 3"},
+                        Case{{3, 3, 1, 2, 0}, "published in order up to 2 of 3"}, Case{{3, 3, 1, 3, 1}, "1 twice"},
+                        Case{{3, 3, 0, 3, 0}, "incomplete records the judge saw 1 != the acquisition's 0"},
+                        Case{{4, 4, 1, 4, 0}, "records the judge saw 3 != the acquisition's records 4"}}) {
+    r = judge->report(c.chain);
+    EXPECT_FALSE(r.counters_add_up) << c.named;
+    ASSERT_FALSE(r.counter_mismatches.empty()) << c.named;
+    bool found = false;
+    for (const auto& m : r.counter_mismatches) found = found || m.find(c.named) != std::string::npos;
+    EXPECT_TRUE(found) << c.named << ": " << r.counter_mismatches[0];
+  }
+  // A sample whose status its record cannot give: MISSING for a record with both frames.
+  r = judged(true)->report(agree);
+  EXPECT_EQ(r.inconsistent, 1U);
+  EXPECT_FALSE(r.counters_add_up);
+  // An accepted frame the audit could not verify fails the run (it must stay 0).
+  r = judge->report(agree);
+  rsms::campaign::RunFacts facts;
+  EXPECT_TRUE(rsms::campaign::passed(r, facts));
+  facts.unverifiable_frames = 1;
+  EXPECT_FALSE(rsms::campaign::passed(r, facts));
+  EXPECT_NE(rsms::campaign::to_json(r, facts).find("\"unverifiable_frames\": 1"), std::string::npos);
 }

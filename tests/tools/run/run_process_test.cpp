@@ -19,7 +19,7 @@ using rsms::test::read_text_file;
 }  // namespace
 
 TEST(RunProcess, TheWholeChainRunsAndThePaiSeesItsRevolutions) {
-  RSMS_VERIFIES("LLR-RUN-001", "LLR-RUN-003", "HLR-ACT-001", "HLR-PUB-001");
+  RSMS_VERIFIES("LLR-RUN-001", "LLR-RUN-003", "LLR-CMP-009", "HLR-ACT-001", "HLR-PUB-001");
   const std::string id = std::to_string(getpid());
   const std::string domain = std::to_string(60 + getpid() % 150);
   const std::string partition = "rsms-run-test-" + id;
@@ -43,6 +43,10 @@ TEST(RunProcess, TheWholeChainRunsAndThePaiSeesItsRevolutions) {
   EXPECT_EQ(counted, triggers) << summary;
   EXPECT_EQ(json_integer(summary, "samples_published"), triggers) << summary;
   EXPECT_EQ(json_integer(summary, "corrupted_frames_accepted"), 0) << summary;
+  // Every accepted frame was checked against what its camera sent: none was too old to verify (the exit
+  // status depends on it too).
+  EXPECT_EQ(json_integer(summary, "unverifiable_frames"), 0) << summary;
+  EXPECT_NE(run.output.find(", unverifiable frames 0, counters add up: yes"), std::string::npos) << run.output;
   EXPECT_NE(summary.find("\"counters_add_up\": true"), std::string::npos) << summary;
   EXPECT_GE(json_integer(summary, "valid"), triggers * 9 / 10) << summary;
   // Memory: a 6 s run has no 10 s point (no growth measured), but its end and peak RSS.
