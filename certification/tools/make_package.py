@@ -3,12 +3,14 @@
 
 Steps, each timed (the times go into build/certification/package-steps.json and the report's log):
   1. configure and build an instrumented build (-DRSMS_COVERAGE=ON) in --coverage-build (build/coverage);
-  2. clear its coverage counters and run its whole test suite (ctest, with the suite's own requirement checks);
-  3. gcovr over the airborne code: JSON for the trace tool, HTML for reading (build/certification/coverage/);
-  4. the accuracy campaigns with the configured build's rsms: centroids A, B, C (and C with one spurious or
+  2. the core's coverage: clear the counters, run the core tests alone (scope.txt's core-tests), gcovr; twice,
+     so that the trace tool can show both runs agree (the core's coverage must not depend on the run: issue 22);
+  3. clear the counters again and run its whole test suite (ctest, with the suite's own requirement checks);
+  4. gcovr over the airborne code: JSON for the trace tool, HTML for reading (build/certification/coverage/);
+  5. the accuracy campaigns with the configured build's rsms: centroids A, B, C (and C with one spurious or
      missing disk per frame), images A,B,C with the per-case error plots; the fault campaign when
      `rsms campaign` exists (issue 7), else it is shown as not yet run;
-  5. the trace tool, --strict --complete, into build/certification/.
+  6. the trace tool, --strict --complete, into build/certification/.
 Exit status: the trace tool's (1 on any gap), or the failing step's.
 
 Usage: make_package.py --source DIR --build DIR --rsms FILE [--coverage-build DIR] [--out DIR] [--jobs N]
@@ -25,6 +27,10 @@ import sys
 import time
 
 HERE = pathlib.Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE))
+import coverage_summary  # noqa: E402
+
+CORE_RUNS = 2  # the core tests run this many times on cleared counters; the trace tool compares the runs
 
 
 def step(log, name, args, cwd=None, check=True, env=None):
@@ -36,6 +42,50 @@ def step(log, name, args, cwd=None, check=True, env=None):
     if check and code != 0:
         raise SystemExit(f"certification: step '{name}' failed with exit code {code}")
     return code
+
+
+def clear_counters(cov):
+    for gcda in cov.rglob("*.gcda"):
+        gcda.unlink()
+
+
+def find_test_executable(cov, name):
+    """The built test executable `name` in the coverage build (tests/.../name), or None."""
+    found = [f for f in cov.joinpath("tests").rglob(name) if f.is_file() and os.access(f, os.X_OK)]
+    return found[0] if found else None
+
+
+def gcovr_command(src, cov, jobs, json_out, *extra):
+    """gcovr over the airborne code of the coverage build. Exception-only branches (the compiler's landing pads)
+    and branches gcov marks unreachable are not decisions of the source; see certification/docs/README.md."""
+    return ["gcovr", "--root", src, "--object-directory", cov, "--filter", f"{src}/components/",
+            "--filter", f"{src}/platform/", "--filter", f"{src}/health/", "--exclude-throw-branches",
+            "--exclude-unreachable-branches", "--gcov-ignore-parse-errors", "-j", jobs, "--json", json_out,
+            *extra, cov]
+
+
+def measure_core(log, src, cov, jobs):
+    """Runs the core tests alone on cleared counters, CORE_RUNS times; returns the gcovr JSON of each run.
+
+    Each executable runs whole and in one process, in the order scope.txt names them: nothing of the run
+    depends on CTest's scheduling or the load of the machine."""
+    names = coverage_summary.load_core_tests(src)
+    executables = [find_test_executable(cov, n) for n in names]
+    missing = [n for n, e in zip(names, executables) if e is None]
+    if missing or not names:
+        raise SystemExit(f"certification: core test executable(s) not built in {cov}: {missing or 'none named'} "
+                         "(certification/coverage/scope.txt, core-tests)")
+    runs = []
+    for run in range(1, CORE_RUNS + 1):
+        clear_counters(cov)
+        for exe in executables:
+            # A failing core test is reported by the whole suite's run (step 3) like any other; the coverage of
+            # this run is still measured and compared.
+            step(log, f"core tests run {run}: {exe.name}", [exe, "--gtest_brief=1"], cwd=exe.parent, check=False)
+        out = cov / f"core-coverage-{run}.json"
+        step(log, f"gcovr core run {run}", gcovr_command(src, cov, jobs, out))
+        runs.append(out)
+    return runs
 
 
 def main(argv):
@@ -63,7 +113,8 @@ def main(argv):
     started = time.monotonic()
     python = sys.executable
 
-    # 1-2. The instrumented build and its whole test suite. ccache shares objects across folders and clones.
+    # 1-3. The instrumented build, the core tests alone, and its whole test suite. ccache shares objects across
+    #      folders and clones.
     env = dict(os.environ, CCACHE_BASEDIR=str(src), CCACHE_NOHASHDIR="true")
     tests_code = build_code = 0
     if not args.reuse_test_run:
@@ -73,25 +124,25 @@ def main(argv):
         # package) instead of hiding the evidence of everything else.
         build_code = step(log, "build coverage build", ["cmake", "--build", cov, "-j", args.jobs, "--", "-k", "0"],
                           env=env, check=False)
-        for gcda in cov.rglob("*.gcda"):
-            gcda.unlink()
+        measure_core(log, src, cov, args.jobs)
+        clear_counters(cov)
         tests_code = step(log, "test suite (coverage build)",
                           ["ctest", "--test-dir", cov, "-j", args.jobs, "--output-on-failure", "--output-junit",
                            cov / "ctest-junit.xml"], check=False)
     if (cov / "ctest-junit.xml").is_file():
         shutil.copy(cov / "ctest-junit.xml", out / "ctest-junit.xml")
 
-    # 3. Coverage of the airborne code. Exception-only branches (the compiler's landing pads) and branches gcov
-    #    marks unreachable are not decisions of the source; see certification/docs/README.md.
-    gcovr = ["gcovr", "--root", src, "--object-directory", cov, "--filter", f"{src}/components/",
-             "--filter", f"{src}/platform/", "--filter", f"{src}/health/", "--exclude-throw-branches",
-             "--exclude-unreachable-branches", "--gcov-ignore-parse-errors", "-j", args.jobs,
-             "--json", out / "coverage" / "coverage.json", "--json-summary-pretty",
-             "--json-summary", out / "coverage" / "summary.json", "--html-details", out / "coverage" / "index.html",
-             "--html-title", "RSMS airborne code: structural coverage", "--print-summary", cov]
-    step(log, "gcovr", gcovr)
+    # 4. Coverage of the airborne code by the whole suite (the core's figures come from step 2).
+    step(log, "gcovr", gcovr_command(src, cov, args.jobs, out / "coverage" / "coverage.json",
+                                     "--json-summary-pretty", "--json-summary", out / "coverage" / "summary.json",
+                                     "--html-details", out / "coverage" / "index.html",
+                                     "--html-title", "RSMS airborne code: structural coverage", "--print-summary"))
+    core_runs = [cov / f"core-coverage-{run}.json" for run in range(1, CORE_RUNS + 1)]
+    for run, f in enumerate(core_runs, 1):
+        if f.is_file():
+            shutil.copy(f, out / "coverage" / f.name)
 
-    # 4. The campaigns, with the delivered (optimised) build's rsms.
+    # 5. The campaigns, with the delivered (optimised) build's rsms.
     camp = out / "campaigns"
     campaigns, plots = [], []
     for pattern in "ABC":
@@ -118,12 +169,14 @@ def main(argv):
         if f.is_file():
             fault_args = ["--fault-campaign", f]
 
-    # 5. The trace and the report.
+    # 6. The trace and the report.
     log.append({"step": "total so far", "seconds": round(time.monotonic() - started, 1), "exit_code": 0})
     (out / "package-steps.json").write_text(json.dumps(log, indent=1) + "\n", encoding="utf-8")
     trace = [python, HERE / "trace_matrix.py", "--root", src, "--results", cov / "test-results", "--out", out,
              "--build", cov, "--coverage-json", out / "coverage" / "coverage.json",
              "--coverage-html", "coverage/index.html", "--strict", "--complete"]
+    if all(f.is_file() for f in core_runs):
+        trace += ["--core-coverage-json", core_runs[0], "--core-coverage-repeat-json", core_runs[1]]
     for c in campaigns:
         trace += ["--campaign", c]
     for p in plots:

@@ -98,7 +98,8 @@ class Trace:
                 self.cases[base_name(case["name"])] = merge_case(self.cases.get(base_name(case["name"])), case)
         check_requirements.check_docs(self.root, self.requirements, self.check)
         self.records = review_records.load_records(self.root, self.requirements, self.check)
-        self.coverage = (coverage_summary.summarize(self.root, args.coverage_json, self.check)
+        self.coverage = (coverage_summary.summarize(self.root, args.coverage_json, self.check,
+                                                    args.core_coverage_json, args.core_coverage_repeat_json)
                          if args.coverage_json else None)
         self.accuracy = campaign_tables.load_accuracy(args.campaign, self.check)
         self.fault = campaign_tables.load_fault_campaign(args.fault_campaign, self.check)
@@ -190,7 +191,8 @@ class Trace:
         if not self.coverage:
             return ["no coverage data (--coverage-json)"]
         core = self.coverage["core"]
-        out = []
+        out = [f"core coverage differs between two runs of the core tests: {d}"
+               for d in self.coverage["core_repeat_differences"] or []]
         if (core["statement_coverage_pct"] or 0) < CORE_STATEMENT_TARGET:
             out.append(f"core statement coverage {core['statement_coverage_pct']} % < {CORE_STATEMENT_TARGET} %")
         if (core["branch_coverage_pct"] or 0) < CORE_BRANCH_TARGET:
@@ -228,6 +230,9 @@ class Trace:
             "branch_coverage_pct": pct("branch_coverage_pct"),
             "coverage_per_component": cov.get("per_component"),
             "unjustified_core_regions": len(self.gaps["unjustified_regions"]),
+            "core_coverage_measured_by": cov.get("core_measured_by"),
+            "core_coverage_deterministic": (None if cov.get("core_repeat_differences") is None
+                                            else not cov["core_repeat_differences"]),
             "complete": bool(self.args.complete),
             "gaps": len(self.gap_lines()),
             "gap_list": self.gap_lines(),
@@ -433,6 +438,10 @@ def main(argv):
     parser.add_argument("--build", type=pathlib.Path, help="the build folder tested (its CMakeCache.txt)")
     parser.add_argument("--coverage-json", type=pathlib.Path, help="gcovr --json output of the coverage run")
     parser.add_argument("--coverage-html", help="gcovr's HTML report, relative to --out, to link to")
+    parser.add_argument("--core-coverage-json", type=pathlib.Path,
+                        help="gcovr --json of the core tests run alone (scope.txt's core-tests): the core's figures")
+    parser.add_argument("--core-coverage-repeat-json", type=pathlib.Path,
+                        help="the same core tests' second run: any disagreement with the first is a gap")
     parser.add_argument("--campaign", type=pathlib.Path, action="append", default=[], help="accuracy JSON")
     parser.add_argument("--plot", type=pathlib.Path, action="append", default=[], help="per-case error plot (svg)")
     parser.add_argument("--fault-campaign", type=pathlib.Path, help="the fault campaign's JSON report (issue 7)")

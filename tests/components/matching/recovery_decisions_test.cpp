@@ -106,6 +106,35 @@ TEST(RecoveryDecisions, SwappedImagesGiveNoConsistentDiskSet) {
   EXPECT_NE(r.reason.find("no consistent disk set: best rigid-fit residual"), std::string::npos) << r.reason;
 }
 
+// Seven blobs in each image, but not of the same seven disks: at most six disks are seen by both cameras, so no
+// hypothesis reaches min_disks (issue 22: before this test only the integration tests reached this refusal, and
+// the package's coverage depended on whether they happened to).
+TEST(RecoveryDecisions, EachImageMissingAnotherDiskLeavesNoSetOfSevenDisks) {
+  RSMS_VERIFIES("LLR-EST-071", "HLR-REC-002");
+  const Rig rig;
+  auto [left, right] = rig.centres(3, 5, -8);
+  left.erase(left.begin());
+  right.erase(right.begin() + 1);
+  const auto r = rig.recover(left, right);
+  EXPECT_FALSE(r.recovered);
+  EXPECT_EQ(r.reason, "no disk set of at least 7 disks could be formed");
+}
+
+// The estimator's own path to INVALID after recovery (sample_estimator.cpp, step 5): the eight-disk fit fails and
+// recovery finds nothing consistent; the sample is INVALID with recovery's reason, never a guess.
+TEST(RecoveryDecisions, TheEstimatorMarksASampleInvalidWhenRecoveryFindsNoConsistentSet) {
+  RSMS_VERIFIES("LLR-EST-071", "HLR-REC-002");
+  const Rig rig;
+  const auto [left, right] = rig.centres(3, 5, -8);
+  std::vector<estimation::Blob> left_blobs, right_blobs;
+  for (const auto& uv : right) left_blobs.push_back({uv, 400.0});  // each camera given the other's blobs
+  for (const auto& uv : left) right_blobs.push_back({uv, 400.0});
+  const estimation::SampleEstimator estimator(rig.installation.stereo, rig.target);
+  const auto e = estimator.estimate(left_blobs, right_blobs);
+  EXPECT_EQ(e.status, estimation::SampleStatus::kInvalid);
+  EXPECT_NE(e.reason.find("no consistent disk set"), std::string::npos) << e.reason;
+}
+
 TEST(RecoveryDecisions, AnInstallationTheMatcherCannotUseIsRefusedNamingTheImage) {
   RSMS_VERIFIES("LLR-EST-052", "HLR-CFG-001");
   const Rig rig;
