@@ -211,6 +211,57 @@ TEST_F(TraceTree, CompletePackageNeedsEveryTestRunCoverageOnTargetAndTheCampaign
   EXPECT_NE(s.find("\"components/acquisition\""), std::string::npos) << "per component: " << s;
 }
 
+// Issue 22: the core's figures come from the core's own tests run alone (--core-coverage-json), not from the whole
+// suite, whose reach into the core depends on the run; a second run of those tests that disagrees is a gap.
+TEST_F(TraceTree, TheCoreIsMeasuredByItsOwnTestsAndTwoRunsThatDisagreeAreAGap) {
+  RSMS_VERIFIES("HLR-EVD-001", "LLR-CERT-011");
+  write_text_file(root_ / "certification/coverage/scope.txt",
+                  "airborne components/\ncore components/estimation/solver.cpp\ncore-tests rsms_solver_tests\n");
+  write_text_file(root_ / "certification/coverage/justifications.csv",
+                  "file,match,reason\ncomponents/estimation/solver.cpp,defensive(),Unreachable by construction.\n");
+  std::string solver;
+  for (int i = 1; i <= 10; ++i) solver += i == 10 ? "defensive();\n" : "x();\n";
+  write_text_file(root_ / "components/estimation/solver.cpp", solver);
+  // covered_to: the last covered line; second_branch: line 1's second branch taken.
+  auto coverage = [&](const std::string& name, int covered_to, bool second_branch) {
+    std::string lines;
+    for (int i = 1; i <= 10; ++i) {
+      lines += std::string(i > 1 ? ", " : "") + "{\"line_number\": " + std::to_string(i) +
+               ", \"count\": " + (i <= covered_to ? "3" : "0") + ", \"branches\": " +
+               (i == 1 ? std::string("[{\"count\": 1}, {\"count\": ") + (second_branch ? "1" : "0") + "}]" : "[]") +
+               "}";
+    }
+    write_text_file(root_ / name,
+                    "{\"files\": [{\"file\": \"components/estimation/solver.cpp\", \"lines\": [" + lines + "]}]}");
+    return (root_ / name).string();
+  };
+  const std::string suite = coverage("suite.json", 10, true);  // the whole suite happened to reach everything
+  const std::string core = coverage("core-1.json", 9, true);
+  auto r = trace({"--complete", "--coverage-json", suite, "--core-coverage-json", core, "--core-coverage-repeat-json",
+                  coverage("core-2.json", 9, true)});
+  EXPECT_EQ(r.output.find("core coverage differs"), std::string::npos) << r.output;
+  std::string s = summary();
+  EXPECT_NE(s.find("\"core\": 90.0"), std::string::npos) << "the core's own tests' 9 of 10, not the suite's 10: " << s;
+  EXPECT_NE(s.find("\"airborne\": 100.0"), std::string::npos) << "the airborne figure is the suite's: " << s;
+  EXPECT_NE(s.find("\"core_coverage_deterministic\": true"), std::string::npos) << s;
+  EXPECT_NE(s.find("\"core_coverage_measured_by\": \"core tests alone\""), std::string::npos) << s;
+  // The second run took one branch the first did not: the package fails on it, naming the line.
+  r = trace({"--complete", "--coverage-json", suite, "--core-coverage-json", core, "--core-coverage-repeat-json",
+             coverage("core-3.json", 9, false)});
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("core coverage differs between two runs of the core tests: "
+                          "components/estimation/solver.cpp:1 branch 1 taken in run 1 only"),
+            std::string::npos)
+      << r.output;
+  s = summary();
+  EXPECT_NE(s.find("\"core_coverage_deterministic\": false"), std::string::npos) << s;
+  // So does a statement.
+  r = trace({"--complete", "--coverage-json", suite, "--core-coverage-json", core, "--core-coverage-repeat-json",
+             coverage("core-4.json", 8, true)});
+  EXPECT_NE(r.output.find("components/estimation/solver.cpp:9 statement covered in run 1 only"), std::string::npos)
+      << r.output;
+}
+
 TEST_F(TraceTree, CampaignsAreShownBesideThePaperAndAFailingOneFailsItsRequirement) {
   RSMS_VERIFIES("HLR-EVD-001", "LLR-CERT-007");
   write_text_file(root_ / "certification/requirements/hlr.csv",
