@@ -55,3 +55,7 @@ if(RSMS_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
 add_subdirectory(fuzz)  # libFuzzer targets, only with -DRSMS_FUZZ=ON and clang
+
+# The layering rule: no airborne target links a ground one (the include side: certification/tools/check_layering.py).
+include(cmake/RsmsLayering.cmake)
+rsms_check_layering(AIRBORNE components platform health idl GROUND tools simulation bench tests fuzz)

@@ -41,6 +41,7 @@ set_tests_properties(requirements.traced_to_results PROPERTIES FIXTURES_CLEANUP 
 add_subdirectory(idl)
 add_subdirectory(tools)
 add_subdirectory(certification)
+add_subdirectory(layering)
 add_subdirectory(platform/dds)
 add_subdirectory(health)
 add_subdirectory(integration/bus_loss)
