@@ -19,6 +19,22 @@ bool is_camera_fault(FaultKind k) {
 bool is_blob_fault(FaultKind k) {
   return k == FaultKind::kSpuriousBlobs || k == FaultKind::kMissingDisk || k == FaultKind::kSun;
 }
+// The rig's count of what a camera fault changes in its camera's frames; nullopt for kinds without one.
+std::optional<std::uint64_t> camera_damage(const simulation::Fault& f, const RigDamage& d) {
+  const CameraDamage& c = d[f.camera == 0 ? 0 : 1];
+  switch (f.kind) {
+    case FaultKind::kCameraStall:
+      return c.stalled;
+    case FaultKind::kCameraUnplug:
+      return c.unplugged;
+    case FaultKind::kByteCorruption:
+      return c.corrupted;
+    case FaultKind::kFrameDrops:
+      return c.dropped;
+    default:
+      return std::nullopt;
+  }
+}
 bool is_speed_fault(FaultKind k) { return k == FaultKind::kRpmStep || k == FaultKind::kRpmRamp; }
 bool is_kill(const simulation::Fault& f) { return f.kind == FaultKind::kEstimationKilled; }
 bool is_partition(const simulation::Fault& f) { return f.kind == FaultKind::kNetworkPartition; }
@@ -113,24 +129,36 @@ void CampaignObserver::not_injectable(std::size_t fault_index, const std::string
   not_injectable_.at(fault_index) = reason.empty() ? "this campaign cannot inject it" : reason;
 }
 
-void CampaignObserver::injected(std::size_t i, double t_s, std::uint64_t frames_damaged_before) {
+void CampaignObserver::injected(std::size_t i, double t_s, const RigDamage& damage) {
   Track& t = tracks_.at(i);
   t.injected = true;
   t.injected_s = t_s;
-  t.damaged_before = frames_damaged_before;
+  t.damaged_before = camera_damage(plan_.faults[occurrences_[i].index], damage).value_or(0);
 }
 
-void CampaignObserver::lifted(std::size_t i, double t_s, std::uint64_t frames_damaged_after) {
+void CampaignObserver::lifted(std::size_t i, double t_s, const RigDamage& damage) {
   Track& t = tracks_.at(i);
   t.lifted = true;
   t.lifted_s = t_s;
-  t.damaged_after = frames_damaged_after;
+  t.damaged_after = camera_damage(plan_.faults[occurrences_[i].index], damage).value_or(0);
 }
 
-void CampaignObserver::end_of_run(double t_s, std::uint64_t frames_damaged) {
+void CampaignObserver::end_of_run(double t_s, const RigDamage& damage) {
   run_end_s_ = t_s;
   for (std::size_t i = 0; i < tracks_.size(); ++i)
-    if (tracks_[i].injected && !tracks_[i].lifted) lifted(i, t_s, frames_damaged);
+    if (tracks_[i].injected && !tracks_[i].lifted) lifted(i, t_s, damage);
+}
+
+void CampaignObserver::on_damaged_frame(std::uint64_t seq, int camera, double trigger_s) {
+  bool any = false;
+  for (std::size_t i = 0; i < occurrences_.size(); ++i) {
+    const auto& o = occurrences_[i];
+    // The rig applies a blob-level fault by the plan's time, not by the campaign's switch.
+    if (!is_blob_fault(plan_.faults[o.index].kind) || trigger_s < o.start_s || trigger_s >= o.end_s) continue;
+    ++tracks_[i].frames_damaged;
+    any = true;
+  }
+  if (any) damaged_[seq] |= 1U << (camera == 0 ? 0 : 1);
 }
 
 bool CampaignObserver::open_for_evidence(const Track& t, std::size_t i, double seen_s) const {
@@ -195,6 +223,12 @@ void CampaignObserver::on_sample(const rsms::BladeState& s, double trigger_s, do
   }
 
   const std::string reason = s.reason().to_string();
+  // The answer to a frame a blob-level fault damaged (the rig's ground truth): the only evidence of such a fault.
+  unsigned damaged_cameras = 0;
+  if (const auto d = damaged_.find(seq); d != damaged_.end()) {
+    damaged_cameras = d->second;
+    damaged_.erase(d);
+  }
   for (std::size_t i = 0; i < occurrences_.size(); ++i) {
     Track& t = tracks_[i];
     if (!t.injected) continue;
@@ -212,8 +246,14 @@ void CampaignObserver::on_sample(const rsms::BladeState& s, double trigger_s, do
       const std::string named = std::string(side_name(f.camera)) + ": ";
       if (s.status() != ss::VALID && reason.find(named) != std::string::npos) what = status_name(s.status());
     } else if (is_blob_fault(f.kind)) {
-      if (s.status() == ss::RECOVERED || s.status() == ss::DEGRADED || s.status() == ss::INVALID)
-        what = status_name(s.status());
+      const bool marked = s.status() == ss::RECOVERED || s.status() == ss::DEGRADED || s.status() == ss::INVALID;
+      if (marked && damaged_cameras != 0 && trigger_s >= o.start_s && trigger_s < o.end_s) {
+        what = std::string(status_name(s.status())) + " (the " +
+               (damaged_cameras == 3   ? "left and right frames"
+                : damaged_cameras == 1 ? "left frame"
+                                       : "right frame") +
+               " damaged by the fault)";
+      }
     } else if (f.kind == FaultKind::kLostPulses) {
       if (s.trigger_extrapolated()) what = "trigger_extrapolated";
     }
@@ -344,9 +384,14 @@ CampaignReport CampaignObserver::report(const ChainCounts& chain) const {
     ++res.occurrences;
     if (!t.injected) continue;
     ++res.injected;
+    // What the rig says the occurrence changed; faults without such a count (speed, pulses, processes, network)
+    // always change something.
+    const bool counted = is_blob_fault(fault.kind) || is_camera_fault(fault.kind);
     const std::uint64_t damaged =
-        t.lifted && t.damaged_after >= t.damaged_before ? t.damaged_after - t.damaged_before : 0;
-    res.frames_damaged += damaged;
+        is_blob_fault(fault.kind)
+            ? t.frames_damaged
+            : (t.lifted && t.damaged_after >= t.damaged_before ? t.damaged_after - t.damaged_before : 0);
+    if (counted) res.frames_damaged += damaged;
     res.during.valid += t.during.valid;
     res.during.recovered += t.during.recovered;
     res.during.degraded += t.during.degraded;
@@ -354,15 +399,18 @@ CampaignReport CampaignObserver::report(const ChainCounts& chain) const {
     res.during.missing += t.during.missing;
     res.samples_affected += t.during.total() - t.during.valid + t.lost;
     (is_partition(fault) ? res.lost_in_partition : res.lost_with_process) += t.lost;
-    const bool nothing_to_detect = is_blob_fault(fault.kind) && t.lifted && damaged == 0 && !t.detected;
-    if (t.detected || nothing_to_detect) ++res.detected;
-    if (t.detected) {
+    // Nothing damaged: nothing to detect, and whatever was reported meanwhile was not this fault's doing.
+    const bool nothing_damaged = counted && t.lifted && damaged == 0;
+    if (nothing_damaged) {
+      ++res.nothing_damaged;
+    } else if (t.detected) {
+      ++res.detected;
+    }
+    if (t.detected && !nothing_damaged) {
       const double ms = (*t.detect_s - t.injected_s) * 1000.0;
       res.time_to_detect_ms = std::max(res.time_to_detect_ms.value_or(0.0), ms);
       if (!first_seen[f]) res.detected_by = t.evidence;
       first_seen[f] = true;
-    } else if (nothing_to_detect && !first_seen[f]) {
-      res.detected_by = "nothing to detect: no frame damaged";
     }
     const double end = t.lifted ? t.lifted_s : occurrences_[i].end_s;
     if (t.restored_s)
@@ -385,7 +433,9 @@ CampaignReport CampaignObserver::report(const ChainCounts& chain) const {
       r.not_injected.push_back(res.name);
       if (res.not_injected_reason.empty()) res.not_injected_reason = "not switched on by the campaign";
     } else {
-      res.verdict = res.detected == res.injected ? kDetected : kNotDetected;
+      res.verdict = res.detected + res.nothing_damaged < res.injected ? kNotDetected
+                    : res.detected > 0                                ? kDetected
+                                                                      : kNothingDamaged;
     }
     r.complete = r.complete && res.verdict != kNotScheduled && res.verdict != kNotInjected;
     std::string o;
@@ -394,6 +444,8 @@ CampaignReport CampaignObserver::report(const ChainCounts& chain) const {
                                : "not injected: " + res.not_injected_reason + (res.optional ? " (optional)" : "");
     } else {
       o = std::to_string(res.detected) + " of " + std::to_string(res.injected) + " occurrences detected";
+      if (res.nothing_damaged > 0)
+        o += " (" + std::to_string(res.nothing_damaged) + " damaged nothing: nothing to detect)";
       if (res.time_to_detect_ms) o += " (worst " + ms_text(*res.time_to_detect_ms) + ")";
       o += "; samples " + counts_text(res.during);
       if (res.frames_damaged > 0) o += "; frames damaged " + std::to_string(res.frames_damaged);

@@ -10,9 +10,9 @@
 //  - camera faults (stall, unplug, corruption, drops): a HealthStatus not OK for that camera (unit
 //    "camera-L"/"camera-R"), a link of that camera going down, or a sample whose reason names that camera
 //    ("left: ..."/"right: ...");
-//  - blob-level faults (spurious blobs, missing disks, sunlight): a sample RECOVERED, DEGRADED or INVALID; when
-//    the fault damaged no frame (the rig's ground truth says so), there is nothing to detect and it counts as
-//    detected with no time;
+//  - blob-level faults (spurious blobs, missing disks, sunlight): the record of a frame the fault damaged (the
+//    rig's ground truth, on_damaged_frame) that came out RECOVERED, DEGRADED or INVALID; any other sample in the
+//    fault's window is no evidence of it;
 //  - rpm steps and ramps: a RotorHarmonics whose measured rpm is more than 2 % off nominal (the system tracks
 //    the new speed);
 //  - lost 1/rev pulses: a sample flagged trigger_extrapolated, or a HealthStatus not OK for the "trigger" unit;
@@ -26,6 +26,9 @@
 //    partition, never silently.
 // A HealthStatus counts only when it names the fault's subject (a unit, the writers): a component may still be
 // DEGRADED from an earlier fault.
+// A fault that damaged nothing by the rig's ground truth (blob faults: no frame changed; camera faults: no frame
+// of that camera stalled, lost at the unplug, corrupted or dropped) is NOTHING DAMAGED: never detected, whatever
+// was reported meanwhile (it was not its doing), and no failure.
 #include <array>
 #include <cstdint>
 #include <map>
@@ -63,6 +66,13 @@ struct StatusCounts {
   std::uint64_t total() const { return valid + recovered + degraded + invalid + missing; }
 };
 
+// The rig's ground truth of the camera faults: per camera, its frames so far that were stalled, lost at an unplug
+// (unplugged or lost in the cable), corrupted (a bit flipped) and dropped.
+struct CameraDamage {
+  std::uint64_t stalled = 0, unplugged = 0, corrupted = 0, dropped = 0;
+};
+using RigDamage = std::array<CameraDamage, 2>;
+
 struct FaultResult {
   std::string name;
   std::string kind;
@@ -72,11 +82,12 @@ struct FaultResult {
   std::uint64_t occurrences = 0;            // scheduled in the run
   std::uint64_t injected = 0;               // of those, injected
   std::uint64_t detected = 0;               // of those injected, detected
+  std::uint64_t nothing_damaged = 0;        // of those injected, damaged nothing (not detected: nothing to detect)
   std::optional<double> time_to_detect_ms;  // the worst over the occurrences detected with a time
   std::string detected_by;                  // the first occurrence's first evidence
   std::uint64_t samples_affected = 0;       // not VALID, triggered from the start to kSettleAfterFaultS after
   StatusCounts during;                      // every sample triggered in that span, by status
-  std::uint64_t frames_damaged = 0;         // blob-level faults: frames the rig changed (ground truth)
+  std::uint64_t frames_damaged = 0;         // blob-level and camera faults: frames the rig changed (ground truth)
   std::uint64_t lost_with_process = 0;      // estimation killed without a backup: triggers never answered
   std::uint64_t lost_in_partition = 0;      // network partition: triggers never answered
   std::optional<double> restored_after_ms;  // the worst: fault end -> the next VALID sample's trigger
@@ -141,13 +152,16 @@ class CampaignObserver {
   // of its occurrences will be; the report says NOT INJECTED with `reason`.
   void not_injectable(std::size_t fault_index, const std::string& reason);
 
-  // Occurrence i (index into occurrences()) was injected at t_s; `frames_damaged_before`: the rig's count of
-  // frames changed by blob-level faults at that moment (blob faults only, else 0).
-  void injected(std::size_t i, double t_s, std::uint64_t frames_damaged_before = 0);
-  // Occurrence i ended (was lifted) at t_s, with the rig's count of damaged frames then.
-  void lifted(std::size_t i, double t_s, std::uint64_t frames_damaged_after = 0);
+  // Occurrence i (index into occurrences()) was injected at t_s; `damage`: the rig's camera counts then (what a
+  // camera fault damaged is their difference at the lift).
+  void injected(std::size_t i, double t_s, const RigDamage& damage = {});
+  // Occurrence i ended (was lifted) at t_s, with the rig's camera counts then.
+  void lifted(std::size_t i, double t_s, const RigDamage& damage = {});
   // The end of the run lifts every occurrence still on (cut short by the run's end).
-  void end_of_run(double t_s, std::uint64_t frames_damaged = 0);
+  void end_of_run(double t_s, const RigDamage& damage = {});
+  // The rig changed `camera`'s frame of trigger `seq` (at trigger_s) by a blob-level fault (ground truth), before
+  // any BladeState for it can arrive: it is the frame of the blob-level occurrences on at trigger_s.
+  void on_damaged_frame(std::uint64_t seq, int camera, double trigger_s);
 
   // A trigger the acquisition closed (its StereoCentroids; `paired`: with both frames), before any BladeState for
   // it can arrive.
@@ -170,7 +184,8 @@ class CampaignObserver {
     double injected_s = 0.0, lifted_s = 0.0;
     std::optional<double> detect_s;
     std::string evidence;
-    std::uint64_t damaged_before = 0, damaged_after = 0;
+    std::uint64_t damaged_before = 0, damaged_after = 0;  // camera faults: the rig's count at injection and lift
+    std::uint64_t frames_damaged = 0;                     // blob faults: on_damaged_frame in the occurrence
     StatusCounts during;
     std::optional<double> restored_s;
     std::optional<double> resumed_trigger_s;        // the first answered trigger at or after the injection
@@ -199,6 +214,7 @@ class CampaignObserver {
     double lag = 0, flap = 0, pitch = 0;
     bool used = false;
   };
+  std::map<std::uint64_t, unsigned> damaged_;  // seq nos of damaged frames not answered yet -> camera bits
   std::array<Answer, 256> recent_{};  // the last answers, by seq no modulo 256: repeats are told from duplicates
 };
 

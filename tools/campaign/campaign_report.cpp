@@ -20,7 +20,7 @@ std::string counts(const StatusCounts& c) {
 }
 
 bool all_injected(const FaultResult& f) { return f.occurrences > 0 && f.injected == f.occurrences; }
-bool all_detected(const FaultResult& f) { return f.injected > 0 && f.detected == f.injected; }
+bool all_detected(const FaultResult& f) { return f.verdict == kDetected; }
 
 std::string names(const std::vector<std::string>& list) {
   std::string s = "[";
@@ -78,6 +78,7 @@ std::string to_json(const CampaignReport& r, const RunFacts& facts) {
       << ", \"not_injected_reason\": " << json::string(f.not_injected_reason) << ", \"occurrences\": " << f.occurrences
       << ", \"injected\": " << (all_injected(f) ? "true" : "false") << ", \"occurrences_injected\": " << f.injected
       << ", \"detected\": " << (all_detected(f) ? "true" : "false") << ", \"occurrences_detected\": " << f.detected
+      << ", \"occurrences_nothing_damaged\": " << f.nothing_damaged
       << ", \"time_to_detect_ms\": " << optional_number(f.time_to_detect_ms)
       << ", \"detected_by\": " << json::string(f.detected_by) << ", \"outcome\": " << json::string(f.outcome)
       << ", \"samples_affected\": " << f.samples_affected << ", \"samples_during\": " << counts(f.during)

@@ -1,7 +1,8 @@
 #pragma once
 // The fault campaign's report as JSON (the format in tools/docs/campaign.md): the totals (samples, statuses,
 // wrong, counters_add_up, ...) and one entry per fault with name, kind, injected, detected, time_to_detect_ms,
-// outcome and samples_affected. `injected` and `detected` are true when every occurrence was.
+// outcome and samples_affected. `injected` is true when every occurrence was, `detected` when the verdict is
+// DETECTED; the top says whether the campaign is complete.
 #include <string>
 
 #include "tools/campaign/campaign_observer.hpp"

@@ -186,6 +186,15 @@ int run_campaign(const std::vector<std::string>& args) {
     return rig ? static_cast<double>(host_ns - rig->t0().count()) * 1e-9 : 0.0;
   };
   auto now_s = [&] { return seconds_since_t0(acquisition::AcquisitionComponent::now().count()); };
+  // The rig's ground truth of the camera faults: what each camera's frames became so far.
+  auto rig_damage = [&] {
+    campaign::RigDamage d;
+    for (int c = 0; c < 2; ++c) {
+      const simulation::CameraSendCounters n = rig->camera(c).log().counters();
+      d[c] = {n.stalled, n.unplugged + n.lost_in_cable, n.corrupted, n.dropped};
+    }
+    return d;
+  };
 
   // Health on a thread of its own, as in `rsms run`; what it publishes goes to the judge's strand.
   platform::Strand judge_strand = runtime.make_strand();
@@ -309,7 +318,7 @@ int run_campaign(const std::vector<std::string>& args) {
       default:  // blob-level and speed faults follow the plan by time inside the rig
         break;
     }
-    const std::uint64_t damaged = rig->truth().frames_faulted();
+    const campaign::RigDamage damaged = rig_damage();
     if (sw.on) {
       judge.injected(sw.occurrence, switched_s, damaged);
       if (!quiet) std::cout << "t = " << switched_s << " s: inject '" << f.name << "'\n" << std::flush;
@@ -371,6 +380,20 @@ int run_campaign(const std::vector<std::string>& args) {
       arm_progress();
     });
   };
+  // The rig's ground truth of the blob-level faults, frame by frame: the projected blobs (the rig's own source)
+  // count each frame a fault changed; a frame whose call raised the count is a damaged one. The cameras make
+  // their frames on this process's one-thread io_context, one at a time, so the count's step is that frame's.
+  if (!config.rig.blob_source)
+    config.rig.blob_source = [&](const acquisition::Trigger& t, std::uint8_t camera, acquisition::CameraFrame& f) {
+      const simulation::ProjectedBlobSource& truth = rig->truth();
+      const std::uint64_t before = truth.frames_faulted();
+      truth(t, camera, f);
+      if (truth.frames_faulted() == before) return;
+      const double trigger_s = seconds_since_t0(t.time.count());
+      boost::asio::post(judge_strand, [&judge, seq = t.seq_no, camera, trigger_s] {
+        judge.on_damaged_frame(seq, camera, trigger_s);
+      });
+    };
   settle.expires_after(processes ? kProcessSettle : kDiscoverySettle);
   settle.async_wait([&](const boost::system::error_code& ec) {
     if (ec || finishing) return;
@@ -405,7 +428,7 @@ int run_campaign(const std::vector<std::string>& args) {
   runtime.run();
   health_thread.stop();
   if (!rig) return kExitFailure;  // stopped before the rig started: nothing was judged
-  judge.end_of_run(now_s(), rig->truth().frames_faulted());
+  judge.end_of_run(now_s(), rig_damage());
 
   const tools::ProcessMemory memory_end = tools::read_process_memory();
   const auto& audit = rig->audit().counters();

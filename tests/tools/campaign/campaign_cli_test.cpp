@@ -67,7 +67,7 @@ constexpr double kBudgetScale = 1.0;
 }  // namespace
 
 TEST(CampaignProcess, EveryRigFaultIsInjectedAndDetectedAndNothingWrongIsMarkedUsable) {
-  RSMS_VERIFIES("LLR-CMP-002", "LLR-CMP-005", "HLR-FLT-001", "HLR-REC-002", "HLR-ACT-001");
+  RSMS_VERIFIES("LLR-CMP-002", "LLR-CMP-005", "LLR-CMP-008", "HLR-FLT-001", "HLR-REC-002", "HLR-ACT-001");
   const std::string id = std::to_string(getpid());
   const std::string domain = std::to_string(60 + getpid() % 150);
   const auto [run, report] =
@@ -99,9 +99,17 @@ faults:
     ASSERT_FALSE(line.empty()) << name << "\n" << report;
     EXPECT_NE(line.find("\"injected\": true"), std::string::npos) << line;
     EXPECT_NE(line.find("\"detected\": true"), std::string::npos) << line;
+    EXPECT_NE(line.find("\"verdict\": \"DETECTED\""), std::string::npos) << line;
     for (const char* key : {"time_to_detect_ms", "outcome", "samples_affected"})
       EXPECT_NE(line.find(std::string("\"") + key + "\""), std::string::npos) << key << ": " << line;
   }
+  // A blob-level fault is detected by the record of a frame it damaged (the rig's ground truth), nothing else.
+  for (const char* name : {"sun", "spurious", "missing"}) {
+    const std::string line = fault_line(report, name);
+    EXPECT_NE(line.find("damaged by the fault"), std::string::npos) << line;
+    EXPECT_GT(json_integer(line, "frames_damaged"), 0) << line;
+  }
+  EXPECT_NE(report.find("\"complete\": true"), std::string::npos) << report;
   // The sunlight of the lower position loses at most one sample per revolution (paper §5.1.4): 2 s at 293 rpm
   // is 9.8 revolutions, and each lost sample is a record with its reason.
   // (MISSING records are frames late on a loaded host, not the sun's: the sun's losses are its INVALID samples.)

@@ -52,7 +52,8 @@ TEST(CampaignObserver, ACameraFaultIsDetectedByTheFirstReportNamingThatCamera) {
   CampaignObserver judge(plan, 10.0, 293.0);
   for (std::uint64_t seq = 0; seq < 4; ++seq)
     judge.on_trigger(seq, 1.0 + 0.01 * static_cast<double>(seq), seq != 1 && seq != 2);  // 1, 2: no left frame
-  judge.injected(0, 1.0);
+  rsms::campaign::RigDamage damage{};
+  judge.injected(0, 1.0, damage);
   judge.on_sample(sample(0, ss::VALID), 1.01, 1.05, {});
   judge.on_sample(sample(1, ss::MISSING, "right: no frame within the timeout"), 1.03, 1.07, {});  // other camera
   rsms::HealthStatus h;
@@ -62,7 +63,8 @@ TEST(CampaignObserver, ACameraFaultIsDetectedByTheFirstReportNamingThatCamera) {
   h.reason("no frame for 43 ms");
   judge.on_health(h, 1.045);
   judge.on_sample(sample(2, ss::DEGRADED, "right camera only: left: no frame within the timeout"), 1.06, 1.12, {});
-  judge.lifted(0, 2.0);
+  damage[0].stalled = 34;  // the rig's truth: the left camera's frames it did not send
+  judge.lifted(0, 2.0, damage);
   judge.on_sample(sample(3, ss::VALID), 2.03, 2.05, {});
   const auto r = judge.report(4);
   ASSERT_EQ(r.faults.size(), 1U);
@@ -89,13 +91,15 @@ TEST(CampaignObserver, AFaultNobodyReportedIsNotDetected) {
   judge.on_sample(sample(0, ss::VALID), 1.5, 1.52, {});  // not flagged trigger_extrapolated
   judge.lifted(0, 2.0);
   judge.on_sample(sample(1, ss::VALID), 2.5, 3.5, {});  // evidence after end + 1 s does not count either
-  judge.injected(1, 3.0, 10);
-  judge.lifted(1, 4.0, 10);  // the rig damaged no frame: nothing to detect
+  judge.injected(1, 3.0);
+  judge.lifted(1, 4.0);  // the rig damaged no frame: nothing to detect
   const auto r = judge.report(2);
   EXPECT_EQ(r.faults[0].detected, 0U);
   EXPECT_FALSE(r.faults[0].time_to_detect_ms.has_value());
-  EXPECT_EQ(r.faults[1].detected, 1U);
-  EXPECT_EQ(r.faults[1].detected_by, "nothing to detect: no frame damaged");
+  EXPECT_EQ(r.faults[0].verdict, rsms::campaign::kNotDetected);
+  EXPECT_EQ(r.faults[1].detected, 0U) << "damaging nothing is not being detected";
+  EXPECT_EQ(r.faults[1].nothing_damaged, 1U);
+  EXPECT_EQ(r.faults[1].verdict, rsms::campaign::kNothingDamaged);
 }
 
 TEST(CampaignObserver, AUsableSampleOffByMoreThanHalfADegreeIsWrongAndGapsBreakTheCount) {
@@ -206,12 +210,13 @@ TEST(CampaignObserver, AFaultCutShortByTheEndOfTheRunIsJudgedOnWhatItDid) {
   RSMS_VERIFIES("LLR-CMP-004");
   const FaultPlan plan = plan_of({fault(FaultKind::kSun, 1.0, 5.0)});
   CampaignObserver judge(plan, 3.0, 293.0);
-  judge.injected(0, 1.0, 7);
-  judge.end_of_run(3.0, 7);  // the sun damaged nothing before the run ended
+  judge.injected(0, 1.0);
+  judge.end_of_run(3.0);  // the sun damaged nothing before the run ended
   const auto r = judge.report(0);
   EXPECT_EQ(r.faults[0].injected, 1U);
-  EXPECT_EQ(r.faults[0].detected, 1U);
-  EXPECT_EQ(r.faults[0].detected_by, "nothing to detect: no frame damaged");
+  EXPECT_EQ(r.faults[0].detected, 0U);
+  EXPECT_EQ(r.faults[0].nothing_damaged, 1U);
+  EXPECT_EQ(r.faults[0].verdict, rsms::campaign::kNothingDamaged);
 }
 
 TEST(CampaignObserver, APartitionIsDetectedByTheWritersLivelinessAndItsUnansweredTriggersAreLostInIt) {
@@ -263,7 +268,7 @@ TEST(CampaignObserver, APartitionIsDetectedByTheWritersLivelinessAndItsUnanswere
   judge2.injected(0, 1.0);
   judge2.lifted(0, 2.0);
   judge2.on_sample(sample(1, ss::VALID), 3.0, 3.03, {});
-  judge2.end_of_run(10.0, 0);
+  judge2.end_of_run(10.0);
   const auto r2 = judge2.report(3);
   EXPECT_EQ(r2.lost_in_partition, 1U);
   EXPECT_EQ(r2.unaccounted, 1U);
@@ -277,7 +282,7 @@ TEST(CampaignObserver, APartitionIsDetectedByTheWritersLivelinessAndItsUnanswere
   judge3.injected(0, 1.0);
   judge3.lifted(0, 2.0);
   for (std::uint64_t seq = 1; seq < 10; ++seq) judge3.on_trigger(seq, 0.5 + static_cast<double>(seq), true);
-  judge3.end_of_run(10.0, 0);
+  judge3.end_of_run(10.0);
   const auto r3 = judge3.report(10);
   EXPECT_TRUE(r3.counters_add_up);
   EXPECT_EQ(r3.not_resumed, 1U);
@@ -389,4 +394,79 @@ TEST(CampaignObserver, TheCountersAddUpOnlyWhenCountsKeptApartAgree) {
   facts.unverifiable_frames = 1;
   EXPECT_FALSE(rsms::campaign::passed(r, facts));
   EXPECT_NE(rsms::campaign::to_json(r, facts).find("\"unverifiable_frames\": 1"), std::string::npos);
+}
+
+TEST(CampaignObserver, ABlobFaultIsDetectedOnlyByTheRecordOfAFrameItDamaged) {
+  RSMS_VERIFIES("LLR-CMP-008", "LLR-CMP-004", "HLR-FLT-001");
+  const FaultPlan plan = plan_of({fault(FaultKind::kMissingDisk, 1.0, 1.0)});
+  CampaignObserver judge(plan, 10.0, 293.0);
+  for (std::uint64_t seq = 0; seq < 4; ++seq) judge.on_trigger(seq, 1.1 + 0.1 * static_cast<double>(seq), true);
+  judge.injected(0, 1.002);
+  // A RECOVERED sample in the window, of a frame the rig did not change: not the fault's (the old judge took it).
+  judge.on_sample(sample(0, ss::RECOVERED, "disk 3 rejected"), 1.1, 1.15, {});
+  judge.on_sample(sample(1, ss::INVALID, "no match"), 1.2, 1.25, {});
+  auto r = judge.report(4);
+  EXPECT_EQ(r.faults[0].detected, 0U) << r.faults[0].detected_by;
+  // The rig changed the left frame of seq 2 (a disk missing); its record is RECOVERED: that is the detection.
+  judge.on_damaged_frame(2, 0, 1.3);
+  judge.on_damaged_frame(7, 0, 2.5);  // after the fault: not its frame
+  judge.on_sample(sample(2, ss::RECOVERED, "7 of 8 disks"), 1.3, 1.34, {});
+  judge.on_sample(sample(3, ss::VALID), 1.4, 1.45, {});
+  judge.lifted(0, 2.0);
+  r = judge.report(4);
+  const auto& f = r.faults[0];
+  EXPECT_EQ(f.frames_damaged, 1U);
+  EXPECT_EQ(f.detected, 1U);
+  EXPECT_EQ(f.verdict, rsms::campaign::kDetected);
+  ASSERT_TRUE(f.time_to_detect_ms.has_value());
+  EXPECT_NEAR(*f.time_to_detect_ms, 338.0, 1e-6);
+  EXPECT_NE(f.detected_by.find("sample 2 RECOVERED (the left frame damaged by the fault)"), std::string::npos)
+      << f.detected_by;
+  // Damaged frames whose records all came out VALID: the damage went unreported, and that fails the run.
+  CampaignObserver unseen(plan, 10.0, 293.0);
+  unseen.on_trigger(0, 1.3, true);
+  unseen.injected(0, 1.0);
+  unseen.on_damaged_frame(0, 1, 1.3);
+  unseen.on_sample(sample(0, ss::VALID), 1.3, 1.33, {});
+  unseen.on_sample(sample(9, ss::RECOVERED), 1.5, 1.53, {});  // no record of it even: no evidence either
+  unseen.lifted(0, 2.0);
+  r = unseen.report(1);
+  EXPECT_EQ(r.faults[0].verdict, rsms::campaign::kNotDetected);
+  EXPECT_FALSE(rsms::campaign::passed(r, rsms::campaign::RunFacts{}));
+}
+
+TEST(CampaignObserver, ACameraFaultThatDamagedNoFrameIsNothingDamagedNotDetected) {
+  RSMS_VERIFIES("LLR-CMP-008", "HLR-FLT-001");
+  Fault corruption = fault(FaultKind::kByteCorruption, 1.0, 1.0, 0);
+  corruption.rate = 1e-7;
+  const FaultPlan plan = plan_of({corruption});
+  rsms::HealthStatus h;  // still DEGRADED from something else: it names the camera, but the fault changed nothing
+  h.component_name("acquisition");
+  h.unit_name("camera-L");
+  h.state(rsms::health_state::DEGRADED);
+  for (const std::uint64_t flipped : {0U, 3U}) {
+    CampaignObserver judge(plan, 10.0, 293.0);
+    judge.on_trigger(0, 1.2, true);
+    rsms::campaign::RigDamage damage{};
+    damage[0].corrupted = 5;
+    damage[1].corrupted = 40;  // the other camera's frames are not this fault's
+    judge.injected(0, 1.0, damage);
+    judge.on_health(h, 1.1);
+    judge.on_sample(sample(0, ss::VALID), 1.2, 1.23, {});
+    damage[0].corrupted += flipped;
+    damage[1].corrupted += 9;
+    judge.lifted(0, 2.0, damage);
+    const auto r = judge.report(1);
+    const auto& f = r.faults[0];
+    EXPECT_EQ(f.frames_damaged, flipped);
+    EXPECT_EQ(f.verdict, flipped == 0 ? rsms::campaign::kNothingDamaged : rsms::campaign::kDetected);
+    EXPECT_EQ(f.detected, flipped == 0 ? 0U : 1U);
+    EXPECT_EQ(f.nothing_damaged, flipped == 0 ? 1U : 0U);
+    EXPECT_EQ(f.time_to_detect_ms.has_value(), flipped != 0) << "no time to detect for what damaged nothing";
+    EXPECT_TRUE(rsms::campaign::passed(r, rsms::campaign::RunFacts{})) << "damaging nothing fails nothing";
+    const std::string json = rsms::campaign::to_json(r, rsms::campaign::RunFacts{});
+    EXPECT_NE(json.find(flipped == 0 ? "\"verdict\": \"NOTHING DAMAGED\"" : "\"verdict\": \"DETECTED\""),
+              std::string::npos)
+        << json;
+  }
 }
