@@ -21,6 +21,8 @@ PAPER_NOTE = ("Paper Table 4 (§6.2.1): robot-arm tests of the real system, 40 p
               "|error| below 0.36 deg without the wrongly detected cases (§6.2.1); the paper's 7-of-8 recovery "
               "came after these tests.")
 MANDATORY_DEG, DESIRED_DEG = 0.5, 0.1
+# The fault campaign's per-fault verdicts (tools/docs/campaign.md) that pass HLR-FLT-001 by themselves.
+FAULT_VERDICTS_PASSING = ("DETECTED", "NOTHING DAMAGED")
 
 
 def runs_of(document):
@@ -67,7 +69,8 @@ def load_fault_campaign(path, report):
         document = json.loads(pathlib.Path(path).read_text(encoding="utf-8"))
         return {"source": pathlib.Path(path).name, "samples": document.get("samples"),
                 "wrong": document.get("wrong"), "counters_add_up": document.get("counters_add_up"),
-                "faults": document.get("faults", [])}
+                "passed": document.get("passed"), "complete": document.get("complete"),
+                "not_resumed": document.get("not_resumed"), "faults": document.get("faults", [])}
     except (OSError, ValueError, AttributeError) as e:
         report.error(path, f"unreadable fault campaign JSON: {e}")
         return None
@@ -107,6 +110,18 @@ def requirement_evidence(rows, fault):
     if fault is not None:
         add("HLR-FLT-001", f"fault campaign: {fault['wrong']} wrong, counters add up: {fault['counters_add_up']}",
             fault["wrong"] == 0 and fault["counters_add_up"] is True)
+        # The campaign's own verdict, and each fault by what it caused (issue 20 item 2): a fault passes when it was
+        # detected, or damaged nothing, or was not injected and the plan marks it optional; a field the campaign
+        # did not write is a failure, never a pass.
+        add("HLR-FLT-001", f"fault campaign passed: {fault['passed']}, complete: {fault['complete']}",
+            fault["passed"] is True and fault["complete"] is True)
+        add("HLR-FLT-001", f"fault campaign: {fault['not_resumed']} kills or partitions after which BladeState did "
+            "not resume", fault["not_resumed"] == 0)
+        for f in fault["faults"]:
+            verdict = f.get("verdict")
+            ok = verdict in FAULT_VERDICTS_PASSING or (verdict == "NOT INJECTED" and f.get("optional") is True)
+            add("HLR-FLT-001", f"fault {f.get('name', '?')}: {verdict or 'no verdict'}"
+                f"{' (optional)' if f.get('optional') else ''}", ok)
     return evidence
 
 

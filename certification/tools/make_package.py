@@ -165,7 +165,9 @@ def main(argv):
     has_campaign = subprocess.run([rsms, "campaign", "--help"], capture_output=True).returncode == 0
     if has_campaign:
         f = camp / "fault-campaign.json"
-        step(log, "fault campaign", [rsms, "campaign", "--report", f], check=False)
+        # A failing campaign fails the package: through HLR-FLT-001's evidence when it wrote its report (the
+        # report says which fault and why), and as a step of its own when it did not.
+        campaign_code = step(log, "fault campaign", [rsms, "campaign", "--report", f], check=False)
         if f.is_file():
             fault_args = ["--fault-campaign", f]
 
@@ -186,11 +188,13 @@ def main(argv):
     (out / "package-steps.json").write_text(json.dumps(log, indent=1) + "\n", encoding="utf-8")
     for entry in log:
         print(f"certification: {entry['step']}: {entry['seconds']} s (exit {entry['exit_code']})")
+    if has_campaign and campaign_code != 0:
+        print(f"certification: the fault campaign failed (exit {campaign_code}); see its report and HLR-FLT-001")
     if tests_code != 0:
         print(f"certification: the test suite failed (exit {tests_code}); the report lists the failing tests")
     if build_code != 0:
         print(f"certification: the coverage build failed (exit {build_code}); see its output above")
-    return code or tests_code or build_code
+    return code or tests_code or build_code or (campaign_code if has_campaign else 0)
 
 
 if __name__ == "__main__":

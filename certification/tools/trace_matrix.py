@@ -425,7 +425,8 @@ def campaign_blocks(t, plots):
         blocks.append(("p", f"{f['source']}: {f['samples']} samples, {f['wrong']} wrong, counters add up: "
                             f"{f['counters_add_up']}. The paper's harsh-environment losses (§6.1): sun upper 0, "
                             "middle 1 in 1000, lower 1 per revolution."))
-        keys = ["name", "injected", "detected", "time_to_detect_ms", "outcome", "samples_affected"]
+        keys = ["name", "verdict", "optional", "injected", "detected", "time_to_detect_ms", "outcome",
+                "samples_affected"]
         blocks.append(("table", keys, [[x.get(k, "-") for k in keys] for x in f["faults"]]))
     return blocks
 

@@ -262,6 +262,39 @@ TEST_F(TraceTree, TheCoreIsMeasuredByItsOwnTestsAndTwoRunsThatDisagreeAreAGap) {
       << r.output;
 }
 
+// HLR-FLT-001 rests on what the fault campaign saw (issue 20 item 2): its own verdict, its completeness, the
+// streams resuming, and each fault's verdict; a fault not injected passes only when the plan made it optional, and
+// a report without verdicts (what the campaign wrote before they existed, `passed: true` at 0 == 0) passes nothing.
+TEST_F(TraceTree, TheFaultCampaignsEvidenceIsEachFaultsVerdictAndTheCampaignsOwn) {
+  RSMS_VERIFIES("HLR-EVD-001", "LLR-CERT-012");
+  write_text_file(root_ / "certification/requirements/hlr.csv",
+                  "id,component,parent,verification,text,rationale\n"
+                  "HLR-ACC-001,system,,test,\"RSMS shall measure, within 0.5 deg.\",Paper Table 1.\n"
+                  "HLR-FLT-001,system,,test,RSMS shall detect every fault.,Fault model.\n");
+  write_text_file(root_ / "docs/requirements.md", "| ID |\n| --- |\n| HLR-ACC-001 |\n| HLR-FLT-001 |\n");
+  write_test("fault_test.cpp", "Faults", "Detected", "RSMS_VERIFIES(\"HLR-FLT-001\");");
+  write_result("Faults", "Detected", "HLR-FLT-001");
+  auto campaign = [&](const std::string& name, const std::string& passed, const std::string& partition) {
+    write_text_file(root_ / name, "{\"samples\": 700, \"wrong\": 0, \"counters_add_up\": true, \"passed\": " + passed +
+                                      ", \"complete\": true, \"not_resumed\": 0, \"faults\": ["
+                                      "{\"name\": \"stall\", \"verdict\": \"DETECTED\"}, "
+                                      "{\"name\": \"byte errors\", \"verdict\": \"NOTHING DAMAGED\"}, " +
+                                      partition + "]}");
+    return trace({"--complete", "--fault-campaign", (root_ / name).string()});  // campaigns are the package's
+  };
+  auto r =
+      campaign("optional.json", "true", "{\"name\": \"partition\", \"verdict\": \"NOT INJECTED\", \"optional\": true}");
+  EXPECT_EQ(r.output.find("failing_requirements: HLR-FLT-001"), std::string::npos) << r.output;
+  const std::string md = rsms::test::read_text_file((root_ / "out/report.md").string());
+  EXPECT_NE(md.find("fault partition: NOT INJECTED (optional)"), std::string::npos) << md;
+  r = campaign("required.json", "false",
+               "{\"name\": \"partition\", \"verdict\": \"NOT INJECTED\", \"optional\": false}");
+  EXPECT_NE(r.output.find("failing_requirements: HLR-FLT-001"), std::string::npos) << r.output;
+  // The old report: every count at zero agrees with itself, no verdict anywhere.
+  r = campaign("old.json", "true", "{\"name\": \"partition\", \"injected\": false, \"detected\": false}");
+  EXPECT_NE(r.output.find("failing_requirements: HLR-FLT-001"), std::string::npos) << r.output;
+}
+
 TEST_F(TraceTree, CampaignsAreShownBesideThePaperAndAFailingOneFailsItsRequirement) {
   RSMS_VERIFIES("HLR-EVD-001", "LLR-CERT-007");
   write_text_file(root_ / "certification/requirements/hlr.csv",
