@@ -61,6 +61,67 @@ def load_accuracy(paths, report):
     return rows
 
 
+# The seed sweep of the package (issue 20 item 4): Table 3 through the centroid model for each pattern, at each of
+# these centroid noises (1 sigma, px: 0.05 is the default, 0.1 closer to the paper's type-A scatter; see
+# simulation/docs/README.md), with this many noise seeds: one seed's maximum is one draw, not the distribution.
+SWEEP_NOISES_PX = (0.05, 0.1)
+SWEEP_SEEDS = 20
+
+
+def load_seed_sweep(paths, report):
+    """Groups the sweep's accuracy JSON files by (pattern, noise_px); per group, each seed's max |error| per angle
+    (None when the angle had no output) and INVALID count. A file that cannot be read is a checker error."""
+    groups = {}
+    for path in paths:
+        try:
+            run = json.loads(pathlib.Path(path).read_text(encoding="utf-8"))
+            s = run["summary"]
+            groups.setdefault((run["pattern"], run["noise_px"]), []).append(
+                {"seed": run["seed"], "invalid": s["invalid"], "cases": s["cases"],
+                 "max_abs": tuple(s["max_abs_error_deg"].get(a) for a in ANGLES)})
+        except (OSError, ValueError, KeyError, TypeError, AttributeError) as e:
+            report.error(path, f"unreadable seed-sweep JSON: {e}")
+    return [sweep_row(pattern, noise, sorted(runs, key=lambda r: r["seed"]))
+            for (pattern, noise), runs in sorted(groups.items())]
+
+
+def median(values):
+    v = sorted(values)
+    return None if not v else (v[len(v) // 2] if len(v) % 2 else (v[len(v) // 2 - 1] + v[len(v) // 2]) / 2)
+
+
+def sweep_row(pattern, noise, runs):
+    """One row of the sweep table: per angle min/median/max over the seeds of each seed's max |error|, and how
+    many seeds missed each bound (a seed with an INVALID case misses both: the bound was not shown for that pose)."""
+    per_angle = []
+    for i in range(len(ANGLES)):
+        v = [r["max_abs"][i] for r in runs if r["max_abs"][i] is not None]
+        per_angle.append((min(v) if v else None, median(v), max(v) if v else None))
+
+    def misses(bound):
+        return sum(1 for r in runs if r["invalid"] > 0 or any(m is None or m > bound for m in r["max_abs"]))
+
+    return {"pattern": pattern, "noise_px": noise, "seeds": [r["seed"] for r in runs],
+            "invalid_seeds": sum(1 for r in runs if r["invalid"] > 0), "per_angle": per_angle,
+            "missed_mandatory": misses(MANDATORY_DEG), "missed_desired": misses(DESIRED_DEG)}
+
+
+def sweep_evidence(rows):
+    """HLR-ACC-001 over the sweep: the mandatory bound on every seed of every pattern and noise, with every seed of
+    the plan present. The desired bound is reported (how often it is missed), not required: HLR-ACC-002 is a
+    'should', judged on the delivered pattern C at the default noise by the accuracy campaigns."""
+    out = []
+    for r in rows:
+        complete = len(r["seeds"]) == SWEEP_SEEDS
+        out.append(("HLR-ACC-001", f"seed sweep {r['pattern']} at {r['noise_px']} px: {r['missed_mandatory']} of "
+                    f"{len(r['seeds'])} seeds over {MANDATORY_DEG} deg or with a case INVALID"
+                    f"{'' if complete else f' (the plan has {SWEEP_SEEDS} seeds)'}",
+                    complete and r["missed_mandatory"] == 0))
+    if {(r["pattern"], r["noise_px"]) for r in rows} != {(p, n) for p in "ABC" for n in SWEEP_NOISES_PX} and rows:
+        out.append(("HLR-ACC-001", "seed sweep: a pattern or noise of the plan is missing", False))
+    return out
+
+
 def load_fault_campaign(path, report):
     """The fault campaign's report, or None when it was not run (issue 7 delivers it)."""
     if not path:
@@ -81,9 +142,11 @@ def worst(values):
     return max(present) if present else None
 
 
-def requirement_evidence(rows, fault):
+def requirement_evidence(rows, fault, sweep=()):
     """{requirement id: [(what, passed)]} from the campaigns: the system-level figures they verify."""
     evidence = {}
+    for rid, what, passed in sweep_evidence(sweep):
+        evidence.setdefault(rid, []).append((what, passed))
     clean = [r for r in rows if r["condition"] in ("none", "sun none")]
 
     def add(rid, what, passed):

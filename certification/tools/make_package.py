@@ -28,6 +28,7 @@ import time
 
 HERE = pathlib.Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
+import campaign_tables  # noqa: E402
 import coverage_summary  # noqa: E402
 
 CORE_RUNS = 2  # the core tests run this many times on cleared counters; the trace tool compares the runs
@@ -161,6 +162,22 @@ def main(argv):
                                         "--json", f, "--plot", camp / "accuracy-images.svg"])
     campaigns.append(f)
     plots += [camp / f"accuracy-images.{p}.svg" for p in "ABC"]
+    # The seed sweep (issue 20 item 4): one seed's maximum is one draw; the package shows the distribution.
+    sweep = camp / "seed-sweep"
+    sweep.mkdir()
+    sweep_files, sweep_started = [], time.monotonic()
+    for pattern in "ABC":
+        for noise in campaign_tables.SWEEP_NOISES_PX:
+            for seed in range(1, campaign_tables.SWEEP_SEEDS + 1):
+                f = sweep / f"accuracy-centroids-{pattern}-{noise}px-seed{seed}.json"
+                code = subprocess.run([str(rsms), "accuracy", "--mode", "centroids", "--pattern", pattern,
+                                       "--noise-px", str(noise), "--seed", str(seed), "--json", str(f)],
+                                      stdout=subprocess.DEVNULL).returncode
+                if code != 0:
+                    raise SystemExit(f"certification: seed sweep {pattern} {noise} px seed {seed} failed ({code})")
+                sweep_files.append(f)
+    log.append({"step": f"seed sweep ({len(sweep_files)} runs)",
+                "seconds": round(time.monotonic() - sweep_started, 1), "exit_code": 0})
     fault_args = []
     has_campaign = subprocess.run([rsms, "campaign", "--help"], capture_output=True).returncode == 0
     if has_campaign:
@@ -183,6 +200,8 @@ def main(argv):
         trace += ["--campaign", c]
     for p in plots:
         trace += ["--plot", p]
+    for f in sweep_files:
+        trace += ["--seed-sweep", f]
     code = step(log, "trace tool", trace + fault_args, check=False)
     log.append({"step": "total", "seconds": round(time.monotonic() - started, 1), "exit_code": code})
     (out / "package-steps.json").write_text(json.dumps(log, indent=1) + "\n", encoding="utf-8")

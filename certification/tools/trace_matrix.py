@@ -103,7 +103,8 @@ class Trace:
                          if args.coverage_json else None)
         self.accuracy = campaign_tables.load_accuracy(args.campaign, self.check)
         self.fault = campaign_tables.load_fault_campaign(args.fault_campaign, self.check)
-        self.evidence = campaign_tables.requirement_evidence(self.accuracy, self.fault)
+        self.sweep = campaign_tables.load_seed_sweep(args.seed_sweep, self.check)
+        self.evidence = campaign_tables.requirement_evidence(self.accuracy, self.fault, self.sweep)
         self.tests_of = {rid: [] for rid in self.requirements}
         for name, test in sorted(self.sources.items()):
             if test["where"] in PROBE_SOURCES:  # its tags are checked, but it verifies nothing by itself
@@ -389,6 +390,28 @@ def coverage_blocks(t, coverage_html):
     return blocks
 
 
+def sweep_blocks(t):
+    """The seed sweep: per pattern and noise, the distribution over seeds of each seed's max |error| per angle."""
+    fmt = campaign_tables.fmt
+    blocks = [("h", 2, "Accuracy over noise seeds (Table 3, centroid model)")]
+    if not t.sweep:
+        return blocks + [("p", "Not run in this report (the certification target runs it).")]
+    blocks.append(("p", f"Each row: {campaign_tables.SWEEP_SEEDS} noise seeds of the 40 Table 3 poses; per angle the "
+                        "min / median / max over the seeds of that seed's max |error| (deg). A seed misses a bound "
+                        "when an angle's max |error| exceeds it or a case is INVALID. HLR-ACC-001 (0.5 deg) must "
+                        "hold on every seed; HLR-ACC-002 (0.1 deg, a 'should') is judged on the accuracy campaigns "
+                        "above (seed 1), and this table shows how often another draw of the noise misses it."))
+    rows = []
+    for r in t.sweep:
+        rows.append([r["pattern"], r["noise_px"], len(r["seeds"])] +
+                    [" / ".join(fmt(v) for v in a) for a in r["per_angle"]] +
+                    [r["invalid_seeds"], f"{r['missed_mandatory']} of {len(r['seeds'])}",
+                     f"{r['missed_desired']} of {len(r['seeds'])}"])
+    blocks.append(("table", ["pattern", "noise (px)", "seeds", "lag max |error| min / median / max",
+                             "flap", "pitch", "seeds with INVALID", "missed 0.5 deg", "missed 0.1 deg"], rows))
+    return blocks
+
+
 def campaign_blocks(t, plots):
     fmt = campaign_tables.fmt
     blocks = [("h", 2, "Accuracy campaign (paper Table 3 poses) beside the paper's Table 4")]
@@ -416,6 +439,7 @@ def campaign_blocks(t, plots):
                         for what, ok in items]))
     for plot, caption in plots:
         blocks.append(("img", plot, caption))
+    blocks += sweep_blocks(t)
     blocks.append(("h", 2, "Fault campaign"))
     f = t.fault
     if f is None:
@@ -445,6 +469,8 @@ def main(argv):
                         help="the same core tests' second run: any disagreement with the first is a gap")
     parser.add_argument("--campaign", type=pathlib.Path, action="append", default=[], help="accuracy JSON")
     parser.add_argument("--plot", type=pathlib.Path, action="append", default=[], help="per-case error plot (svg)")
+    parser.add_argument("--seed-sweep", type=pathlib.Path, action="append", default=[],
+                        help="accuracy JSON of one seed of the seed sweep (one per pattern, noise and seed)")
     parser.add_argument("--fault-campaign", type=pathlib.Path, help="the fault campaign's JSON report (issue 7)")
     parser.add_argument("--strict", action="store_true", help="exit 1 on any gap")
     parser.add_argument("--complete", action="store_true",

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <filesystem>
 
+#include "tests/support/json_files.hpp"
 #include "tests/support/requirement_tag.hpp"
 #include "tests/support/subprocess.hpp"
 #include "tests/support/text_files.hpp"
@@ -80,6 +81,11 @@ class TraceTree : public ::testing::Test {
     return rsms::test::run_process(RSMS_PYTHON, args);
   }
   std::string summary() const { return rsms::test::read_text_file((root_ / "out/trace-summary.json").string()); }
+  // trace-summary.json as JSON: one count of it, an integer.
+  nlohmann::json summary_json() const {
+    return rsms::test::read_json_file((root_ / "out/trace-summary.json").string());
+  }
+  long long count(const std::string& key) const { return summary_json().at(key).get<long long>(); }
   // trace-matrix.csv holds `row` (HLR,LLR,method,test,test verdict,requirement verdict); the matrix is the message.
   ::testing::AssertionResult matrix_has(const std::string& row) const {
     const std::string matrix = rsms::test::read_text_file((root_ / "out/trace-matrix.csv").string());
@@ -97,16 +103,20 @@ TEST_F(TraceTree, ConsistentTreeHasNoGapAndTheSummaryCountsIt) {
   const auto r = trace();
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const std::string s = summary();
-  EXPECT_EQ(rsms::test::json_integer(s, "requirements"), 3) << s;
-  EXPECT_EQ(rsms::test::json_integer(s, "requirements_without_test"), 0) << s;
-  EXPECT_EQ(rsms::test::json_integer(s, "requirements_without_record"), 0) << s;
-  EXPECT_EQ(rsms::test::json_integer(s, "tests"), 2) << s;
-  EXPECT_EQ(rsms::test::json_integer(s, "test_cases_run"), 2) << s;
-  EXPECT_EQ(rsms::test::json_integer(s, "tests_without_requirement"), 0) << s;
-  EXPECT_EQ(rsms::test::json_integer(s, "failing_tests"), 0) << s;
-  EXPECT_EQ(rsms::test::json_integer(s, "gaps"), 0) << s;
-  for (const char* key : {"\"statement_coverage_pct\"", "\"branch_coverage_pct\"", "\"core\"", "\"airborne\""}) {
-    EXPECT_NE(s.find(key), std::string::npos) << key << " missing from " << s;
+  const nlohmann::json j = summary_json();
+  EXPECT_EQ(j.at("requirements").get<long long>(), 3) << s;
+  EXPECT_EQ(j.at("requirements_without_test").get<long long>(), 0) << s;
+  EXPECT_EQ(j.at("requirements_without_record").get<long long>(), 0) << s;
+  EXPECT_EQ(j.at("tests").get<long long>(), 2) << s;
+  EXPECT_EQ(j.at("test_cases_run").get<long long>(), 2) << s;
+  EXPECT_EQ(j.at("tests_without_requirement").get<long long>(), 0) << s;
+  EXPECT_EQ(j.at("failing_tests").get<long long>(), 0) << s;
+  EXPECT_EQ(j.at("gaps").get<long long>(), 0) << s;
+  // No coverage data here: each figure is there, for the core and the airborne code, and null.
+  for (const char* figure : {"statement_coverage_pct", "branch_coverage_pct"}) {
+    for (const char* part : {"core", "airborne"}) {
+      EXPECT_TRUE(j.at(figure).at(part).is_null()) << figure << "." << part << " in " << s;
+    }
   }
   // The matrix links the HLR to its LLRs and each to its tests with their verdicts.
   const std::string matrix = rsms::test::read_text_file((root_ / "out/trace-matrix.csv").string());
@@ -126,7 +136,7 @@ TEST_F(TraceTree, RemovingATestsTagFails) {
   const auto r = trace();
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_NE(r.output.find("tests_without_requirement: Solver.FitsAgain"), std::string::npos) << r.output;
-  EXPECT_EQ(rsms::test::json_integer(summary(), "tests_without_requirement"), 1) << summary();
+  EXPECT_EQ(count("tests_without_requirement"), 1) << summary();
 }
 
 TEST_F(TraceTree, RemovingTheOnlyTagOfARequirementLeavesItWithoutATest) {
@@ -136,7 +146,7 @@ TEST_F(TraceTree, RemovingTheOnlyTagOfARequirementLeavesItWithoutATest) {
   const auto r = trace();
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_NE(r.output.find("requirements_without_test: HLR-ACC-001"), std::string::npos) << r.output;
-  EXPECT_EQ(rsms::test::json_integer(summary(), "requirements_without_test"), 1) << summary();
+  EXPECT_EQ(count("requirements_without_test"), 1) << summary();
   // Without --strict the report is written and the gap listed, but the exit status is 0.
   std::vector<std::string> args{RSMS_TRACE_TOOL_PATH, "--root", root_.string(), "--out", (root_ / "out2").string()};
   const auto lenient = rsms::test::run_process(RSMS_PYTHON, args);
@@ -151,7 +161,7 @@ TEST_F(TraceTree, AFailingTestInTheResultsFails) {
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_NE(r.output.find("failing_tests: Solver.FitsAgain"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("failing_requirements: LLR-EST-001"), std::string::npos) << r.output;
-  EXPECT_EQ(rsms::test::json_integer(summary(), "failing_tests"), 1) << summary();
+  EXPECT_EQ(count("failing_tests"), 1) << summary();
   const std::string md = rsms::test::read_text_file((root_ / "out/report.md").string());
   EXPECT_NE(md.find("Expected equality of these values"), std::string::npos) << md;
 }
@@ -206,9 +216,10 @@ TEST_F(TraceTree, CompletePackageNeedsEveryTestRunCoverageOnTargetAndTheCampaign
   EXPECT_EQ(r.output.find("solver.cpp:10"), std::string::npos) << "line 10 is justified: " << r.output;
   EXPECT_NE(r.output.find("accuracy campaign images pattern C missing"), std::string::npos) << r.output;
   const std::string s = summary();
-  EXPECT_NE(s.find("\"core\": 90.0"), std::string::npos) << s;
-  EXPECT_NE(s.find("\"airborne\": 81.8"), std::string::npos) << "9 of 11 airborne statements: " << s;
-  EXPECT_NE(s.find("\"components/acquisition\""), std::string::npos) << "per component: " << s;
+  const nlohmann::json j = summary_json();
+  EXPECT_EQ(j.at("statement_coverage_pct").at("core").get<double>(), 90.0) << s;
+  EXPECT_EQ(j.at("statement_coverage_pct").at("airborne").get<double>(), 81.8) << "9 of 11 airborne statements: " << s;
+  EXPECT_TRUE(j.at("coverage_per_component").at("components/acquisition").is_object()) << "per component: " << s;
 }
 
 // Issue 22: the core's figures come from the core's own tests run alone (--core-coverage-json), not from the whole
@@ -241,10 +252,13 @@ TEST_F(TraceTree, TheCoreIsMeasuredByItsOwnTestsAndTwoRunsThatDisagreeAreAGap) {
                   coverage("core-2.json", 9, true)});
   EXPECT_EQ(r.output.find("core coverage differs"), std::string::npos) << r.output;
   std::string s = summary();
-  EXPECT_NE(s.find("\"core\": 90.0"), std::string::npos) << "the core's own tests' 9 of 10, not the suite's 10: " << s;
-  EXPECT_NE(s.find("\"airborne\": 100.0"), std::string::npos) << "the airborne figure is the suite's: " << s;
-  EXPECT_NE(s.find("\"core_coverage_deterministic\": true"), std::string::npos) << s;
-  EXPECT_NE(s.find("\"core_coverage_measured_by\": \"core tests alone\""), std::string::npos) << s;
+  nlohmann::json j = summary_json();
+  EXPECT_EQ(j.at("statement_coverage_pct").at("core").get<double>(), 90.0)
+      << "the core's own tests' 9 of 10, not the suite's 10: " << s;
+  EXPECT_EQ(j.at("statement_coverage_pct").at("airborne").get<double>(), 100.0)
+      << "the airborne figure is the suite's: " << s;
+  EXPECT_TRUE(j.at("core_coverage_deterministic").get<bool>()) << s;
+  EXPECT_EQ(j.at("core_coverage_measured_by").get<std::string>(), "core tests alone") << s;
   // The second run took one branch the first did not: the package fails on it, naming the line.
   r = trace({"--complete", "--coverage-json", suite, "--core-coverage-json", core, "--core-coverage-repeat-json",
              coverage("core-3.json", 9, false)});
@@ -254,7 +268,7 @@ TEST_F(TraceTree, TheCoreIsMeasuredByItsOwnTestsAndTwoRunsThatDisagreeAreAGap) {
             std::string::npos)
       << r.output;
   s = summary();
-  EXPECT_NE(s.find("\"core_coverage_deterministic\": false"), std::string::npos) << s;
+  EXPECT_FALSE(summary_json().at("core_coverage_deterministic").get<bool>()) << s;
   // So does a statement.
   r = trace({"--complete", "--coverage-json", suite, "--core-coverage-json", core, "--core-coverage-repeat-json",
              coverage("core-4.json", 8, true)});
@@ -293,6 +307,44 @@ TEST_F(TraceTree, TheFaultCampaignsEvidenceIsEachFaultsVerdictAndTheCampaignsOwn
   // The old report: every count at zero agrees with itself, no verdict anywhere.
   r = campaign("old.json", "true", "{\"name\": \"partition\", \"injected\": false, \"detected\": false}");
   EXPECT_NE(r.output.find("failing_requirements: HLR-FLT-001"), std::string::npos) << r.output;
+}
+
+// The seed sweep (issue 20 item 4): 20 noise seeds of Table 3 per pattern at 0.05 and 0.1 px. The report shows the
+// distribution of each seed's max |error|; the mandatory bound must hold on every seed (a seed with a case INVALID
+// misses it), the desired one is counted; a sweep short of its seeds does not pass.
+TEST_F(TraceTree, TheSeedSweepShowsTheDistributionAndEverySeedMustMeetTheMandatoryBound) {
+  RSMS_VERIFIES("HLR-EVD-001", "LLR-CERT-013");
+  // seed 7 of pattern B at 0.1 px: pitch 0.3 deg (misses 0.1, meets 0.5); `bad_seed` gets a case INVALID.
+  auto sweep = [&](const std::string& folder, int seeds, int bad_seed) {
+    std::vector<std::string> args{"--complete"};
+    for (const char pattern : std::string("ABC")) {
+      for (const char* noise : {"0.05", "0.1"}) {
+        for (int seed = 1; seed <= seeds; ++seed) {
+          const bool slow = pattern == 'B' && std::string(noise) == "0.1" && seed == 7;
+          const bool invalid = pattern == 'C' && std::string(noise) == "0.1" && seed == bad_seed;
+          const fs::path f = root_ / folder / (std::string(1, pattern) + noise + "-" + std::to_string(seed) + ".json");
+          write_text_file(f, "{\"mode\": \"centroids\", \"pattern\": \"" + std::string(1, pattern) +
+                                 "\", \"noise_px\": " + noise + ", \"seed\": " + std::to_string(seed) +
+                                 ", \"cases\": [], \"summary\": {\"cases\": 40, \"invalid\": " + (invalid ? "1" : "0") +
+                                 ", \"max_abs_error_deg\": {\"lag\": 0.02, \"flap\": 0.03, \"pitch\": " +
+                                 (slow ? "0.3" : "0.05") + "}}}");
+          args.insert(args.end(), {"--seed-sweep", f.string()});
+        }
+      }
+    }
+    return trace(args);
+  };
+  auto r = sweep("good", 20, 0);
+  EXPECT_EQ(r.output.find("failing_requirements: HLR-ACC-001"), std::string::npos) << r.output;
+  const std::string md = rsms::test::read_text_file((root_ / "out/report.md").string());
+  EXPECT_NE(md.find("| B | 0.1 | 20 | 0.020 / 0.020 / 0.020 | 0.030 / 0.030 / 0.030 | 0.050 / 0.050 / 0.300 | 0 | "
+                    "0 of 20 | 1 of 20 |"),
+            std::string::npos)
+      << md;
+  r = sweep("one-invalid", 20, 12);
+  EXPECT_NE(r.output.find("failing_requirements: HLR-ACC-001"), std::string::npos) << r.output;
+  r = sweep("short", 19, 0);
+  EXPECT_NE(r.output.find("failing_requirements: HLR-ACC-001"), std::string::npos) << r.output;
 }
 
 TEST_F(TraceTree, CampaignsAreShownBesideThePaperAndAFailingOneFailsItsRequirement) {
@@ -353,7 +405,7 @@ TEST_F(TraceTree, ARequirementWithOneTestPassedAndOneSkippedIsNotRunAndAGapOfThe
   EXPECT_TRUE(matrix_has("HLR-ACC-001,LLR-EST-001,test,Solver.FitsAgain,skipped,NOT RUN"));
   EXPECT_TRUE(matrix_has("HLR-ACC-001,LLR-EST-001,test,Solver.Fits,passed,NOT RUN"));
   EXPECT_TRUE(matrix_has("HLR-ACC-001,-,test,Solver.Fits,passed,PASSED"));
-  EXPECT_NE(summary().find("\"NOT RUN\": 1"), std::string::npos) << summary();
+  EXPECT_EQ(summary_json().at("requirements_by_verdict").at("NOT RUN").get<int>(), 1) << summary();
   r = trace({"--complete"});
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_NE(r.output.find("requirements_not_verified: LLR-EST-001"), std::string::npos) << r.output;
@@ -396,7 +448,7 @@ TEST_F(TraceTree, ARequirementCheckedOnlyThroughItsInterfaceIsNotPassed) {
       << "an interface check names its requirement: " << r.output;
   EXPECT_TRUE(matrix_has("HLR-ACC-001,LLR-EST-001,test,Solver.FitsAgain,passed,INTERFACE ONLY"));
   EXPECT_TRUE(matrix_has("HLR-ACC-001,-,test,Solver.Fits,passed,PASSED"));
-  EXPECT_EQ(rsms::test::json_integer(summary(), "requirements_only_interface_checked"), 1) << summary();
+  EXPECT_EQ(count("requirements_only_interface_checked"), 1) << summary();
   const std::string md = rsms::test::read_text_file((root_ / "out/report.md").string());
   EXPECT_NE(md.find("Solver.FitsAgain (passed, interface only)"), std::string::npos) << md;
   write_test("solver_more_test.cpp", "Solver", "FitsAgain", "RSMS_VERIFIES(\"LLR-EST-001\");");
