@@ -5,11 +5,19 @@ Inputs (--raw DIR): one Google Benchmark JSON per program (<program>.json), the 
 (e2e_latency_<mode>.json), the acquisition throughput tool's text (acquisition_throughput.txt), and the memory
 run's RSS samples and summary (memory_rss.csv, memory_run.json).
 
-results.json: {"machine": {...}, "stages": [{"name", "benchmark", "median_ns", "p99_ns", "peer", "peer_median_ns",
-"ratio", "peers": [...]}], "scaling": [...], "targets": [...]}. Times are medians over the repetitions of
+results.json: {"machine": {...}, "run": {...}, "stages": [{"name", "benchmark", "median_ns", "p99_ns", "peer",
+"peer_median_ns", "ratio", "peers": [...]}], "scaling": [...], "targets": [...], "figures": {...}}. Times are medians over the repetitions of
 CPU time per iteration (the machine is shared: CPU time is what the code costs, wall time adds whatever
 else ran), except where a stage says real_time. ratio = ours / peer: below 1, ours is faster. For the latency
 stages median_ns is the p50, p99_ns the p99, and the ratio that of the p99s.
+
+"run" names the run for the evidence (certification/tools/check_figures.py): id, what ran, the command(s), the
+commit it ran at (bench/run passes the HEAD it built, --commit, with --tree-modified when the tracked files
+differed from it: shown as +dirty), the date. "figures" is every measured number of the run under a flat key
+with its unit (e.g. "rsms_blob_extraction_bench/BM_Ours_Extract.median_us": {"value": 10.62, "unit": "us"}),
+so that a record quotes `10.6 us [RUN-ID#rsms_blob_extraction_bench/BM_Ours_Extract.median_us]` and the checker
+compares the two. A results.json of a run at a commit in the history may be committed as
+certification/results/RUN-ID.json as it is.
 """
 
 import argparse
@@ -213,6 +221,7 @@ def throughput_of(raw):
         "latency_p50_ns": (grab(r"p50 ([0-9.]+)") or 0) * 1e3 or None,
         "latency_p99_ns": (grab(r"p99 ([0-9.]+)") or 0) * 1e3 or None,
         "latency_max_ns": (grab(r"max ([0-9.]+)") or 0) * 1e3 or None,
+        "missing": grab(r"MISSING (\d+)", int),
         "passed": "PASSED" in text,
         "last_line": text.strip().splitlines()[-1] if text.strip() else "",
     }
@@ -290,7 +299,26 @@ def run(cmd, cwd=None):
         return ""
 
 
-def machine_of(root, build_dir):
+def git_state(root, raw, commit=None, tree_modified=None):
+    """(revision, modified, modified files): the given commit (bench/run's HEAD at build time, with the
+    `git status --porcelain` of that moment in raw/git_status.txt) or, without one, HEAD and the tree now."""
+    revision = commit or run(["git", "rev-parse", "HEAD"], cwd=root)
+    status = ""
+    if commit:
+        if (raw / "git_status.txt").exists():
+            status = (raw / "git_status.txt").read_text()
+    else:
+        try:  # not run(): its strip() would cut the first line's leading status column
+            status = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], cwd=root,
+                                    capture_output=True, text=True, check=False).stdout
+        except OSError:
+            pass
+    files = sorted(line[3:] for line in status.splitlines() if len(line) > 3)
+    modified = bool(files) if tree_modified is None else tree_modified
+    return revision, modified, files if modified else []
+
+
+def machine_of(root, build_dir, raw, commit=None, tree_modified=None):
     cpu = ""
     try:
         for line in pathlib.Path("/proc/cpuinfo").read_text().splitlines():
@@ -309,8 +337,7 @@ def machine_of(root, build_dir):
             compiler = run([m.group(1), "--version"]).splitlines()[0] if run([m.group(1), "--version"]) else m.group(1)
         m = re.search(r"^CMAKE_BUILD_TYPE:\w+=(.*)$", text, re.M)
         build_type = m.group(1) if m else ""
-    revision = run(["git", "rev-parse", "HEAD"], cwd=root)
-    dirty = run(["git", "status", "--porcelain", "--untracked-files=no"], cwd=root)
+    revision, dirty, modified_files = git_state(root, raw, commit, tree_modified)
     try:
         load = " ".join(f"{x:.2f}" for x in os.getloadavg())
     except OSError:
@@ -319,7 +346,8 @@ def machine_of(root, build_dir):
         "cpu": cpu, "cores": os.cpu_count(), "kernel": platform.release(), "os": platform.platform(),
         "compiler": compiler, "build_type": build_type,
         "date": datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ"),
-        "git_revision": revision, "git_tree_modified": bool(dirty), "load_average_at_summary": load,
+        "git_revision": revision, "git_tree_modified": bool(dirty), "git_modified_files": modified_files,
+        "git_describe": revision + ("+dirty" if dirty else ""), "load_average_at_summary": load,
     }
 
 
@@ -412,6 +440,75 @@ def targets_of(stages, latency, chain=(), memory=None):
     return out
 
 
+def figures_of(results):
+    """Every measured number of the run under a flat key, with its unit: what records quote (see the doc)."""
+    out = {}
+
+    def put(key, value, unit=""):
+        if isinstance(value, (int, float)) and not isinstance(value, bool):
+            out[key] = {"value": float(f"{value:.6g}"), "unit": unit}
+
+    def times(bench, ns, real):
+        if ns is not None:
+            put(f"{bench}.median_us", ns / 1e3, "us")
+            if real:
+                put(f"{bench}.median_ms", ns / 1e6, "ms")
+
+    for s in results["stages"]:
+        if s["time"] == "latency":
+            base = f"rsms_e2e_latency/{s['mode']}"
+            for q in ("median", "p90", "p99", "max"):
+                put(f"{base}.{'p50' if q == 'median' else q}_us", (s.get(f"{q}_ns") or 0) / 1e3 or None, "us")
+                put(f"{base}.bare_{'p50' if q == 'median' else q}_us", (s.get(f"peer_{q}_ns") or 0) / 1e3 or None,
+                    "us")
+            put(f"{base}.ratio_p99", s.get("ratio"))
+            put(f"{base}.ratio_p50", s.get("ratio_p50"))
+            for k, v in (s.get("split_at_link") or {}).items():
+                put(f"{base}.{k.removesuffix('_ns')}_us", v / 1e3 if v is not None else None, "us")
+            for k, v in (s.get("issue6") or {}).items():
+                if k.endswith("_ns"):
+                    put(f"{base}.issue6.{k.removesuffix('_ns')}_us", v / 1e3 if v is not None else None, "us")
+                elif k.startswith("ratio"):
+                    put(f"{base}.issue6.{k}", v)
+            continue
+        real = s["time"] == "real_time"
+        times(s["benchmark"], s["median_ns"], real)
+        for p in s["peers"]:
+            times(p["benchmark"], p["median_ns"], real)
+            put(f"{s['benchmark']}.ratio/{p['benchmark']}", p["ratio"])
+    dec = find(results["stages"], "rsms_acquisition_bench/BM_DecodeFrames")
+    if dec and dec["median_ns"]:
+        put("rsms_acquisition_bench/BM_DecodeFrames.frames_per_s_m", 1000.0 / (dec["median_ns"] * 1e-9) / 1e6,
+            "M frames/s")
+    rep = find(results["stages"], "rsms_replay_bench/BM_Reprocess_Recording/workers:0")
+    if rep and rep["median_ns"]:
+        put("rsms_replay_bench/BM_Reprocess_Recording/workers:0.samples_per_s", 20000 / (rep["median_ns"] * 1e-9),
+            "samples/s")
+    tp = results.get("throughput") or {}
+    for k, unit in (("requested_per_s", "stereo frames/s"), ("achieved_per_s", "stereo frames/s"),
+                    ("cpu_us_per_frame", "us"), ("cpu_share_percent", "%"), ("missing", "")):
+        put(f"rsms_acquisition_throughput.{k}", tp.get(k), unit)
+    for k in ("latency_p50_ns", "latency_p99_ns"):
+        put(f"rsms_acquisition_throughput.{k.removesuffix('_ns')}_us", (tp.get(k) or 0) / 1e3 or None, "us")
+    for r in results.get("chain_scaling") or []:
+        base = f"chain/b{r['blades']}_r{r['rate_hz']}"
+        for k, unit in (("achieved_per_blade_hz", "Hz"), ("core_percent", "%"), ("core_percent_per_blade", "%"),
+                        ("cpu_us_per_frame", "us"), ("missing", "")):
+            put(f"{base}.{k}", r.get(k), unit)
+    mem = results.get("memory") or {}
+    for k, unit in (("duration_s", "s"), ("triggers", ""), ("peak_kb", "kB"), ("rss_first_kb", "kB"),
+                    ("rss_after_60s_kb", "kB"), ("rss_end_kb", "kB"), ("growth_after_60s_kb", "kB"),
+                    ("slope_after_60s_kb_per_min", "kB/min")):
+        put(f"memory.{k}", mem.get(k), unit)
+    targets = results.get("targets") or []
+    put("targets.count", len(targets))
+    for status in ("pass", "short"):
+        put(f"targets.{status}", sum(1 for t in targets if t["status"] == status))
+    put("targets.not_measured", sum(1 for t in targets if t["status"] is None))
+    put("run.wall_s", results["run"].get("wall_s") or None, "s")
+    return out
+
+
 def us(ns, digits=2):
     if ns is None:
         return "—"
@@ -437,7 +534,7 @@ def markdown(results, quick, wall_s, results_path):
         "run `bench/run` again.",
         "",
         f"Machine: {m['cpu']}, {m['cores']} cores, Linux {m['kernel']}; {m['compiler']} ({m['build_type']}); "
-        f"{m['date']}; git {m['git_revision'][:12]}{' (modified tree)' if m['git_tree_modified'] else ''}; "
+        f"{m['date']}; git {m['git_revision'][:12]}{'+dirty' if m['git_tree_modified'] else ''}; "
         f"load average at the end {m['load_average_at_summary']}; the run took {wall_s} s"
         + (" (--quick: 3 repetitions of at least 0.05 s, short tool runs)" if quick else " (5 repetitions)") + ".",
         "",
@@ -576,16 +673,24 @@ def main():
     ap.add_argument("--build-dir", type=pathlib.Path, required=True)
     ap.add_argument("--raw", type=pathlib.Path, required=True)
     ap.add_argument("--results", type=pathlib.Path, required=True)
-    ap.add_argument("--markdown", type=pathlib.Path, required=True)
+    ap.add_argument("--markdown", type=pathlib.Path, help="BENCHMARKS.md to write (none when not given)")
     ap.add_argument("--quick", type=int, default=0)
     ap.add_argument("--wall-s", type=int, default=0)
+    ap.add_argument("--run-id", help="the run's name (default bench-DATE); certification/results/RUN-ID.json")
+    ap.add_argument("--what", default="", help="what ran (default: bench/run [--quick])")
+    ap.add_argument("--command", action="append", default=[], help="a command of the run (repeat)")
+    ap.add_argument("--commit", help="the git revision the run built (bench/run: HEAD before the build)")
+    ap.add_argument("--tree-modified", type=int, choices=(0, 1),
+                    help="1: the tracked files differed from --commit when it was built (+dirty)")
+    ap.add_argument("--note", default="", help="anything a reader of the run must know (kept in run.note)")
     args = ap.parse_args()
 
     gb = load_gbench(args.raw)
     stages = stages_of(gb)
     latency = latency_of(args.raw)
     results = {
-        "machine": machine_of(args.root, args.build_dir),
+        "machine": machine_of(args.root, args.build_dir, args.raw, args.commit,
+                              None if args.tree_modified is None else bool(args.tree_modified)),
         "run": {"quick": bool(args.quick), "wall_s": args.wall_s},
         "definitions": {
             "median_ns": "median over the repetitions of the time per iteration (CPU time unless time = real_time); "
@@ -600,13 +705,25 @@ def main():
         "memory": memory_of(args.raw),
     }
     results["targets"] = targets_of(stages, latency, results["chain_scaling"], results["memory"])
+    m = results["machine"]
+    results["run"].update({
+        "id": args.run_id or f"bench-{m['date'][:10]}",
+        "what": args.what or ("bench/run --quick" if args.quick else "bench/run"),
+        "command": args.command or ["bench/run" + (" --quick" if args.quick else "")],
+        "commit": m["git_revision"], "tree_modified": m["git_tree_modified"],
+        "modified_files": m["git_modified_files"], "date": m["date"],
+    })
+    if args.note:
+        results["run"]["note"] = args.note
+    results["figures"] = figures_of(results)
     args.results.parent.mkdir(parents=True, exist_ok=True)
     args.results.write_text(json.dumps(results, indent=1) + "\n")
     try:
         shown = args.results.resolve().relative_to(args.root.resolve())
     except ValueError:
         shown = args.results
-    args.markdown.write_text(markdown(results, args.quick, args.wall_s, shown))
+    if args.markdown:
+        args.markdown.write_text(markdown(results, args.quick, args.wall_s, shown))
     for t in results["targets"]:
         print(f"  {t['status'] or 'not measured':>12}  {t['target']}: {t['measured']}")
     return 0

@@ -10,3 +10,12 @@ target_compile_definitions(rsms_certification_tests PRIVATE
   RSMS_CHECKER_PATH="${PROJECT_SOURCE_DIR}/certification/tools/check_requirements.py"
   RSMS_TRACE_TOOL_PATH="${PROJECT_SOURCE_DIR}/certification/tools/trace_matrix.py"
   RSMS_PYTHON="${Python3_EXECUTABLE}")
+
+# The figure checker (check_figures.py): on small trees, each a git repository, and on the real tree.
+find_package(Git REQUIRED)
+rsms_add_test(rsms_figure_checker_tests SOURCES figure_checker_test.cpp DEPS)
+target_compile_definitions(rsms_figure_checker_tests PRIVATE
+  RSMS_FIGURE_CHECKER_PATH="${PROJECT_SOURCE_DIR}/certification/tools/check_figures.py"
+  RSMS_SOURCE_ROOT="${PROJECT_SOURCE_DIR}"
+  RSMS_GIT="${GIT_EXECUTABLE}"
+  RSMS_PYTHON="${Python3_EXECUTABLE}")
