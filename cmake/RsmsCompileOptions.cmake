@@ -22,6 +22,22 @@ if(RSMS_COVERAGE)
   target_link_options(rsms_project_options INTERFACE --coverage)
 endif()
 
+# MC/DC (certification/docs/README.md, "Structural coverage", MC/DC): clang 19's source-based coverage with MC/DC
+# (-fprofile-instr-generate -fcoverage-mapping -fcoverage-mcdc) on the same airborne libraries at -O0, NDEBUG kept;
+# everything else only links the profile runtime. Needs clang >= 19 (-DCMAKE_CXX_COMPILER=clang++-19); used by the
+# `certification` target in its own build folder (build/mcdc). Not together with RSMS_COVERAGE (gcov's).
+option(RSMS_MCDC "Instrument airborne code for clang MC/DC coverage (-fcoverage-mcdc -O0; clang >= 19)" OFF)
+if(RSMS_MCDC)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang" OR CMAKE_CXX_COMPILER_VERSION VERSION_LESS 19)
+    message(FATAL_ERROR "RSMS_MCDC needs clang >= 19 (found ${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}): "
+                        "configure with -DCMAKE_C_COMPILER=clang-19 -DCMAKE_CXX_COMPILER=clang++-19")
+  endif()
+  if(RSMS_COVERAGE)
+    message(FATAL_ERROR "RSMS_MCDC and RSMS_COVERAGE instrument the same code two ways: use two build folders")
+  endif()
+  target_link_options(rsms_project_options INTERFACE -fprofile-instr-generate)
+endif()
+
 # clang-tidy on project code only: generated code (idl/) sets CXX_CLANG_TIDY off for itself.
 if(RSMS_CLANG_TIDY)
   find_program(CLANG_TIDY_PROGRAM clang-tidy REQUIRED)
@@ -37,5 +53,8 @@ function(rsms_add_library name)
   file(RELATIVE_PATH folder ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
   if(RSMS_COVERAGE AND folder MATCHES "^(components|platform|health)(/|$)")
     target_compile_options(${name} PRIVATE --coverage -O0 -fprofile-abs-path)
+  endif()
+  if(RSMS_MCDC AND folder MATCHES "^(components|platform|health)(/|$)")
+    target_compile_options(${name} PRIVATE -fprofile-instr-generate -fcoverage-mapping -fcoverage-mcdc -O0)
   endif()
 endfunction()

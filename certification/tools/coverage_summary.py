@@ -8,6 +8,8 @@ Justifications (certification/coverage/justifications.csv, file,match,reason): a
 core is justified when a justification of its file has `match` in one of the region's source lines (the first
 such row wins, so a specific row goes before a general one); matching by text rather than by line number keeps a justification attached to its code when lines move, and drops it
 (the region shows up as unjustified again) when the code it names changes.
+MC/DC of the core (mcdc_summary): from llvm-cov 19's JSON export of the core tests' run; a decision with a condition
+not shown independent is a region of kind `mcdc`, justified only by a row whose reason starts with "MC/DC".
 """
 
 import json
@@ -125,9 +127,14 @@ def regions(lines):
     return out
 
 
-def justify(justifications, path, text):
-    """The reason of the first justification of `path` whose match is in one of the `text` lines, or None."""
+def justify(justifications, path, text, mcdc=False):
+    """The reason of the first justification of `path` whose match is in one of the `text` lines, or None.
+
+    MC/DC regions (mcdc=True) take only justifications whose reason starts with MCDC_REASON_PREFIX, statement and
+    branch regions only the others."""
     for j in justifications:
+        if j["reason"].startswith(MCDC_REASON_PREFIX) != mcdc:
+            continue
         if j["file"] == path and any(j["match"] in line for line in text):
             j["used"] = True
             return j["reason"]
@@ -156,7 +163,124 @@ def tally(entry):
     return t, uncovered, partial
 
 
-def summarize(root, gcovr_json, report, core_json=None, core_repeat_json=None):
+# MC/DC (certification/docs/README.md, "Structural coverage"): clang 19's llvm-cov export of the core tests' run.
+# Kind of a branch region that is a condition of an MC/DC decision (llvm::coverage::CounterMappingRegion).
+MCDC_BRANCH_REGION = 6
+# A justification applies to an MC/DC region only when its reason starts with this, and to a statement or branch
+# region only when it does not: a reason written for gcov's branch edges does not say why a condition cannot be
+# shown to act alone, and each MC/DC gap gets a reason of its own.
+MCDC_REASON_PREFIX = "MC/DC"
+
+
+def core_path(root, filename, core_files):
+    """llvm-cov's (absolute) file name -> the core file of scope.txt it is, or None."""
+    name = pathlib.PurePosixPath(filename).as_posix()
+    try:
+        name = str(pathlib.Path(filename).resolve().relative_to(root.resolve()))
+    except ValueError:
+        pass
+    for f in core_files:
+        if name == f or name.endswith("/" + f):
+            return f
+    return None
+
+
+def mcdc_decisions(root, mcdc_json, core_files):
+    """The MC/DC decisions of the core files in llvm-cov's JSON export (llvm-cov export -format=text).
+
+    Each file's mcdc_records are [line, col, end line, end col, expanded file id, kind, [covered per condition]];
+    a condition is covered when llvm-cov found an independence pair for it (two executed test vectors that differ
+    in that condition and the outcome, the others fixed or masked). A decision compiled more than once (a template
+    or an inline function of a header, two test executables) is one decision of the source: a condition is covered
+    when one of its copies shows it. Returns [{file, line, end_line, covered: [bool], conditions: [(line, col,
+    end line, end col)] or None}] in source order."""
+    data = json.loads(pathlib.Path(mcdc_json).read_text(encoding="utf-8"))
+    found = {}
+    for export in data.get("data", []):
+        for entry in export.get("files", []):
+            path = core_path(root, entry.get("filename", ""), core_files)
+            if path is None:
+                continue
+            conditions = sorted(tuple(b[:4]) for b in entry.get("branches", [])
+                                if len(b) >= 9 and b[8] == MCDC_BRANCH_REGION)
+            for record in entry.get("mcdc_records", []):
+                first, col, last, end_col, flags = record[0], record[1], record[2], record[3], record[-1]
+                inside = sorted({c for c in conditions
+                                 if (c[0], c[1]) >= (first, col) and (c[2], c[3]) <= (last, end_col)})
+                d = found.setdefault((path, first, col, last, end_col),
+                                     {"file": path, "line": first, "end_line": last, "covered": [False] * len(flags),
+                                      "conditions": inside if len(inside) == len(flags) else None})
+                d["covered"] = [a or bool(b) for a, b in zip(d["covered"], flags)]
+    return [found[k] for k in sorted(found)]
+
+
+def condition_text(source, where):
+    """The source text of a condition from its region (1-based columns, end exclusive), on one line."""
+    first, col, last, end_col = where
+    lines = source[first - 1:last]
+    if not lines:
+        return ""
+    if len(lines) == 1:
+        return lines[0][col - 1:end_col - 1].strip()
+    return " ".join([lines[0][col - 1:].strip()] + [x.strip() for x in lines[1:-1]] + [lines[-1][:end_col - 1].strip()])
+
+
+def mcdc_summary(root, mcdc_json, core_files, justifications, unsupported_json=None):
+    """The core's MC/DC: counts and a region of kind `mcdc` per decision with a condition not shown independent.
+
+    unsupported_json: decisions clang did not instrument (its warning 'unsupported MC/DC boolean expression',
+    collected from the build by make_package.py: [{file, line, reason}]); each is a region too, since nothing of
+    it was measured."""
+    decisions = mcdc_decisions(root, mcdc_json, core_files)
+    sources = {}
+
+    def source_of(path):
+        if path not in sources:
+            sources[path] = (root / path).read_text(encoding="utf-8").splitlines() if (root / path).is_file() else []
+        return sources[path]
+
+    out_regions, files = [], {}
+    for d in decisions:
+        source = source_of(d["file"])
+        n, covered = len(d["covered"]), sum(d["covered"])
+        f = files.setdefault(d["file"], {"decisions": 0, "conditions": 0, "conditions_covered": 0})
+        f["decisions"] += 1
+        f["conditions"] += n
+        f["conditions_covered"] += covered
+        if covered == n:
+            continue
+        missing = []
+        for i, ok in enumerate(d["covered"]):
+            if not ok:
+                text = condition_text(source, d["conditions"][i]) if d["conditions"] else ""
+                missing.append(f"C{i + 1} `{text}`" if text else f"C{i + 1}")
+        text = source[d["line"] - 1:d["end_line"]]
+        out_regions.append({
+            "file": d["file"], "lines": f"{d['line']}-{d['end_line']}" if d["end_line"] > d["line"] else str(d["line"]),
+            "kind": "mcdc", "condition": f"{', '.join(missing)} of {n} conditions not shown independent",
+            "code": " ".join(x.strip() for x in text) if text else "",
+            "justification": justify(justifications, d["file"], text, mcdc=True)})
+    unsupported = []
+    if unsupported_json and pathlib.Path(unsupported_json).is_file():
+        for u in json.loads(pathlib.Path(unsupported_json).read_text(encoding="utf-8")):
+            path = core_path(root, u["file"], core_files)
+            if path is None:
+                continue
+            text = source_of(path)[u["line"] - 1:u["line"]]
+            unsupported.append({"file": path, "line": u["line"], "reason": u.get("reason", "")})
+            out_regions.append({"file": path, "lines": str(u["line"]), "kind": "mcdc",
+                                "condition": f"decision not instrumented by clang ({u.get('reason', '')})",
+                                "code": text[0].strip() if text else "",
+                                "justification": justify(justifications, path, text, mcdc=True)})
+    conditions = sum(f["conditions"] for f in files.values())
+    covered = sum(f["conditions_covered"] for f in files.values())
+    return {"decisions": len(decisions), "conditions": conditions, "conditions_covered": covered,
+            "mcdc_coverage_pct": Tally.pct(covered, conditions), "per_file": dict(sorted(files.items())),
+            "regions": out_regions, "unsupported_decisions": unsupported}
+
+
+def summarize(root, gcovr_json, report, core_json=None, core_repeat_json=None, mcdc_json=None,
+              mcdc_unsupported_json=None):
     """Reads gcovr's JSON; returns the coverage section of the trace (per component, airborne, core, regions).
 
     gcovr_json is the whole suite's run (the airborne figures). core_json, when given, is the core tests' run
@@ -199,6 +323,10 @@ def summarize(root, gcovr_json, report, core_json=None, core_repeat_json=None):
                 core_regions.append({"file": path, "lines": str(n), "kind": f"branches {taken}/{count} taken",
                                      "code": text[0].strip() if text else "",
                                      "justification": justify(justifications, path, text)})
+    mcdc = None
+    if mcdc_json:
+        mcdc = mcdc_summary(root, mcdc_json, core_files, justifications, mcdc_unsupported_json)
+        core_regions += mcdc["regions"]
     missing_core = [f for f in core_files if f.endswith(".cpp") and
                     (f not in per_file or (core_json and f not in core_entries))]
     for f in missing_core:
@@ -212,6 +340,7 @@ def summarize(root, gcovr_json, report, core_json=None, core_repeat_json=None):
         "core_measured_by": "core tests alone" if core_json else "whole suite",
         "core_repeat_differences": differences,
         "core_regions": core_regions,
+        "core_mcdc": mcdc,
         "unused_justifications": [f"{j['where']}: {j['file']}: '{j['match']}'" for j in justifications
                                   if not j["used"]],
     }

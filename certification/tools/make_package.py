@@ -5,6 +5,9 @@ Steps, each timed (the times go into build/certification/package-steps.json and 
   1. configure and build an instrumented build (-DRSMS_COVERAGE=ON) in --coverage-build (build/coverage);
   2. the core's coverage: clear the counters, run the core tests alone (scope.txt's core-tests), gcovr; twice,
      so that the trace tool can show both runs agree (the core's coverage must not depend on the run: issue 22);
+     then MC/DC of the core with clang 19 (-DRSMS_MCDC=ON) in --mcdc-build (build/mcdc): the core tests alone,
+     llvm-profdata-19 and llvm-cov-19 export into build/certification/coverage/mcdc.json (when clang-19 or
+     llvm-cov-19 is missing the trace tool reports MC/DC as not measured: a gap);
   3. clear the counters again and run its whole test suite (ctest, with the suite's own requirement checks);
   4. gcovr over the airborne code: JSON for the trace tool, HTML for reading (build/certification/coverage/);
   5. the accuracy campaigns with the configured build's rsms: centroids A, B, C (and C with one spurious or
@@ -13,7 +16,8 @@ Steps, each timed (the times go into build/certification/package-steps.json and 
   6. the trace tool, --strict --complete, into build/certification/.
 Exit status: the trace tool's (1 on any gap), or the failing step's.
 
-Usage: make_package.py --source DIR --build DIR --rsms FILE [--coverage-build DIR] [--out DIR] [--jobs N]
+Usage: make_package.py --source DIR --build DIR --rsms FILE [--coverage-build DIR] [--mcdc-build DIR] [--out DIR]
+                       [--jobs N]
                        [--reuse-test-run]
 """
 
@@ -21,6 +25,7 @@ import argparse
 import json
 import os
 import pathlib
+import re
 import shutil
 import subprocess
 import sys
@@ -89,12 +94,102 @@ def measure_core(log, src, cov, jobs):
     return runs
 
 
+MCDC_TOOLS = ("clang-19", "clang++-19", "llvm-profdata-19", "llvm-cov-19")
+UNSUPPORTED_MCDC = re.compile(r"^(?P<file>[^\s:]+):(?P<line>\d+):\d+: warning: unsupported MC/DC boolean expression; "
+                              r"(?P<reason>.*?)\.? Expression will not be covered")
+
+
+MCDC_OUTPUTS = ("mcdc.json", "mcdc-unsupported.json", "mcdc-report.txt", "mcdc-lines.txt")
+
+
+def measure_mcdc(log, src, mcdc, jobs, env):
+    """MC/DC of the core with clang 19 in its own build (mcdc, build/mcdc): the core tests alone, whole, one process
+    each (LLVM_PROFILE_FILE per executable), llvm-profdata-19 merge, llvm-cov-19 export (JSON with mcdc_records:
+    per decision, whether each condition was shown independent) and text reports, into the build folder
+    (MCDC_OUTPUTS). Also the decisions clang did not instrument (its warning, collected from the core objects'
+    compilation).
+
+    Returns None when measured, else why not: a missing tool or a failed build is a gap of the package (the
+    trace tool says MC/DC was not measured), never a silent pass."""
+    missing = [t for t in MCDC_TOOLS if shutil.which(t) is None]
+    if missing:
+        why = f"{', '.join(missing)} not found (scripts/setup.sh installs clang-19 and llvm-19)"
+        print(f"certification: MC/DC not measured: {why}", flush=True)
+        log.append({"step": "MC/DC (not measured: " + why + ")", "seconds": 0, "exit_code": 1})
+        return why
+    names = coverage_summary.load_core_tests(src)
+    _, core_files = coverage_summary.load_scope(src)
+    step(log, "configure MC/DC build", ["cmake", "-S", src, "-B", mcdc, "-G", "Ninja",
+                                        "-DCMAKE_BUILD_TYPE=RelWithDebInfo",
+                                        "-DCMAKE_C_COMPILER=clang-19", "-DCMAKE_CXX_COMPILER=clang++-19",
+                                        "-DRSMS_MCDC=ON"], env=env)
+    # The core's objects are compiled again (from ccache, which replays the compiler's warnings) so that every
+    # decision clang leaves uninstrumented is seen in this run's output.
+    commands = json.loads((mcdc / "compile_commands.json").read_text(encoding="utf-8"))
+    for c in commands:
+        if any(pathlib.Path(c["file"]).resolve() == (src / f).resolve() for f in core_files):
+            words = c["command"].split()
+            if "-o" in words:
+                pathlib.Path(c["directory"], words[words.index("-o") + 1]).unlink(missing_ok=True)
+    print(f"certification: build MC/DC build: {' '.join(names)}", flush=True)
+    start = time.monotonic()
+    built = subprocess.run(["cmake", "--build", str(mcdc), "-j", str(jobs), "--target", *names, "--", "-k", "0"],
+                           env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    print(built.stdout, end="", flush=True)
+    log.append({"step": "build MC/DC build", "seconds": round(time.monotonic() - start, 1),
+                "exit_code": built.returncode})
+    unsupported = {}
+    for line in built.stdout.splitlines():
+        m = UNSUPPORTED_MCDC.match(line.strip())
+        if m:
+            path = pathlib.Path(mcdc, m["file"]).resolve() if not pathlib.Path(m["file"]).is_absolute() else \
+                pathlib.Path(m["file"])
+            unsupported[(str(path), int(m["line"]))] = m["reason"]
+    for name in MCDC_OUTPUTS:
+        (mcdc / name).unlink(missing_ok=True)
+    unsupported_json = mcdc / "mcdc-unsupported.json"
+    unsupported_json.write_text(json.dumps([{"file": f, "line": n, "reason": r}
+                                            for (f, n), r in sorted(unsupported.items())], indent=1) + "\n",
+                                encoding="utf-8")
+    executables = [find_test_executable(mcdc, n) for n in names]
+    if built.returncode != 0 or None in executables:
+        return f"the MC/DC build failed (exit {built.returncode}) or did not build {names}"
+    profiles = mcdc / "profiles"
+    shutil.rmtree(profiles, ignore_errors=True)
+    profiles.mkdir()
+    for exe in executables:
+        # As for gcov (measure_core): a failing core test is reported by the whole suite's run.
+        step(log, f"MC/DC core tests: {exe.name}", [exe, "--gtest_brief=1"], cwd=exe.parent, check=False,
+             env=dict(os.environ, LLVM_PROFILE_FILE=str(profiles / f"{exe.name}.profraw")))
+    merged = profiles / "core.profdata"
+    step(log, "llvm-profdata merge", ["llvm-profdata-19", "merge", "-sparse", "-o", merged,
+                                      *sorted(profiles.glob("*.profraw"))])
+    objects = [executables[0]] + [a for e in executables[1:] for a in ("-object", e)]
+    sources = [src / f for f in core_files]
+    export = mcdc / "mcdc.json"
+    with export.open("w", encoding="utf-8") as f:
+        print(f"certification: llvm-cov export: {export}", flush=True)
+        code = subprocess.run(["llvm-cov-19", "export", "-format=text", "-skip-functions", "-instr-profile", merged,
+                               *objects, *sources], stdout=f).returncode
+    log.append({"step": "llvm-cov export (MC/DC)", "seconds": 0, "exit_code": code})
+    if code != 0:
+        export.unlink()
+        return f"llvm-cov-19 export failed (exit {code})"
+    with (mcdc / "mcdc-report.txt").open("w", encoding="utf-8") as f:
+        subprocess.run(["llvm-cov-19", "report", "--show-mcdc-summary", "-instr-profile", merged, *objects, *sources],
+                       stdout=f)
+    with (mcdc / "mcdc-lines.txt").open("w", encoding="utf-8") as f:
+        subprocess.run(["llvm-cov-19", "show", "--show-mcdc", "-instr-profile", merged, *objects, *sources], stdout=f)
+    return None
+
+
 def main(argv):
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--source", type=pathlib.Path, required=True)
     parser.add_argument("--build", type=pathlib.Path, required=True, help="the configured build (its rsms)")
     parser.add_argument("--rsms", type=pathlib.Path, required=True)
     parser.add_argument("--coverage-build", type=pathlib.Path)
+    parser.add_argument("--mcdc-build", type=pathlib.Path, help="the clang 19 MC/DC build (default build/mcdc)")
     parser.add_argument("--out", type=pathlib.Path)
     parser.add_argument("--jobs", type=int, default=os.cpu_count() or 2)
     parser.add_argument("--reuse-test-run", action="store_true",
@@ -103,6 +198,7 @@ def main(argv):
     args = parser.parse_args(argv)
     src, build, rsms = args.source.resolve(), args.build.resolve(), args.rsms.resolve()
     cov = (args.coverage_build or build / "coverage").resolve()
+    mcdc = (args.mcdc_build or build / "mcdc").resolve()
     out = (args.out or build / "certification").resolve()
     out.mkdir(parents=True, exist_ok=True)
     for old in out.iterdir():  # empty it, but keep the folder (it may be a caller's working directory)
@@ -126,6 +222,15 @@ def main(argv):
         build_code = step(log, "build coverage build", ["cmake", "--build", cov, "-j", args.jobs, "--", "-k", "0"],
                           env=env, check=False)
         measure_core(log, src, cov, args.jobs)
+        mcdc_missing = measure_mcdc(log, src, mcdc, args.jobs, env)
+    else:  # the last MC/DC run's export, when there is one
+        mcdc_missing = None if (mcdc / "mcdc.json").is_file() else "no MC/DC run to reuse in " + str(mcdc)
+    mcdc_export = mcdc_unsupported = None
+    if not mcdc_missing:
+        for name in MCDC_OUTPUTS:
+            if (mcdc / name).is_file():
+                shutil.copy(mcdc / name, out / "coverage" / name)
+        mcdc_export, mcdc_unsupported = out / "coverage" / "mcdc.json", out / "coverage" / "mcdc-unsupported.json"
         clear_counters(cov)
         tests_code = step(log, "test suite (coverage build)",
                           ["ctest", "--test-dir", cov, "-j", args.jobs, "--output-on-failure", "--output-junit",
@@ -202,6 +307,10 @@ def main(argv):
         trace += ["--plot", p]
     for f in sweep_files:
         trace += ["--seed-sweep", f]
+    if mcdc_export:
+        trace += ["--mcdc-json", mcdc_export, "--mcdc-unsupported-json", mcdc_unsupported]
+    else:
+        trace += ["--mcdc-missing", mcdc_missing]
     code = step(log, "trace tool", trace + fault_args, check=False)
     log.append({"step": "total", "seconds": round(time.monotonic() - started, 1), "exit_code": code})
     (out / "package-steps.json").write_text(json.dumps(log, indent=1) + "\n", encoding="utf-8")

@@ -21,11 +21,13 @@ no requirement (in the sources or in the results); a failing test; any error of 
 record (unknown requirement, missing document or section). With --complete (the certification package, on a
 whole run) also: a requirement NOT RUN, an analysis or review requirement without a passing record, a test of
 the sources that did not run, coverage data missing, the core below its targets, an uncovered region of the
-core without a justification, a campaign missing or failing.
+core without a justification (an mcdc region: a decision with a condition not shown independent), the core's
+MC/DC below its target or not measured, a campaign missing or failing.
 A test run (ctest) cannot redo an analysis or a campaign, so it is not judged on them. With --strict the tool exits 1 on any gap (the test
 suite and the certification target use it); without, it writes the report and lists the gaps (exit 0).
 
 Usage: trace_matrix.py --results DIR --out DIR [--root DIR] [--build DIR] [--coverage-json F] [--coverage-html F]
+                       [--mcdc-json F [--mcdc-unsupported-json F] | --mcdc-missing WHY]
                        [--campaign F ...] [--plot F ...] [--fault-campaign F] [--strict] [--complete]
 """
 
@@ -48,6 +50,7 @@ import review_records  # noqa: E402
 # the run's results by themselves).
 PROBE_SOURCES = {"tests/certification/tag_probe.cpp": "run by requirement_tag_test.cpp, which checks its XML"}
 CORE_STATEMENT_TARGET, CORE_BRANCH_TARGET = 90.0, 80.0
+CORE_MCDC_TARGET = 90.0  # conditions shown to act alone (MC/DC, clang 19), the rest justified
 
 
 def base_name(case_name):
@@ -99,7 +102,8 @@ class Trace:
         check_requirements.check_docs(self.root, self.requirements, self.check)
         self.records = review_records.load_records(self.root, self.requirements, self.check)
         self.coverage = (coverage_summary.summarize(self.root, args.coverage_json, self.check,
-                                                    args.core_coverage_json, args.core_coverage_repeat_json)
+                                                    args.core_coverage_json, args.core_coverage_repeat_json,
+                                                    args.mcdc_json, args.mcdc_unsupported_json)
                          if args.coverage_json else None)
         self.accuracy = campaign_tables.load_accuracy(args.campaign, self.check)
         self.fault = campaign_tables.load_fault_campaign(args.fault_campaign, self.check)
@@ -179,7 +183,7 @@ class Trace:
         if self.args.complete:
             gaps["coverage"] = self.coverage_gaps()
             if self.coverage:
-                gaps["unjustified_regions"] = [f"{r['file']}:{r['lines']} ({r['kind']}): {r['code']}"
+                gaps["unjustified_regions"] = [f"{r['file']}:{r['lines']} ({region_kind(r)}): {r['code']}"
                                                for r in self.coverage["core_regions"] if not r["justification"]]
             modes = {(r["mode"], r["pattern"]) for r in self.accuracy if r["condition"] in ("none", "sun none")}
             gaps["campaigns"] = [f"accuracy campaign {m} pattern {p} missing" for m in ("centroids", "images")
@@ -190,7 +194,8 @@ class Trace:
 
     def coverage_gaps(self):
         if not self.coverage:
-            return ["no coverage data (--coverage-json)"]
+            return ["no coverage data (--coverage-json)",
+                    "core MC/DC not measured: " + (self.args.mcdc_missing or "no MC/DC export (--mcdc-json)")]
         core = self.coverage["core"]
         out = [f"core coverage differs between two runs of the core tests: {d}"
                for d in self.coverage["core_repeat_differences"] or []]
@@ -198,6 +203,11 @@ class Trace:
             out.append(f"core statement coverage {core['statement_coverage_pct']} % < {CORE_STATEMENT_TARGET} %")
         if (core["branch_coverage_pct"] or 0) < CORE_BRANCH_TARGET:
             out.append(f"core branch coverage {core['branch_coverage_pct']} % < {CORE_BRANCH_TARGET} %")
+        mcdc = self.coverage.get("core_mcdc")
+        if mcdc is None:
+            out.append("core MC/DC not measured: " + (self.args.mcdc_missing or "no MC/DC export (--mcdc-json)"))
+        elif (mcdc["mcdc_coverage_pct"] or 0) < CORE_MCDC_TARGET:
+            out.append(f"core MC/DC {mcdc['mcdc_coverage_pct']} % < {CORE_MCDC_TARGET} %")
         return out
 
     def gap_lines(self):
@@ -229,6 +239,9 @@ class Trace:
             "checker_errors": len(self.gaps["check"]),
             "statement_coverage_pct": pct("statement_coverage_pct"),
             "branch_coverage_pct": pct("branch_coverage_pct"),
+            "mcdc_coverage_pct": {"core": (cov.get("core_mcdc") or {}).get("mcdc_coverage_pct")},
+            "mcdc_conditions": {"core": {k: (cov.get("core_mcdc") or {}).get(k)
+                                         for k in ("decisions", "conditions", "conditions_covered")}},
             "coverage_per_component": cov.get("per_component"),
             "unjustified_core_regions": len(self.gaps["unjustified_regions"]),
             "core_coverage_measured_by": cov.get("core_measured_by"),
@@ -297,6 +310,8 @@ def report_blocks(t, config, plots, coverage_html):
                    f"{s['statement_coverage_pct']['core']} / {s['statement_coverage_pct']['airborne']}"],
                   ["branch coverage core / airborne (%)",
                    f"{s['branch_coverage_pct']['core']} / {s['branch_coverage_pct']['airborne']}"],
+                  ["MC/DC core (%, conditions shown independent)",
+                   s["mcdc_coverage_pct"]["core"] if s["mcdc_coverage_pct"]["core"] is not None else "not measured"],
               ]),
               ("h", 2, "Gaps"), ("list", gaps),
               ("h", 2, "Configuration tested"),
@@ -348,6 +363,34 @@ def report_blocks(t, config, plots, coverage_html):
     return blocks
 
 
+def region_kind(r):
+    """What a core region is: statements, branches n/m taken, or mcdc with its conditions."""
+    return f"{r['kind']}: {r['condition']}" if r.get("condition") else r["kind"]
+
+
+def mcdc_blocks(t):
+    """The core's MC/DC beside its statements and branches (clang 19, certification/docs/README.md)."""
+    mcdc = t.coverage.get("core_mcdc")
+    if mcdc is None:
+        return [("p", "MC/DC of the core: NOT MEASURED (" + (t.args.mcdc_missing or "no MC/DC export given")
+                 + "); a gap of the package.")]
+    met = (mcdc["mcdc_coverage_pct"] or 0) >= CORE_MCDC_TARGET
+    blocks = [("p", "MC/DC of the core (clang 19 -fcoverage-mcdc, llvm-cov 19; the core tests alone): a condition "
+                    "counts as covered when two executed evaluations of its decision differ in that condition and "
+                    "the outcome with the other conditions fixed or masked (an independence pair). Decisions of "
+                    "two or more conditions; a single condition is a branch, above."),
+              ("table", ["core", "decisions", "conditions", "shown independent", "%", "target"],
+               [["core", mcdc["decisions"], mcdc["conditions"], mcdc["conditions_covered"], mcdc["mcdc_coverage_pct"],
+                 f"{'met' if met else 'NOT met'}: >= {CORE_MCDC_TARGET} %, the rest justified"]] +
+               [[f, d["decisions"], d["conditions"], d["conditions_covered"],
+                 coverage_summary.Tally.pct(d["conditions_covered"], d["conditions"]), ""]
+                for f, d in mcdc["per_file"].items()])]
+    if mcdc["unsupported_decisions"]:
+        blocks += [("p", "Decisions clang did not instrument for MC/DC (listed as regions below):"),
+                   ("list", [f"{u['file']}:{u['line']}: {u['reason']}" for u in mcdc["unsupported_decisions"]])]
+    return blocks
+
+
 def coverage_blocks(t, coverage_html):
     blocks = [("h", 2, "Structural coverage (airborne code)")]
     cov = t.coverage
@@ -371,13 +414,15 @@ def coverage_blocks(t, coverage_html):
                     f"{'met' if met else 'NOT met'}: >= {CORE_STATEMENT_TARGET} % statements, "
                     f">= {CORE_BRANCH_TARGET} % branches"))
     blocks.append(("table", ["component", "statements", "%", "branches", "%", "target"], rows))
+    blocks += mcdc_blocks(t)
     if coverage_html:
         blocks.append(("p", f"Line by line: {coverage_html} (gcovr's HTML, every airborne file)."))
     blocks += [("h", 3, "Uncovered regions of the core and their justification"),
                ("p", "Every run of uncovered statements and every line with a branch never taken, in the core "
-                     "files; the justifications are certification/coverage/justifications.csv."),
+                     "files, and every decision with a condition not shown independent (mcdc); the justifications "
+                     "are certification/coverage/justifications.csv."),
                ("table", ["file", "lines", "what", "code", "justification"],
-                [[r["file"], r["lines"], r["kind"], r["code"], r["justification"] or "NOT JUSTIFIED"]
+                [[r["file"], r["lines"], region_kind(r), r["code"], r["justification"] or "NOT JUSTIFIED"]
                  for r in cov["core_regions"]])]
     if cov["unused_justifications"]:
         blocks += [("p", "Justifications that match no uncovered region any more (to remove):"),
@@ -467,6 +512,11 @@ def main(argv):
                         help="gcovr --json of the core tests run alone (scope.txt's core-tests): the core's figures")
     parser.add_argument("--core-coverage-repeat-json", type=pathlib.Path,
                         help="the same core tests' second run: any disagreement with the first is a gap")
+    parser.add_argument("--mcdc-json", type=pathlib.Path,
+                        help="llvm-cov 19 export (JSON) of the core tests' MC/DC run: the core's MC/DC")
+    parser.add_argument("--mcdc-unsupported-json", type=pathlib.Path,
+                        help="decisions clang did not instrument for MC/DC ([{file, line, reason}], make_package.py)")
+    parser.add_argument("--mcdc-missing", help="why MC/DC was not measured (shown in the report and the gap)")
     parser.add_argument("--campaign", type=pathlib.Path, action="append", default=[], help="accuracy JSON")
     parser.add_argument("--plot", type=pathlib.Path, action="append", default=[], help="per-case error plot (svg)")
     parser.add_argument("--seed-sweep", type=pathlib.Path, action="append", default=[],

@@ -276,6 +276,75 @@ TEST_F(TraceTree, TheCoreIsMeasuredByItsOwnTestsAndTwoRunsThatDisagreeAreAGap) {
       << r.output;
 }
 
+// MC/DC of the core (issue 20 item 5): llvm-cov's export gives per decision whether each condition was shown to act
+// alone; the trace tool counts conditions, lists each decision with one that was not as an `mcdc` region needing an
+// MC/DC justification of its own, and under --complete a package without the export has a gap.
+TEST_F(TraceTree, TheCoresMcdcCountsConditionsShownIndependentAndEachUncoveredOneNeedsAJustification) {
+  RSMS_VERIFIES("HLR-EVD-001", "LLR-CERT-030");
+  write_text_file(root_ / "certification/coverage/scope.txt",
+                  "airborne components/\ncore components/estimation/solver.cpp\n");
+  write_text_file(root_ / "components/estimation/solver.cpp",
+                  "if (a > 0 && b > 0) x();\nif (c || d || e || f || g || h || i || j) y();\n");
+  write_text_file(root_ / "coverage.json",
+                  "{\"files\": [{\"file\": \"components/estimation/solver.cpp\", \"lines\": ["
+                  "{\"line_number\": 1, \"count\": 2, \"branches\": []}, "
+                  "{\"line_number\": 2, \"count\": 2, \"branches\": []}]}]}");
+  // Decision 1: two conditions, the second (b > 0) never shown to change the outcome alone; decision 2: eight
+  // conditions, all shown. 9 of 10 conditions. The branch regions (kind 6) locate the conditions of decision 1.
+  const std::string source = (root_ / "components/estimation/solver.cpp").string();
+  write_text_file(root_ / "mcdc.json",
+                  "{\"data\": [{\"files\": [{\"filename\": \"" + source +
+                      "\", \"branches\": [[1, 5, 1, 10, 2, 1, 0, 0, 6], [1, 14, 1, 19, 1, 1, 0, 0, "
+                      "6]], \"mcdc_records\": [[1, 5, 1, 19, 0, 5, [true, false]], [2, 5, 2, 46, "
+                      "0, 5, [true, true, true, true, true, true, true, true]]]}]}]}");
+  const std::vector<std::string> args{"--complete", "--coverage-json", (root_ / "coverage.json").string(),
+                                      "--mcdc-json", (root_ / "mcdc.json").string()};
+  auto r = trace(args);
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  const std::string region =
+      "unjustified_regions: components/estimation/solver.cpp:1 (mcdc: C2 `b > 0` of 2 conditions not shown "
+      "independent): if (a > 0 && b > 0) x();";
+  EXPECT_NE(r.output.find(region), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("solver.cpp:2"), std::string::npos) << "decision 2 is covered: " << r.output;
+  EXPECT_EQ(r.output.find("core MC/DC"), std::string::npos) << "90.0 % meets the target: " << r.output;
+  std::string s = summary();
+  EXPECT_NE(s.find("\"mcdc_coverage_pct\": {\n  \"core\": 90.0\n }"), std::string::npos) << s;
+  EXPECT_NE(s.find("\"conditions\": 10"), std::string::npos) << s;
+  EXPECT_NE(s.find("\"conditions_covered\": 9"), std::string::npos) << s;
+  const std::string md = rsms::test::read_text_file((root_ / "out/report.md").string());
+  EXPECT_NE(md.find("MC/DC core (%, conditions shown independent) | 90.0"), std::string::npos) << md;
+  // A justification written for branches (its reason not MC/DC's) does not answer for a condition; an MC/DC one does.
+  write_text_file(root_ / "certification/coverage/justifications.csv",
+                  "file,match,reason\n"
+                  "components/estimation/solver.cpp,if (a > 0 && b > 0),Both branches are taken.\n");
+  r = trace(args);
+  EXPECT_NE(r.output.find(region), std::string::npos) << r.output;
+  write_text_file(root_ / "certification/coverage/justifications.csv",
+                  "file,match,reason\n"
+                  "components/estimation/solver.cpp,if (a > 0 && b > 0),\"MC/DC: b > 0 is false only when a > 0 "
+                  "is.\"\n");
+  r = trace(args);
+  EXPECT_EQ(r.output.find("unjustified_regions"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("no longer"), std::string::npos) << r.output;
+  // Below the target: a gap naming the figure.
+  write_text_file(root_ / "mcdc.json", "{\"data\": [{\"files\": [{\"filename\": \"" + source +
+                                           "\", \"branches\": [], \"mcdc_records\": [[1, 5, 1, 19, 0, 5, [true, "
+                                           "false]]]}]}]}");
+  r = trace(args);
+  EXPECT_NE(r.output.find("coverage: core MC/DC 50.0 % < 90.0 %"), std::string::npos) << r.output;
+  // No export: MC/DC was not measured, a gap of the package, with the reason make_package.py gives.
+  r = trace(
+      {"--complete", "--coverage-json", (root_ / "coverage.json").string(), "--mcdc-missing", "clang++-19 not found"});
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("coverage: core MC/DC not measured: clang++-19 not found"), std::string::npos) << r.output;
+  EXPECT_NE(rsms::test::read_text_file((root_ / "out/report.md").string()).find("MC/DC of the core: NOT MEASURED"),
+            std::string::npos);
+  s = summary();
+  EXPECT_NE(s.find("\"mcdc_coverage_pct\": {\n  \"core\": null\n }"), std::string::npos) << s;
+  r = trace({"--complete", "--coverage-json", (root_ / "coverage.json").string()});
+  EXPECT_NE(r.output.find("coverage: core MC/DC not measured: no MC/DC export"), std::string::npos) << r.output;
+}
+
 // HLR-FLT-001 rests on what the fault campaign saw (issue 20 item 2): its own verdict, its completeness, the
 // streams resuming, and each fault's verdict; a fault not injected passes only when the plan made it optional, and
 // a report without verdicts (what the campaign wrote before they existed, `passed: true` at 0 == 0) passes nothing.

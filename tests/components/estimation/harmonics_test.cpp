@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <random>
 #include <vector>
@@ -143,6 +144,19 @@ TEST(Harmonics, TipPathPlaneTiltIsTheFlapFirstHarmonic) {
   EXPECT_NEAR(lat.tpp_lateral_tilt_deg, -0.7, 1e-12);
   // The flap at psi = 90 deg is mean + beta_1s: positive beta_1s means the tip is high there.
   EXPECT_GT(signal(kPi / 2, 0.0, {{0.0, 0.7}}), 0.0);
+}
+
+// MC/DC (certification/docs/README.md): the argument guard's negative operand, and a non-finite azimuth (finite
+// values) acting alone in the finite-input guard.
+TEST(Harmonics, ANegativeHarmonicCountIsRefusedAndANonFiniteAzimuthGivesNoFit) {
+  RSMS_VERIFIES("LLR-EST-016");
+  const std::vector<double> azimuth{0.0, 0.9, 1.8, 2.7, 3.6, 4.5, 5.4};
+  const std::vector<double> value{1.0, 2.0, 3.0, 2.0, 1.0, 0.0, 1.0};
+  EXPECT_THROW((void)fit_harmonics(azimuth, value, -1), std::invalid_argument);
+  ASSERT_TRUE(fit_harmonics(azimuth, value, 2).has_value());
+  std::vector<double> bad = azimuth;
+  bad[3] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_FALSE(fit_harmonics(bad, value, 2).has_value());
 }
 
 }  // namespace

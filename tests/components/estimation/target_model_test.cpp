@@ -3,7 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <stdexcept>
+#include <string>
 
 #include "tests/support/requirement_tag.hpp"
 
@@ -85,6 +87,34 @@ TEST(TargetModel, RejectsDirectionsThatAreNotOrthonormal) {
   p.row_dir_hub = Eigen::Vector3d::UnitX();
   p.center_hub.x() = std::numeric_limits<double>::quiet_NaN();
   EXPECT_THROW(make_target_model(Pattern::C, p), std::invalid_argument);
+}
+
+// MC/DC (certification/docs/README.md): each operand of the placement checks acts alone.
+TEST(TargetModel, EachPlacementValueAloneNonFiniteOrNotUnitIsRefused) {
+  RSMS_VERIFIES("LLR-EST-001");
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  auto refused = [](const TargetPlacement& p) {
+    try {
+      (void)make_target_model(Pattern::C, p);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("(nothing thrown)");
+  };
+  TargetPlacement good;
+  good.center_hub = Eigen::Vector3d(140.0, 5.0, -45.0);
+  good.row_dir_hub = -Eigen::Vector3d::UnitX();
+  good.col_dir_hub = Eigen::Vector3d::UnitY();
+  EXPECT_EQ(refused(good), "(nothing thrown)");
+  TargetPlacement p = good;
+  p.row_dir_hub.y() = nan;  // the centre and the column finite
+  EXPECT_EQ(refused(p), "make_target_model: placement has a non-finite value");
+  p = good;
+  p.col_dir_hub.z() = nan;  // the centre and the row finite
+  EXPECT_EQ(refused(p), "make_target_model: placement has a non-finite value");
+  p = good;
+  p.col_dir_hub = Eigen::Vector3d(0.0, 1.5, 0.0);  // the row a unit vector, the column not
+  EXPECT_EQ(refused(p), "make_target_model: row_dir_hub and col_dir_hub must be unit vectors");
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core/eigen.hpp>
 
+#include <cmath>
 #include <random>
 
 #include "components/estimation/lens_model.hpp"
@@ -160,6 +161,48 @@ TEST(Triangulator, FlagsPointsBehindTheCamerasAndUndistortablePixels) {
   StereoModel folding = m;
   folding.left.D << -0.9, 0.0, 0.0, 0.0, 0.0;
   EXPECT_FALSE(triangulate_point(folding, Eigen::Vector2d(639.0, 0.0), uv_r).valid);
+}
+
+// MC/DC (certification/docs/README.md): each condition of a linear point's validity acting alone, through the
+// undistorted entry point (whose converged flags the caller gives), and the refined method on an invalid linear
+// point (it stays invalid, unrefined); the batch call's length check with only the right image's span short.
+TEST(Triangulator, EachValidityConditionAloneMakesThePointInvalid) {
+  RSMS_VERIFIES("LLR-EST-012");
+  const StereoModel m = make_test_rig();
+  const Eigen::Isometry3d right_T_left = m.left_T_right.inverse();
+  auto normalized = [](const Eigen::Vector3d& p_cam) {
+    NormalizedPoint n;
+    n.xy = p_cam.head<2>() / p_cam.z();
+    n.d_xy_d_uv = Eigen::Matrix2d::Identity();
+    n.converged = true;
+    return n;
+  };
+  const Eigen::Vector3d in_front = m.hub_T_left.inverse() * testing::kTargetCentreHub;
+  const Eigen::Vector2d uv(320.0, 240.0);  // not read by the linear method
+  const NormalizedPoint nl = normalized(in_front), nr = normalized(right_T_left * in_front);
+  for (const auto method : {TriangulationMethod::kLinear, TriangulationMethod::kRefined}) {
+    EXPECT_TRUE(triangulate_undistorted(m, uv, nl, uv, nr, TriangulationMethod::kLinear).valid);
+    NormalizedPoint not_converged = nl;
+    not_converged.converged = false;
+    EXPECT_FALSE(triangulate_undistorted(m, uv, not_converged, uv, nr, method).valid);
+    not_converged = nr;
+    not_converged.converged = false;
+    EXPECT_FALSE(triangulate_undistorted(m, uv, nl, uv, not_converged, method).valid);
+  }
+  // In front of the left camera, behind the right one: the two lines meet there, the depth in the right is < 0.
+  // Right camera centre and axis in left coordinates; w: across the right axis, towards the left camera's depth.
+  const Eigen::Vector3d c_right = m.left_T_right.translation(), axis_right = m.left_T_right.linear().col(2);
+  const Eigen::Vector3d w = Eigen::Vector3d::UnitZ() - axis_right.z() * axis_right;
+  ASSERT_GT(w.z(), 1e-6) << "parallel cameras: no point is in front of one and behind the other";
+  const Eigen::Vector3d between = c_right - 10.0 * axis_right + (std::abs(c_right.z()) + 20.0) / w.z() * w;
+  ASSERT_GT(between.z(), 0.0);
+  ASSERT_LT((right_T_left * between).z(), 0.0);
+  const TriangulatedPoint t = triangulate_undistorted(m, uv, normalized(between), uv,
+                                                      normalized(right_T_left * between), TriangulationMethod::kLinear);
+  EXPECT_FALSE(t.valid);
+  std::vector<Eigen::Vector2d> left(3, uv), right(2, uv);
+  std::vector<TriangulatedPoint> out(3);
+  EXPECT_THROW(triangulate_hub(m, left, right, out), std::invalid_argument);
 }
 
 }  // namespace

@@ -3,8 +3,11 @@
 // work with, and estimator parameters out of range. Found by the structural-coverage report (certification/).
 #include <gtest/gtest.h>
 
+#include <array>
+#include <functional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "components/estimation/disk_matcher.hpp"
@@ -172,4 +175,73 @@ TEST(RecoveryDecisions, EstimatorParametersOutOfRangeAreRefusedNamingTheBound) {
   EXPECT_EQ(refused([](auto& p) { p.recovery.max_blobs = 7; }),
             "estimator: recovery parameters out of range (see outlier_recovery.hpp)");
   EXPECT_EQ(refused([](auto&) {}), "(nothing thrown)");
+}
+
+// MC/DC (certification/docs/README.md): each operand of the estimator's parameter checks acting alone.
+TEST(RecoveryDecisions, EachEstimatorParameterAloneOutOfRangeIsRefused) {
+  RSMS_VERIFIES("HLR-CFG-001");
+  const Rig rig;
+  const std::string out_of_range = "estimator: recovery parameters out of range (see outlier_recovery.hpp)";
+  using Change = std::function<void(estimation::EstimatorParameters&)>;
+  const std::vector<std::pair<Change, std::string>> cases{
+      {[](auto& p) { p.min_area_px = -1.0; }, "estimator: area limits must satisfy 0 <= min_area_px < max_area_px"},
+      {[](auto& p) { p.recovery.min_disks = 9; }, "estimator: min_disks must be 4..8"},
+      {[](auto& p) { p.recovery.max_residual_mm = 0.0; }, out_of_range},
+      {[](auto& p) { p.recovery.ambiguity_ratio = 1.0; }, out_of_range},
+      {[](auto& p) { p.recovery.prediction_gate_px = 0.0; }, out_of_range},
+      {[](auto& p) { p.recovery.pose_agreement_deg = 0.0; }, out_of_range},
+      {[](auto& p) { p.recovery.max_blobs = estimation::kMaxSelectedBlobs + 1; }, out_of_range}};
+  for (const auto& [change, expected] : cases) {
+    estimation::EstimatorParameters params;
+    change(params);
+    EXPECT_EQ(thrown_message([&] { (void)estimation::SampleEstimator(rig.installation.stereo, rig.target, params); }),
+              expected);
+  }
+}
+
+// MC/DC: each image alone with too many blobs or too few disks makes the sample INVALID with the counts.
+TEST(RecoveryDecisions, EachImageAloneWithTooManyOrTooFewBlobsIsInvalid) {
+  RSMS_VERIFIES("LLR-EST-072");
+  const Rig rig;
+  const estimation::SampleEstimator estimator(rig.installation.stereo, rig.target, estimation::EstimatorParameters{});
+  const auto [l, r] = rig.centres(0, 0, 0);
+  auto blobs = [](const std::vector<Eigen::Vector2d>& uv, int count, int extra) {
+    std::vector<estimation::Blob> out;
+    for (int i = 0; i < count; ++i) out.push_back({uv[static_cast<std::size_t>(i)], 200.0});
+    for (int i = 0; i < extra; ++i) out.push_back({Eigen::Vector2d(20.0 + 15.0 * i, 20.0), 200.0});
+    return out;
+  };
+  EXPECT_EQ(estimator.estimate(blobs(l, 8, 0), blobs(r, 8, 0)).status, estimation::SampleStatus::kValid);
+  auto reason_of = [&](const std::vector<estimation::Blob>& left, const std::vector<estimation::Blob>& right) {
+    const auto e = estimator.estimate(left, right);
+    EXPECT_EQ(e.status, estimation::SampleStatus::kInvalid);
+    return e.reason;
+  };
+  EXPECT_NE(reason_of(blobs(l, 8, 3), blobs(r, 8, 0)).find("left 11, right 8"), std::string::npos);
+  EXPECT_NE(reason_of(blobs(l, 8, 0), blobs(r, 8, 3)).find("left 8, right 11"), std::string::npos);
+  EXPECT_NE(reason_of(blobs(l, 8, 0), blobs(r, 6, 0)).find("left 8, right 6"), std::string::npos);
+}
+
+// MC/DC: the eight-disk fit is accepted only at a plausible pose; each angle alone outside max_abs_angle_deg makes
+// it implausible, and recovery (whose best pose is the same) then finds no plausible answer either.
+TEST(RecoveryDecisions, EachAngleAloneOutsideThePlausibleRangeMakesTheSampleInvalid) {
+  RSMS_VERIFIES("LLR-EST-071", "HLR-REC-002");
+  const Rig rig;
+  estimation::EstimatorParameters p;
+  p.recovery.max_abs_angle_deg = 8.0;
+  const estimation::SampleEstimator estimator(rig.installation.stereo, rig.target, p);
+  auto estimate = [&](double lag, double flap, double pitch) {
+    const auto [l, r] = rig.centres(lag, flap, pitch);
+    std::vector<estimation::Blob> left, right;
+    for (const auto& uv : l) left.push_back({uv, 200.0});
+    for (const auto& uv : r) right.push_back({uv, 200.0});
+    return estimator.estimate(left, right);
+  };
+  EXPECT_EQ(estimate(5, -5, 5).status, estimation::SampleStatus::kValid);
+  for (const auto& [lag, flap, pitch] :
+       {std::array{10.0, 0.0, 0.0}, std::array{0.0, 10.0, 0.0}, std::array{0.0, 0.0, -10.0}}) {
+    const auto e = estimate(lag, flap, pitch);
+    EXPECT_EQ(e.status, estimation::SampleStatus::kInvalid) << lag << " " << flap << " " << pitch;
+    EXPECT_NE(e.reason.find("implausible pose"), std::string::npos) << e.reason;
+  }
 }
