@@ -36,6 +36,12 @@ endfunction()
 
 rsms_add_fuzzer(frame_decoder_fuzz SOURCES ${PROJECT_SOURCE_DIR}/components/acquisition/frame_codec.cpp
                                            ${PROJECT_SOURCE_DIR}/components/acquisition/crc16.cpp)
+# The trigger-unit link (components/acquisition/docs/trigger-link-icd.md); its source also holds the TG firmware
+# model, hence the trigger generator.
+rsms_add_fuzzer(trigger_report_decoder_fuzz
+                SOURCES ${PROJECT_SOURCE_DIR}/components/acquisition/trigger_report_codec.cpp
+                        ${PROJECT_SOURCE_DIR}/components/acquisition/trigger_generator.cpp
+                        ${PROJECT_SOURCE_DIR}/components/acquisition/crc16.cpp)
 rsms_add_fuzzer(calibration_loader_fuzz SOURCES ${PROJECT_SOURCE_DIR}/components/estimation/calibration_file.cpp)
 rsms_add_fuzzer(target_loader_fuzz SOURCES ${PROJECT_SOURCE_DIR}/components/estimation/target_file.cpp)
 # The run and health configurations include headers of the DDS wire types (generated at build time).
@@ -44,5 +50,5 @@ rsms_add_fuzzer(health_config_loader_fuzz SOURCES ${PROJECT_SOURCE_DIR}/health/h
                 DEPS rsms_idl Boost::boost)
 
 # The targets fuzz/run builds and runs, in this order.
-add_custom_target(rsms_fuzzers DEPENDS frame_decoder_fuzz calibration_loader_fuzz target_loader_fuzz
-                                       run_config_loader_fuzz health_config_loader_fuzz)
+add_custom_target(rsms_fuzzers DEPENDS frame_decoder_fuzz trigger_report_decoder_fuzz calibration_loader_fuzz
+                                       target_loader_fuzz run_config_loader_fuzz health_config_loader_fuzz)
