@@ -32,7 +32,8 @@ import sys
 
 UNIT_NS = {"ns": 1.0, "us": 1e3, "ms": 1e6, "s": 1e9}
 
-# (stage, program, benchmark, time field, note, [(peer label, program, benchmark)]); the first peer is "the" peer.
+# (stage, program, benchmark, time field, note, [(peer label, program, benchmark[, ours])]); the first peer is "the"
+# peer. A peer with an `ours` benchmark is compared with that one of ours instead (e.g. thread for thread).
 STAGES = [
     ("Blob extraction (smart camera), 640 x 480 image, 8 disks", "rsms_blob_extraction_bench", "BM_Ours_Extract",
      "cpu_time", "SSE2 runs + union-find, area selection, saturation alarm",
@@ -88,8 +89,12 @@ STAGES = [
      [("bare SQLite SELECT of the same rows", "rsms_replay_bench", "BM_ReadRows_BareSqliteSelect")]),
     ("Reprocessing a recording, 20,000 samples", "rsms_replay_bench", "BM_Reprocess_Recording/workers:0", "real_time",
      "read + decode + estimate + compare, one estimating thread per hardware thread",
-     [("bare estimator on blobs in memory, one thread", "rsms_replay_bench", "BM_Reprocess_BareEstimatorInMemory"),
-      ("the same reprocessing with one estimating thread", "rsms_replay_bench", "BM_Reprocess_Recording/workers:1")]),
+     [("bare estimator on blobs in memory, one thread (ours: all hardware threads)", "rsms_replay_bench",
+       "BM_Reprocess_BareEstimatorInMemory"),
+      ("the same reprocessing with one estimating thread", "rsms_replay_bench", "BM_Reprocess_Recording/workers:1"),
+      # Thread for thread: our reprocessing on one estimating thread against the one-thread peer.
+      ("bare estimator, one thread, against ours on one estimating thread (thread for thread)", "rsms_replay_bench",
+       "BM_Reprocess_BareEstimatorInMemory", "BM_Reprocess_Recording/workers:1")]),
 ]
 
 # (title, program, ours family, peer label, peer family): benchmarks with a /N argument.
@@ -141,10 +146,14 @@ def stages_of(gb):
     for name, program, bench, field, note, peers in STAGES:
         ours = median_of(gb, program, bench, field)
         peer_rows = []
-        for label, peer_program, peer_bench in peers:
+        for label, peer_program, peer_bench, *against in peers:
             peer = median_of(gb, peer_program, peer_bench, field)
-            peer_rows.append({"name": label, "benchmark": f"{peer_program}/{peer_bench}", "median_ns": peer,
-                              "ratio": ours / peer if ours and peer else None})
+            mine = median_of(gb, program, against[0], field) if against else ours
+            row = {"name": label, "benchmark": f"{peer_program}/{peer_bench}", "median_ns": peer,
+                   "ratio": mine / peer if mine and peer else None}
+            if against:
+                row.update({"ours_benchmark": f"{program}/{against[0]}", "ours_median_ns": mine})
+            peer_rows.append(row)
         first = peer_rows[0] if peer_rows else {}
         stages.append({"name": name, "benchmark": f"{program}/{bench}", "time": field, "note": note,
                        "median_ns": ours, "p99_ns": None, "peer": first.get("name"),
@@ -364,18 +373,19 @@ def targets_of(stages, latency, chain=(), memory=None):
     """The numbers of issue 9 with pass or short."""
     out = []
 
-    def add(text, measured, ok, how):
+    def add(text, measured, ok, how, value=None, unit=""):
+        # value/unit: the judged number, for the spread over runs (spread_over_runs).
         out.append({"target": text, "measured": measured, "status": None if ok is None else ("pass" if ok else "short"),
-                    "from": how})
+                    "from": how, "value": value, "unit": unit})
 
     est = find(stages, "rsms_sample_estimation_bench/BM_SampleEstimate_Rsms")
     v = est["median_ns"] if est else None
     add("Estimation per stereo sample <= 5 us median", f"{v / 1e3:.2f} us" if v else "not measured",
-        v <= 5000 if v else None, "BM_SampleEstimate_Rsms")
+        v <= 5000 if v else None, "BM_SampleEstimate_Rsms", v / 1e3 if v else None, "us")
     blob = find(stages, "rsms_blob_extraction_bench/BM_Ours_Extract")
     v = blob["median_ns"] if blob else None
     add("Blob extraction <= 50 us per 640 x 480 image", f"{v / 1e3:.1f} us" if v else "not measured",
-        v <= 50000 if v else None, "BM_Ours_Extract")
+        v <= 50000 if v else None, "BM_Ours_Extract", v / 1e3 if v else None, "us")
     if blob and v:
         paths = [p for p in blob["peers"] if not p["name"].startswith("cv::threshold alone")]
         slowest_ratio = max((p["ratio"] for p in paths if p["ratio"]), default=None)
@@ -386,12 +396,14 @@ def targets_of(stages, latency, chain=(), memory=None):
         rec = find(stages, f"rsms_sample_estimation_bench/{bench}")
         v = rec["median_ns"] if rec else None
         add(f"7-of-8 recovery, one {what} disk, <= 50 us median (issue 3 budget)",
-            f"{v / 1e3:.1f} us" if v else "not measured", v <= 50000 if v else None, bench)
+            f"{v / 1e3:.1f} us" if v else "not measured", v <= 50000 if v else None, bench, v / 1e3 if v else None,
+            "us")
     dec = find(stages, "rsms_acquisition_bench/BM_DecodeFrames")
     v = dec["median_ns"] if dec else None
     rate = 1000.0 / (v * 1e-9) if v else None
     add("Frame decoding >= 5 M frames/s", f"{rate / 1e6:.1f} M frames/s" if rate else "not measured",
-        rate >= 5e6 if rate else None, "BM_DecodeFrames (1000 frames per iteration)")
+        rate >= 5e6 if rate else None, "BM_DecodeFrames (1000 frames per iteration)", rate / 1e6 if rate else None,
+        "M frames/s")
     two = next((s for s in latency if s["mode"] == "two-process"), None)
     # The target is judged on the airborne configuration (SCHED_FIFO) when it was measured; the normal
     # scheduler's figure is shown beside it.
@@ -403,30 +415,34 @@ def targets_of(stages, latency, chain=(), memory=None):
         how = "SCHED_FIFO 50, as deployed" if run["mode"].endswith("realtime") else "normal scheduler"
         add(f"End-to-end host latency p99 <= 0.3 ms across processes (frame bytes read -> BladeState; {how})",
             f"{i6['p99_ns'] / 1e3:.0f} us (p50 {i6['p50_ns'] / 1e3:.0f} us)", i6["p99_ns"] <= 300000 and complete,
-            run["benchmark"])
+            run["benchmark"], i6["p99_ns"] / 1e3, "us")
         add(f"... within 3x of Fast DDS's bare one-way p99 for the same message (BladeState; {how})",
             f"{i6['ratio_p99']:.2f} x (bare p99 {i6['bare_p99_ns'] / 1e3:.0f} us)",
-            i6["ratio_p99"] <= 3.0 and complete, run["benchmark"])
+            i6["ratio_p99"] <= 3.0 and complete, run["benchmark"], i6["ratio_p99"], "x")
     if two:
         complete = two["received"] == two["measured"] and two["peer_received"] == two["measured"]
         add("Pty bytes written -> StereoCentroids p99 <= 0.3 ms across processes", f"{two['p99_ns'] / 1e3:.0f} us",
-            two["p99_ns"] <= 300000 and complete, "rsms_e2e_latency --mode two-process")
+            two["p99_ns"] <= 300000 and complete, "rsms_e2e_latency --mode two-process", two["p99_ns"] / 1e3, "us")
         add("... within 3x of Fast DDS's bare one-way p99 for the same message",
             f"{two['ratio']:.2f} x (bare p99 {two['peer_p99_ns'] / 1e3:.0f} us)", two["ratio"] <= 3.0 and complete,
-            "rsms_e2e_latency --mode two-process")
+            "rsms_e2e_latency --mode two-process", two["ratio"], "x")
     else:
         add("End-to-end host latency p99 <= 0.3 ms across processes", "not measured", None, "rsms_e2e_latency")
     five = next((r for r in chain if r["blades"] == 5 and r["rate_hz"] == 35), None)
     if five and five["core_percent_per_blade"] is not None:
         total = 5 * five["core_percent_per_blade"]
-        add("Five blades at 35 Hz each use < 2 % of one core (acquisition + estimation)",
+        # What the figure leaves out, in the row itself: the tool measures its one thread's CPU clock.
+        add("Five blades at 35 Hz each use < 2 % of one core (the acquisition + estimation thread only: without "
+            "the DDS writes, the simulated cameras and the other threads of rsms run)",
             f"{total:.2f} % of one core for all five", total < 2.0 and five["passed"],
-            "rsms_acquisition_throughput --estimate --blades 5 --rate 35")
+            "rsms_acquisition_throughput --estimate --blades 5 --rate 35", total, "%")
     rep = find(stages, "rsms_replay_bench/BM_Reprocess_Recording/workers:0")
     v = rep["median_ns"] if rep else None
     rate = 20000 / (v * 1e-9) if v else None  # the bench's recording holds 20,000 samples
-    add("Replay reprocessing >= 200,000 samples/s", f"{rate / 1e3:,.0f} k samples/s" if rate else "not measured",
-        rate >= 2e5 if rate else None, "BM_Reprocess_Recording/workers:0 (20,000 samples)")
+    add("Replay reprocessing >= 200,000 samples/s (one estimating thread per hardware thread)",
+        f"{rate / 1e3:,.0f} k samples/s" if rate else "not measured",
+        rate >= 2e5 if rate else None, "BM_Reprocess_Recording/workers:0 (20,000 samples)",
+        rate / 1e3 if rate else None, "k samples/s")
     if memory and memory["growth_after_60s_kb"] is not None:
         full = memory["duration_s"] >= 595
         add("Memory of `rsms run` over 10 minutes: peak, and flat (< 1 MiB growth after the first minute)",
@@ -434,7 +450,7 @@ def targets_of(stages, latency, chain=(), memory=None):
             f"{memory['duration_s']} s (slope {memory['slope_after_60s_kb_per_min'] or 0:+.1f} kB/min)",
             memory["growth_after_60s_kb"] < FLAT_GROWTH_KB if full else None,
             f"rsms run --duration {memory['duration_s']}, VmRSS every 5 s"
-            + ("" if full else " (shorter than 10 min: not judged)"))
+            + ("" if full else " (shorter than 10 min: not judged)"), memory["growth_after_60s_kb"], "kB growth")
     else:
         add("Memory of `rsms run` over 10 minutes: peak, and flat", "not measured", None, "rsms run (bench/run)")
     return out
@@ -475,7 +491,7 @@ def figures_of(results):
         times(s["benchmark"], s["median_ns"], real)
         for p in s["peers"]:
             times(p["benchmark"], p["median_ns"], real)
-            put(f"{s['benchmark']}.ratio/{p['benchmark']}", p["ratio"])
+            put(f"{p.get('ours_benchmark', s['benchmark'])}.ratio/{p['benchmark']}", p["ratio"])
     dec = find(results["stages"], "rsms_acquisition_bench/BM_DecodeFrames")
     if dec and dec["median_ns"]:
         put("rsms_acquisition_bench/BM_DecodeFrames.frames_per_s_m", 1000.0 / (dec["median_ns"] * 1e-9) / 1e6,
@@ -507,6 +523,26 @@ def figures_of(results):
     put("targets.not_measured", sum(1 for t in targets if t["status"] is None))
     put("run.wall_s", results["run"].get("wall_s") or None, "s")
     return out
+
+
+def spread_over_runs(targets, history):
+    """Each target judged differently in this run and the earlier ones (--history: their results.json) gets the
+    spread of its number over the runs, so a target met in one run and missed in another shows both."""
+    for t in targets:
+        if t.get("value") is None:
+            continue
+        runs = [(t["value"], t["status"])]
+        for h in history:
+            old = next((o for o in h.get("targets", []) if o.get("target") == t["target"]), None)
+            if old and old.get("value") is not None and old.get("status"):
+                runs.append((old["value"], old["status"]))
+        if len({status for _, status in runs}) > 1:
+            values = [v for v, _ in runs]
+            met = sum(1 for _, status in runs if status == "pass")
+            t["spread"] = {"runs": len(runs), "met": met, "min": min(values), "max": max(values)}
+            t["measured"] += (f"; over {len(runs)} runs {min(values):.3g}-{max(values):.3g} {t['unit']}, "
+                              f"met in {met} of {len(runs)}")
+    return targets
 
 
 def us(ns, digits=2):
@@ -556,7 +592,7 @@ def markdown(results, quick, wall_s, results_path):
             lines.append(f"| {s['name']} | {us(s['median_ns'])} | — | — | — | {note} |")
         for i, p in enumerate(s["peers"]):
             name = s["name"] if i == 0 else "″"
-            ours = us(s["median_ns"]) if i == 0 else ""
+            ours = us(s["median_ns"]) if i == 0 else us(p["ours_median_ns"]) if "ours_benchmark" in p else ""
             lines.append(f"| {name} | {ours} | {p['name']} | {us(p['median_ns'])} | "
                          f"{p['ratio']:.2f} ({faster(p['ratio'])}) | {note if i == 0 else ''} |" if p["ratio"] else
                          f"| {name} | {ours} | {p['name']} | {us(p['median_ns'])} | — | {note if i == 0 else ''} |")
@@ -682,6 +718,9 @@ def main():
     ap.add_argument("--commit", help="the git revision the run built (bench/run: HEAD before the build)")
     ap.add_argument("--tree-modified", type=int, choices=(0, 1),
                     help="1: the tracked files differed from --commit when it was built (+dirty)")
+    ap.add_argument("--history", type=pathlib.Path, action="append", default=[],
+                    help="an earlier run's results.json (repeat): a target met in one run and missed in another "
+                         "shows its spread over the runs")
     ap.add_argument("--note", default="", help="anything a reader of the run must know (kept in run.note)")
     args = ap.parse_args()
 
@@ -704,7 +743,14 @@ def main():
         "chain_scaling": chain_scaling_of(args.raw),
         "memory": memory_of(args.raw),
     }
-    results["targets"] = targets_of(stages, latency, results["chain_scaling"], results["memory"])
+    history = []
+    for h in args.history:
+        try:
+            history.append(json.loads(h.read_text()))
+        except (OSError, json.JSONDecodeError) as e:
+            print(f"summarize.py: --history {h}: {e}", file=sys.stderr)
+    results["targets"] = spread_over_runs(
+        targets_of(stages, latency, results["chain_scaling"], results["memory"]), history)
     m = results["machine"]
     results["run"].update({
         "id": args.run_id or f"bench-{m['date'][:10]}",

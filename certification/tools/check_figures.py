@@ -293,7 +293,7 @@ def main(argv):
     ap.add_argument("--root", type=pathlib.Path, default=pathlib.Path(__file__).resolve().parents[2])
     ap.add_argument("--complete", action="store_true",
                     help="the package: unsourced figures and unchecked commits fail too")
-    ap.add_argument("--quiet", action="store_true")
+    ap.add_argument("--quiet", action="store_true", help="print the errors only")
     args = ap.parse_args(argv)
     root = args.root.resolve()
     report = Report(args.complete)
@@ -304,9 +304,9 @@ def main(argv):
         except (OSError, UnicodeDecodeError) as e:
             report.error(path.relative_to(root), f"unreadable: {e}")
     check_records(root, runs, report)
-    for n in report.notes:
+    for n in [] if args.quiet else report.notes:
         print(f"check_figures: note: {n}")
-    for u in report.unsourced:
+    for u in [] if args.quiet else report.unsourced:
         print(f"check_figures: unsourced: {u}")
     for e in report.errors:
         print(f"check_figures: error: {e}", file=sys.stderr)

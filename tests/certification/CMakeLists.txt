@@ -17,5 +17,6 @@ rsms_add_test(rsms_figure_checker_tests SOURCES figure_checker_test.cpp DEPS)
 target_compile_definitions(rsms_figure_checker_tests PRIVATE
   RSMS_FIGURE_CHECKER_PATH="${PROJECT_SOURCE_DIR}/certification/tools/check_figures.py"
   RSMS_SOURCE_ROOT="${PROJECT_SOURCE_DIR}"
+  RSMS_SUMMARIZE_PATH="${PROJECT_SOURCE_DIR}/bench/summarize.py"
   RSMS_GIT="${GIT_EXECUTABLE}"
   RSMS_PYTHON="${Python3_EXECUTABLE}")

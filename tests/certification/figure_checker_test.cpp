@@ -186,3 +186,77 @@ TEST(FigureChecker, EveryFigureOfTheRealTreeMatchesItsResultsFile) {
   const auto r = rsms::test::run_process(RSMS_PYTHON, {RSMS_FIGURE_CHECKER_PATH, "--root", RSMS_SOURCE_ROOT});
   EXPECT_EQ(r.exit_code, 0) << r.output;
 }
+
+namespace {
+
+// One Google Benchmark median as bench/run's JSON holds it.
+std::string gbench_median(const std::string& name, double cpu, double real, const std::string& unit) {
+  return "{\"name\": \"" + name + "_median\", \"run_name\": \"" + name +
+         "\", \"run_type\": \"aggregate\", \"aggregate_name\": \"median\", \"repetitions\": 5, \"cpu_time\": " +
+         std::to_string(cpu) + ", \"real_time\": " + std::to_string(real) + ", \"time_unit\": \"" + unit + "\"}";
+}
+
+}  // namespace
+
+// bench/summarize.py writes the run and its figures in the form the checker resolves, from raw outputs saved here
+// (no benchmark runs): a results.json at a commit of the history is a results file as it is. Its tables say what
+// a figure leaves out, compare the reprocessing peer thread for thread, and show the spread of a target met in one
+// run and missed in another.
+TEST_F(FigureTree, SummarizeWritesAResultsFileTheCheckerResolvesAndTablesThatSayWhatTheyCompare) {
+  RSMS_VERIFIES("HLR-EVD-001", "LLR-CERT-020");
+  const fs::path raw = root_ / "raw";
+  write_text_file(raw / "rsms_blob_extraction_bench.json",
+                  "{\"context\": {}, \"benchmarks\": [" + gbench_median("BM_Ours_Extract", 10.62, 15.0, "us") + "]}");
+  write_text_file(raw / "rsms_replay_bench.json",
+                  "{\"context\": {}, \"benchmarks\": [" +
+                      gbench_median("BM_Reprocess_Recording/workers:0/real_time", 7.0, 135.0, "ms") + ", " +
+                      gbench_median("BM_Reprocess_Recording/workers:1/real_time", 6.6, 146.0, "ms") + ", " +
+                      gbench_median("BM_Reprocess_BareEstimatorInMemory/real_time", 61.0, 73.0, "ms") + "]}");
+  write_text_file(raw / "chain_b5_r35.txt",
+                  "measured window: triggers 525, samples 525, paired 525 -> 35 paired stereo frames/s per blade\n"
+                  "whole run: triggers 615, paired 615, MISSING 0\nestimation on the same thread: 525 of 525 samples "
+                  "VALID in the window\nacquisition thread: 0.01 s CPU in 3.00 s wall = 0 % of one core (24.2 us per "
+                  "stereo frame)\nper blade: 0.085 % of one core\nPASSED: 35 stereo frames/s per blade, loss 0\n");
+  // An earlier run in which reprocessing met its target.
+  write_text_file(root_ / "earlier.json",
+                  "{\"targets\": [{\"target\": \"Replay reprocessing >= 200,000 samples/s (one estimating thread per "
+                  "hardware thread)\", \"status\": \"pass\", \"value\": 288.0, \"unit\": \"k samples/s\"}]}");
+  const fs::path results = root_ / "certification/results/bench-2026-12-23.json";
+  const auto s = rsms::test::run_process(RSMS_PYTHON, {RSMS_SUMMARIZE_PATH,
+                                                       "--root",
+                                                       root_.string(),
+                                                       "--build-dir",
+                                                       (root_ / "build").string(),
+                                                       "--raw",
+                                                       raw.string(),
+                                                       "--results",
+                                                       results.string(),
+                                                       "--markdown",
+                                                       (root_ / "BENCHMARKS.md").string(),
+                                                       "--run-id",
+                                                       "bench-2026-12-23",
+                                                       "--command",
+                                                       "bench/run",
+                                                       "--commit",
+                                                       commit_,
+                                                       "--tree-modified",
+                                                       "0",
+                                                       "--history",
+                                                       (root_ / "earlier.json").string()});
+  ASSERT_EQ(s.exit_code, 0) << s.output;
+  records(
+      "LLR-CAM-007,reviews.md#x,pass,\"10.6 us [bench-2026-12-23#rsms_blob_extraction_bench/"
+      "BM_Ours_Extract.median_us], reprocessing 148,000 samples/s [bench-2026-12-23#rsms_replay_bench/"
+      "BM_Reprocess_Recording/workers:0.samples_per_s].\"\n");
+  auto r = check();
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  const std::string md = rsms::test::read_text_file((root_ / "BENCHMARKS.md").string());
+  EXPECT_NE(md.find("git " + commit_.substr(0, 12) + ";"), std::string::npos) << md;
+  EXPECT_NE(md.find("the acquisition + estimation thread only: without the DDS writes"), std::string::npos) << md;
+  EXPECT_NE(md.find("| ″ | 146,000 | bare estimator, one thread, against ours on one estimating thread (thread for "
+                    "thread) | 73,000 | 2.00 (2.0x slower) |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("148 k samples/s; over 2 runs 148-288 k samples/s, met in 1 of 2 | short"), std::string::npos)
+      << md;
+}
