@@ -13,16 +13,17 @@ endif()
 # instrumentation and the sanitizers (the project libraries of this tree are built without them).
 set(rsms_fuzz_sanitizers -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
 
-# What several fuzzers share: the input file and the estimation library's FileStorage reader and errors.
+# What several fuzzers share: the input file, platform/config's YAML reader and errors (yaml-cpp itself is the
+# system library, not instrumented), the estimation library's FileStorage writer.
 add_library(rsms_fuzz_support STATIC
   fuzz_input_file.cpp
-  ${PROJECT_SOURCE_DIR}/components/estimation/config_error.cpp
-  ${PROJECT_SOURCE_DIR}/components/estimation/file_storage_reader.cpp
-  ${PROJECT_SOURCE_DIR}/components/estimation/yaml_subset.cpp
+  ${PROJECT_SOURCE_DIR}/platform/config/config_error.cpp
+  ${PROJECT_SOURCE_DIR}/platform/config/yaml_file.cpp
+  ${PROJECT_SOURCE_DIR}/components/estimation/file_storage_writer.cpp
   ${PROJECT_SOURCE_DIR}/components/estimation/target_model.cpp)
 target_include_directories(rsms_fuzz_support PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(rsms_fuzz_support PRIVATE -fsanitize=fuzzer-no-link ${rsms_fuzz_sanitizers})
-target_link_libraries(rsms_fuzz_support PUBLIC Eigen3::Eigen opencv_core PRIVATE rsms_project_options)
+target_link_libraries(rsms_fuzz_support PUBLIC Eigen3::Eigen opencv_core yaml-cpp PRIVATE rsms_project_options)
 
 # rsms_add_fuzzer(name SOURCES ... [DEPS ...]): one libFuzzer executable, fuzz/<name>.cpp plus the sources
 # under test.

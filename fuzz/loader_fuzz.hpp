@@ -8,8 +8,8 @@
 #include <cstdint>
 #include <optional>
 
-#include "components/estimation/config_error.hpp"
 #include "fuzz/fuzz_input_file.hpp"
+#include "platform/config/config_error.hpp"
 
 namespace rsms::fuzz {
 
@@ -21,7 +21,7 @@ int fuzz_loader(const std::uint8_t* data, std::size_t size, Load load, Check che
   std::optional<decltype(load(input.path()))> value;
   try {
     value.emplace(load(input.path()));
-  } catch (const estimation::ConfigError&) {
+  } catch (const config::ConfigError&) {
     return 0;
   }
   check(*value, scratch);  // outside the try: a ConfigError on reading back what a save wrote is a finding

@@ -5,9 +5,9 @@ rsms_add_library(rsms_health SOURCES window_health.cpp writer_liveliness.cpp pin
                  rate_monitors.cpp bus_monitor.cpp event_log.cpp external_watchdog.cpp health_assessor.cpp DEPS)
 rsms_add_library(rsms_health_component SOURCES health_component.cpp
                  DEPS rsms_health rsms_platform_dds rsms_platform_runtime)
-# The configuration of the health monitoring: every key with unit, default, bounds (YAML through the estimation
-# library's FileStorage reader: one way to report a bad key in every configuration file).
-rsms_add_library(rsms_health_config SOURCES health_config.cpp DEPS rsms_health_component rsms_estimation)
+# The configuration of the health monitoring: every key with unit, default, bounds (YAML through platform/config: one
+# way to declare and report a key in every configuration file).
+rsms_add_library(rsms_health_config SOURCES health_config.cpp DEPS rsms_health_component rsms_platform_config)
 # The acquisition component's counters as the health component's fast signal (rsms run, rsms acquisition).
 rsms_add_library(rsms_health_acquisition SOURCES acquisition_reader.cpp
                  DEPS rsms_health_component rsms_acquisition_component)

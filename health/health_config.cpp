@@ -5,15 +5,15 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "components/estimation/config_error.hpp"
-#include "components/estimation/file_storage_reader.hpp"
+#include "platform/config/config_error.hpp"
+#include "platform/config/yaml_file.hpp"
 
 namespace rsms::health {
 
 namespace {
 
-using estimation::ConfigError;
-using estimation::format_number;
+using config::ConfigError;
+using config::format_number;
 
 constexpr std::array kParameters{
     HealthParameter{"window_s", "s", 1.0, 0.1, 60.0,
@@ -174,7 +174,7 @@ void check_ordered(const HealthConfig& config, const std::string& source) {
 }
 
 HealthConfig load_health_config(const std::string& path) {
-  const estimation::FileStorageReader file(path);
+  const config::YamlFile file(path);
   HealthConfig config;
   for (const std::string& key : file.keys()) {
     if (find(key) == nullptr) {

@@ -37,12 +37,12 @@ class HealthConfig {
   std::map<std::string, double, std::less<>> values_;
 };
 
-// Throws estimation::ConfigError naming `source` and the pair when a warn (or lower) key is above its fatal (or
+// Throws config::ConfigError naming `source` and the pair when a warn (or lower) key is above its fatal (or
 // upper) key: loss_degraded_fraction / loss_failed_fraction, ping_*_warn_s / ping_*_fatal_s, ...
 void check_ordered(const HealthConfig& config, const std::string& source);
 
-// Reads `path` (OpenCV FileStorage YAML, keys of health_parameters()), on top of the defaults. Throws
-// estimation::ConfigError naming the file, key, value and bound.
+// Reads `path` (YAML, platform/config; keys of health_parameters()), on top of the defaults. Throws
+// config::ConfigError naming the file, key, value and bound.
 HealthConfig load_health_config(const std::string& path);
 
 // The table as text: key, unit, default, min, max, description (for --print-config).

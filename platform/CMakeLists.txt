@@ -2,3 +2,4 @@
 add_subdirectory(dds)
 add_subdirectory(runtime)
 add_subdirectory(links)
+add_subdirectory(config)

@@ -1,22 +1,20 @@
 #include "simulation/fault_plan.hpp"
 
-#include <opencv2/core.hpp>
-
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <set>
 #include <sstream>
 
-#include "components/estimation/config_error.hpp"
-#include "components/estimation/file_storage_reader.hpp"
+#include "platform/config/config_error.hpp"
+#include "platform/config/yaml_file.hpp"
 
 namespace rsms::simulation {
 
 namespace {
 
-using estimation::ConfigError;
-using estimation::format_number;
+using config::ConfigError;
+using config::format_number;
 
 struct KindName {
   FaultKind kind;
@@ -67,7 +65,7 @@ std::set<std::string> keys_of(FaultKind k) {
 // Reads fault i of the file; every error names faults[i].key.
 class FaultReader {
  public:
-  FaultReader(const std::string& path, const cv::FileNode& node, std::size_t index)
+  FaultReader(const std::string& path, const config::YamlNode& node, std::size_t index)
       : path_(path), node_(node), prefix_("faults[" + std::to_string(index) + "].") {}
 
   [[noreturn]] void fail(const std::string& key, const std::string& problem, const std::string& value,
@@ -76,27 +74,27 @@ class FaultReader {
   }
 
   std::string text(const std::string& key, const std::string& fallback) const {
-    const cv::FileNode n = node_[key];
-    if (n.empty()) return fallback;
-    if (!n.isString()) fail(key, "is not a text", "", "a text");
-    return static_cast<std::string>(n);
+    const config::YamlNode n = node_[key];
+    if (n.absent()) return fallback;
+    if (!n.is_text()) fail(key, "is not a text", "", "a text");
+    return n.text();
   }
 
   double number(const std::string& key, double fallback, double min, double max) const {
-    const cv::FileNode n = node_[key];
-    if (n.empty()) return fallback;
-    if (!n.isReal() && !n.isInt()) fail(key, "is not a number", "", "a number");
-    const double v = static_cast<double>(n);
+    const config::YamlNode n = node_[key];
+    if (n.absent()) return fallback;
+    if (!n.is_number()) fail(key, "is not a number", "", "a number");
+    const double v = n.number();
     if (!std::isfinite(v) || v < min || v > max)
       fail(key, "is out of range", format_number(v), "[" + format_number(min) + ", " + format_number(max) + "]");
     return v;
   }
 
-  const cv::FileNode& node() const { return node_; }
+  const config::YamlNode& node() const { return node_; }
 
  private:
   const std::string& path_;
-  cv::FileNode node_;
+  config::YamlNode node_;
   std::string prefix_;
 };
 
@@ -115,19 +113,19 @@ double default_rate(FaultKind k) {
   }
 }
 
-Fault read_fault(const std::string& path, const cv::FileNode& node, std::size_t index) {
+Fault read_fault(const std::string& path, const config::YamlNode& node, std::size_t index) {
   const FaultReader r(path, node, index);
-  if (!node.isMap()) r.fail("", "is not a map", "", "a map of the keys in simulation/docs/faults.md");
+  if (!node.is_map()) r.fail("", "is not a map", "", "a map of the keys in simulation/docs/faults.md");
   const std::string kind_text = r.text("kind", "");
   if (kind_text.empty()) r.fail("kind", "is missing", "", "one of " + kind_list());
   const auto kind = parse_fault_kind(kind_text);
   if (!kind) r.fail("kind", "is not a fault kind", kind_text, "one of " + kind_list());
   const std::set<std::string> allowed = keys_of(*kind);
-  for (const auto& child : node) {
-    if (allowed.count(child.name()) == 0) {
+  for (const std::string& child : node.keys()) {
+    if (allowed.count(child) == 0) {
       std::string list;
       for (const auto& k : allowed) list += (list.empty() ? "" : ", ") + k;
-      r.fail(child.name(), "is not a key of a " + kind_text + " fault", "", "one of " + list);
+      r.fail(child, "is not a key of a " + kind_text + " fault", "", "one of " + list);
     }
   }
   Fault f;
@@ -156,7 +154,7 @@ Fault read_fault(const std::string& path, const cv::FileNode& node, std::size_t 
     f.sun = parse_sun_position(pos);
   }
   if (changes_speed(f.kind)) {
-    if (node["rpm_percent"].empty()) r.fail("rpm_percent", "is missing", "", "a number in [50, 150]");
+    if (node["rpm_percent"].absent()) r.fail("rpm_percent", "is missing", "", "a number in [50, 150]");
     f.rpm_percent = r.number("rpm_percent", 100.0, 50.0, 150.0);
   }
   if (f.kind == FaultKind::kEstimationKilled) {
@@ -186,19 +184,19 @@ bool is_rig_fault(FaultKind kind) {
 }
 
 FaultPlan load_fault_plan(const std::string& path) {
-  cv::FileStorage fs = estimation::open_for_reading(path, "period_s and faults");
-  for (const auto& node : fs.root()) {
-    if (node.name() != "period_s" && node.name() != "faults")
-      throw ConfigError(path, node.name(), "is not a key of a fault plan", "", "period_s or faults");
+  const config::YamlFile fs = config::read_map_file(path, "period_s and faults");
+  for (const std::string& name : fs.keys()) {
+    if (name != "period_s" && name != "faults")
+      throw ConfigError(path, name, "is not a key of a fault plan", "", "period_s or faults");
   }
-  const cv::FileNode list = fs["faults"];
-  if (list.empty() || !list.isSeq() || list.size() == 0)
+  const config::YamlNode list = fs["faults"];
+  if (!list.is_sequence() || list.size() == 0)
     throw ConfigError(path, "faults", "is missing or empty", "", "a list of at least one fault");
   if (list.size() > 256) throw ConfigError(path, "faults", "has too many faults", std::to_string(list.size()), "256");
   FaultPlan plan;
   std::set<std::string> names;
   for (std::size_t i = 0; i < list.size(); ++i) {
-    plan.faults.push_back(read_fault(path, list[static_cast<int>(i)], i));
+    plan.faults.push_back(read_fault(path, list[i], i));
     if (!names.insert(plan.faults.back().name).second)
       throw ConfigError(path, "faults[" + std::to_string(i) + "].name", "is not unique", plan.faults.back().name,
                         "a name no other fault has");
@@ -206,9 +204,9 @@ FaultPlan load_fault_plan(const std::string& path) {
   double last_end = 0.0;
   for (const auto& f : plan.faults) last_end = std::max(last_end, f.end_s());
   plan.period_s = last_end + 2.0;
-  if (const cv::FileNode p = fs["period_s"]; !p.empty()) {
-    if (!p.isReal() && !p.isInt()) throw ConfigError(path, "period_s", "is not a number", "", "a number");
-    const double v = static_cast<double>(p);
+  if (const config::YamlNode p = fs["period_s"]; !p.absent()) {
+    if (!p.is_number()) throw ConfigError(path, "period_s", "is not a number", "", "a number");
+    const double v = p.number();
     if (!std::isfinite(v) || v < last_end || v > 86400.0)
       throw ConfigError(path, "period_s", "is out of range", format_number(v),
                         "[" + format_number(last_end) + " (the last fault's end), 86400]");

@@ -5,7 +5,7 @@
 // "with all faults active" this way). Pure: the file is parsed into values; what a fault does is applied by the
 // virtual rig (projected_blob_source, simulated_camera, rotor_pulse_source) and by `rsms campaign`.
 //
-// File format (cv::FileStorage YAML; every key with its unit, default and bounds in simulation/docs/faults.md):
+// File format (YAML read by platform/config; every key with its unit, default and bounds in simulation/docs/faults.md):
 //   %YAML:1.0
 //   period_s: 60
 //   faults:
@@ -68,7 +68,7 @@ struct FaultPlan {
   std::vector<Fault> faults;
 };
 
-// Reads and validates `path`; throws estimation::ConfigError naming the file, the key (faults[i].key), the
+// Reads and validates `path`; throws config::ConfigError naming the file, the key (faults[i].key), the
 // value and the bound. Faults of one kind that change the rotor speed must not overlap.
 FaultPlan load_fault_plan(const std::string& path);
 

@@ -9,7 +9,7 @@
 #include <random>
 #include <stdexcept>
 
-#include "components/estimation/file_storage_reader.hpp"
+#include "platform/config/yaml_file.hpp"
 #include "simulation/centroid_projector.hpp"
 
 namespace rsms::simulation {
@@ -31,29 +31,30 @@ std::string num(double v) {
   return buf;
 }
 
-double read_number(const cv::FileStorage& fs, const std::string& path, const std::string& key, double lo, double hi) {
-  const cv::FileNode node = fs[key];
-  if (node.empty() || (!node.isReal() && !node.isInt())) fail(path, key, "missing or not a number");
-  const double v = static_cast<double>(node);
+double read_number(const config::YamlFile& fs, const std::string& path, const std::string& key, double lo, double hi) {
+  const config::YamlNode node = fs[key];
+  if (node.absent() || !node.is_number()) fail(path, key, "missing or not a number");
+  const double v = node.number();
   if (!std::isfinite(v) || v < lo || v > hi) {
     fail(path, key, "value " + num(v) + " outside [" + num(lo) + ", " + num(hi) + "]");
   }
   return v;
 }
 
-std::vector<double> read_list(const cv::FileStorage& fs, const std::string& path, const std::string& key,
+std::vector<double> read_list(const config::YamlFile& fs, const std::string& path, const std::string& key,
                               std::size_t size_multiple, std::size_t max_size, double lo, double hi) {
-  const cv::FileNode node = fs[key];
-  if (node.empty() || !node.isSeq() || node.size() == 0 || node.size() % size_multiple != 0 || node.size() > max_size) {
+  const config::YamlNode node = fs[key];
+  if (node.absent() || !node.is_sequence() || node.size() == 0 || node.size() % size_multiple != 0 ||
+      node.size() > max_size) {
     fail(path, key,
          size_multiple == max_size ? "missing or not a list of " + std::to_string(max_size) + " numbers"
                                    : "missing or not a list of " + std::to_string(size_multiple) +
                                          "k numbers (k >= 1, " + std::to_string(max_size) + " at most)");
   }
   std::vector<double> out;
-  for (const auto& item : node) {
-    if (!item.isReal() && !item.isInt()) fail(path, key, "an element is not a number");
-    const double v = static_cast<double>(item);
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    if (!node[i].is_number()) fail(path, key, "an element is not a number");
+    const double v = node[i].number();
     if (!std::isfinite(v) || v < lo || v > hi) {
       fail(path, key, "value " + num(v) + " outside [" + num(lo) + ", " + num(hi) + "]");
     }
@@ -62,12 +63,12 @@ std::vector<double> read_list(const cv::FileStorage& fs, const std::string& path
   return out;
 }
 
-Eigen::Vector3d read_vec3(const cv::FileStorage& fs, const std::string& path, const std::string& key, double bound) {
+Eigen::Vector3d read_vec3(const config::YamlFile& fs, const std::string& path, const std::string& key, double bound) {
   const auto v = read_list(fs, path, key, 3, 3, -bound, bound);
   return {v[0], v[1], v[2]};
 }
 
-Eigen::Vector2d read_vec2(const cv::FileStorage& fs, const std::string& path, const std::string& key, double lo,
+Eigen::Vector2d read_vec2(const config::YamlFile& fs, const std::string& path, const std::string& key, double lo,
                           double hi) {
   const auto v = read_list(fs, path, key, 2, 2, lo, hi);
   return {v[0], v[1]};
@@ -130,7 +131,7 @@ std::string_view sun_position_name(SunPosition sun) {
 }
 
 RenderConfig load_render_config(const std::string& path) {
-  const cv::FileStorage fs = estimation::open_for_reading(path, "the render configuration keys (simulation/docs)");
+  const config::YamlFile fs = config::read_map_file(path, "the render configuration keys (simulation/docs)");
   RenderConfig c;
   const auto leds = read_list(fs, path, "led_positions_hub_mm", 3, 48, -1000.0, 1000.0);
   for (std::size_t i = 0; i < leds.size(); i += 3)

@@ -1,13 +1,11 @@
 #include "simulation/virtual_installation.hpp"
 
-#include <opencv2/core.hpp>
-
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
 #include <vector>
 
-#include "components/estimation/file_storage_reader.hpp"
+#include "platform/config/yaml_file.hpp"
 
 namespace rsms::simulation {
 namespace {
@@ -16,25 +14,25 @@ namespace {
   throw std::runtime_error(path + ": " + key + ": " + what);
 }
 
-double read_number(const cv::FileStorage& fs, const std::string& path, const std::string& key, double lo, double hi) {
-  const cv::FileNode node = fs[key];
-  if (node.empty() || (!node.isReal() && !node.isInt())) fail(path, key, "missing or not a number");
-  const double v = static_cast<double>(node);
+double read_number(const config::YamlFile& fs, const std::string& path, const std::string& key, double lo, double hi) {
+  const config::YamlNode node = fs[key];
+  if (node.absent() || !node.is_number()) fail(path, key, "missing or not a number");
+  const double v = node.number();
   if (!std::isfinite(v) || v < lo || v > hi) {
     fail(path, key, "value " + std::to_string(v) + " outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
   }
   return v;
 }
 
-std::vector<double> read_vector(const cv::FileStorage& fs, const std::string& path, const std::string& key,
+std::vector<double> read_vector(const config::YamlFile& fs, const std::string& path, const std::string& key,
                                 std::size_t size, double bound) {
-  const cv::FileNode node = fs[key];
-  if (node.empty() || !node.isSeq() || node.size() != size) {
+  const config::YamlNode node = fs[key];
+  if (node.absent() || !node.is_sequence() || node.size() != size) {
     fail(path, key, "missing or not a list of " + std::to_string(size) + " numbers");
   }
   std::vector<double> out;
-  for (const auto& item : node) {
-    const double v = static_cast<double>(item);
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    const double v = node[i].number();
     if (!std::isfinite(v) || std::abs(v) > bound) {
       fail(path, key, "value " + std::to_string(v) + " is not finite or exceeds |" + std::to_string(bound) + "|");
     }
@@ -43,18 +41,18 @@ std::vector<double> read_vector(const cv::FileStorage& fs, const std::string& pa
   return out;
 }
 
-Eigen::Vector3d read_vec3(const cv::FileStorage& fs, const std::string& path, const std::string& key) {
+Eigen::Vector3d read_vec3(const config::YamlFile& fs, const std::string& path, const std::string& key) {
   const auto v = read_vector(fs, path, key, 3, 1e4);
   return {v[0], v[1], v[2]};
 }
 
-Eigen::Vector3d read_unit(const cv::FileStorage& fs, const std::string& path, const std::string& key) {
+Eigen::Vector3d read_unit(const config::YamlFile& fs, const std::string& path, const std::string& key) {
   const Eigen::Vector3d v = read_vec3(fs, path, key);
   if (std::abs(v.norm() - 1.0) > 1e-6) fail(path, key, "not a unit vector (norm " + std::to_string(v.norm()) + ")");
   return v.normalized();
 }
 
-estimation::CameraIntrinsics read_camera(const cv::FileStorage& fs, const std::string& path, const std::string& side,
+estimation::CameraIntrinsics read_camera(const config::YamlFile& fs, const std::string& path, const std::string& side,
                                          double f_px, int width, int height) {
   estimation::CameraIntrinsics cam;
   const auto pp = read_vector(fs, path, "principal_point_offset_px_" + side, 2, 20.0);
@@ -83,7 +81,7 @@ Eigen::Isometry3d camera_pose_looking_at(const Eigen::Vector3d& position_hub, co
 }
 
 VirtualInstallation load_virtual_installation(const std::string& path) {
-  const cv::FileStorage fs = estimation::open_for_reading(path, "the virtual rig keys (simulation/docs)");
+  const config::YamlFile fs = config::read_map_file(path, "the virtual rig keys (simulation/docs)");
 
   VirtualInstallation rig;
   const int width = static_cast<int>(read_number(fs, path, "image_width", 16, 10000));

@@ -1,13 +1,12 @@
-# rsms_estimation: the measurement core (pure C++: Eigen, OpenCV maths; no I/O except the file loaders).
+# rsms_estimation: the measurement core (pure C++: Eigen, OpenCV maths; no I/O except the file loaders, which read through platform/config).
 # One source per line so that engineers adding files do not collide.
 rsms_add_library(rsms_estimation
   SOURCES
     attitude_solver.cpp
     blade_angles.cpp
     calibration_file.cpp
-    config_error.cpp
     disk_matcher.cpp
-    file_storage_reader.cpp
+    file_storage_writer.cpp
     harmonics.cpp
     lens_model.cpp
     monocular_estimator.cpp
@@ -17,11 +16,11 @@ rsms_add_library(rsms_estimation
     target_file.cpp
     target_model.cpp
     triangulator.cpp
-    yaml_subset.cpp
   DEPS
     Eigen3::Eigen
     opencv_core
     opencv_calib3d
+    rsms_platform_config
 )
 
 # The estimation stage on wire values (IDL types in, IDL types out): the data path's adapter around the core.

@@ -8,11 +8,15 @@
 #include <array>
 #include <cmath>
 
-#include "components/estimation/config_error.hpp"
-#include "components/estimation/file_storage_reader.hpp"
+#include "components/estimation/file_storage_writer.hpp"
+#include "platform/config/config_error.hpp"
+#include "platform/config/yaml_file.hpp"
 
 namespace rsms::estimation {
 namespace {
+
+using config::ConfigError;
+using config::format_number;
 
 void check_image_side(const std::string& file, const char* key, int value) {
   if (value < kMinImageSidePx || value > kMaxImageSidePx) {
@@ -100,6 +104,16 @@ void check_transform(const std::string& file, const std::string& key, const Eige
   }
 }
 
+template <int Rows, int Cols>
+Eigen::Matrix<double, Rows, Cols> read_eigen(const config::YamlFile& file, const char* key) {
+  const config::Matrix m = file.read_matrix(key, Rows, Cols);
+  Eigen::Matrix<double, Rows, Cols> out;
+  for (int r = 0; r < Rows; ++r) {
+    for (int c = 0; c < Cols; ++c) out(r, c) = m.at(r, c);
+  }
+  return out;
+}
+
 cv::Mat to_cv(const Eigen::MatrixXd& m) {
   cv::Mat out;
   cv::eigen2cv(m, out);
@@ -119,25 +133,21 @@ void validate_stereo_model(const StereoModel& model, std::string_view source) {
 }
 
 StereoModel load_calibration(const std::string& path) {
-  const FileStorageReader reader(path);
-  reader.reject_unknown_keys(
+  const config::YamlFile file(path);
+  file.reject_unknown_keys(
       {"image_width", "image_height", "K_left", "K_right", "D_left", "D_right", "left_T_right", "hub_T_left"});
   StereoModel model;
-  model.image_width = reader.read_int("image_width");
-  model.image_height = reader.read_int("image_height");
-  cv::cv2eigen(reader.read_matrix("K_left", 3, 3), model.left.K);
-  cv::cv2eigen(reader.read_matrix("K_right", 3, 3), model.right.K);
-  Eigen::Matrix<double, 1, 5> D;
-  cv::cv2eigen(reader.read_matrix("D_left", 1, 5), D);
-  model.left.D = D.transpose();
-  cv::cv2eigen(reader.read_matrix("D_right", 1, 5), D);
-  model.right.D = D.transpose();
+  model.image_width = file.read_int("image_width");
+  model.image_height = file.read_int("image_height");
+  model.left.K = read_eigen<3, 3>(file, "K_left");
+  model.right.K = read_eigen<3, 3>(file, "K_right");
+  model.left.D = read_eigen<1, 5>(file, "D_left").transpose();
+  model.right.D = read_eigen<1, 5>(file, "D_right").transpose();
   // Check the raw 4x4 (its last row too) before Isometry3d drops what it does not store.
-  Eigen::Matrix4d T;
-  cv::cv2eigen(reader.read_matrix("left_T_right", 4, 4), T);
+  Eigen::Matrix4d T = read_eigen<4, 4>(file, "left_T_right");
   check_transform(path, "left_T_right", T, kMinBaselineMm);
   model.left_T_right.matrix() = T;
-  cv::cv2eigen(reader.read_matrix("hub_T_left", 4, 4), T);
+  T = read_eigen<4, 4>(file, "hub_T_left");
   check_transform(path, "hub_T_left", T, 0.0);
   model.hub_T_left.matrix() = T;
   validate_stereo_model(model, path);

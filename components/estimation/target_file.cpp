@@ -5,10 +5,14 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "components/estimation/config_error.hpp"
-#include "components/estimation/file_storage_reader.hpp"
+#include "components/estimation/file_storage_writer.hpp"
+#include "platform/config/config_error.hpp"
+#include "platform/config/yaml_file.hpp"
 
 namespace rsms::estimation {
+
+using config::ConfigError;
+using config::format_number;
 
 void validate_target_model(const TargetModel& target, std::string_view source) {
   const std::string file(source);
@@ -51,7 +55,7 @@ void validate_target_model(const TargetModel& target, std::string_view source) {
 }
 
 TargetModel load_target(const std::string& path) {
-  const FileStorageReader reader(path);
+  const config::YamlFile reader(path);
   reader.reject_unknown_keys({"pattern", "L1_mm", "L2_mm", "p_f0"});
   TargetModel target;
   const std::string letter = reader.read_string("pattern");
@@ -62,9 +66,9 @@ TargetModel load_target(const std::string& path) {
   }
   target.L1_mm = reader.read_finite_double("L1_mm");
   target.L2_mm = reader.read_finite_double("L2_mm");
-  const cv::Mat p = reader.read_matrix("p_f0", kDiskCount, 3);
+  const config::Matrix p = reader.read_matrix("p_f0", kDiskCount, 3);
   for (int i = 0; i < kDiskCount; ++i) {
-    target.p_f0_hub[static_cast<std::size_t>(i)] = {p.at<double>(i, 0), p.at<double>(i, 1), p.at<double>(i, 2)};
+    target.p_f0_hub[static_cast<std::size_t>(i)] = {p.at(i, 0), p.at(i, 1), p.at(i, 2)};
   }
   validate_target_model(target, path);
   return target;

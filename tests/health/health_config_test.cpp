@@ -10,7 +10,7 @@
 #include <regex>
 #include <string>
 
-#include "components/estimation/config_error.hpp"
+#include "platform/config/config_error.hpp"
 #include "tests/support/requirement_tag.hpp"
 #include "tests/support/subprocess.hpp"
 #include "tests/support/text_files.hpp"
@@ -28,7 +28,7 @@ std::string load_error(const std::string& name, const std::string& body) {
   const std::string path = write_yaml(name, body);
   try {
     rsms::health::load_health_config(path);
-  } catch (const rsms::estimation::ConfigError& e) {
+  } catch (const rsms::config::ConfigError& e) {
     std::filesystem::remove(path);
     return e.what();
   }

@@ -8,13 +8,13 @@
 
 #include <set>
 
-#include "components/estimation/config_error.hpp"
+#include "platform/config/config_error.hpp"
 #include "tests/support/requirement_tag.hpp"
 #include "tests/support/text_files.hpp"
 
 namespace {
 
-using rsms::estimation::ConfigError;
+using rsms::config::ConfigError;
 using rsms::simulation::FaultKind;
 using rsms::simulation::load_fault_plan;
 

@@ -5,14 +5,15 @@
 #include <opencv2/core/eigen.hpp>
 #include <opencv2/imgcodecs.hpp>
 
-#include "components/estimation/config_error.hpp"
-#include "components/estimation/file_storage_reader.hpp"
+#include "components/estimation/file_storage_writer.hpp"
+#include "platform/config/config_error.hpp"
+#include "platform/config/yaml_file.hpp"
 #include "simulation/camera_blobs.hpp"
 
 namespace rsms::calibration {
 namespace {
 
-using estimation::ConfigError;
+using config::ConfigError;
 
 std::string resolve(const std::string& base_file, const std::string& path) {
   const std::filesystem::path p(path);
@@ -20,35 +21,38 @@ std::string resolve(const std::string& base_file, const std::string& path) {
   return (std::filesystem::path(base_file).parent_path() / p).lexically_normal().string();
 }
 
-double view_number(const std::string& file, const cv::FileNode& view, const std::string& key, int i) {
-  const cv::FileNode n = view[key];
+double view_number(const std::string& file, const config::YamlNode& view, const std::string& key, int i) {
+  const config::YamlNode n = view[key];
   const std::string name = "views[" + std::to_string(i) + "]." + key;
-  if (n.empty() || (!n.isReal() && !n.isInt())) throw ConfigError(file, name, "is missing or not a number", "", "");
-  const double v = static_cast<double>(n);
+  if (!n.is_number()) throw ConfigError(file, name, "is missing or not a number", "", "");
+  const double v = n.number();
   if (!std::isfinite(v) || std::abs(v) > 90.0) {
-    throw ConfigError(file, name, "is out of range", estimation::format_number(v), "-90..90 deg");
+    throw ConfigError(file, name, "is out of range", config::format_number(v), "-90..90 deg");
   }
   return v;
 }
 
-std::string view_text(const std::string& file, const cv::FileNode& view, const std::string& key, int i) {
-  const cv::FileNode n = view[key];
-  if (n.empty() || !n.isString() || static_cast<std::string>(n).empty()) {
+std::string view_text(const std::string& file, const config::YamlNode& view, const std::string& key, int i) {
+  const config::YamlNode n = view[key];
+  if (!n.is_text() || n.text().empty()) {
     throw ConfigError(file, "views[" + std::to_string(i) + "]." + key, "is missing or not a file name", "", "");
   }
-  return static_cast<std::string>(n);
+  return n.text();
 }
 
 }  // namespace
 
 FixtureSpec load_fixture(const std::string& path) {
-  estimation::FileStorageReader reader(path);
+  const config::YamlFile reader(path);
   reader.reject_unknown_keys({"target", "nominal_hub_T_left", "threshold", "views"});
   FixtureSpec spec;
   spec.path = path;
   spec.target_path = resolve(path, reader.read_string("target"));
+  const config::Matrix m = reader.read_matrix("nominal_hub_T_left", 4, 4);
   Eigen::Matrix4d T;
-  cv::cv2eigen(reader.read_matrix("nominal_hub_T_left", 4, 4), T);
+  for (int r = 0; r < 4; ++r) {
+    for (int c = 0; c < 4; ++c) T(r, c) = m.at(r, c);
+  }
   const Eigen::Matrix3d R = T.topLeftCorner<3, 3>();
   if ((R.transpose() * R - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() > 1e-6 ||
       std::abs(R.determinant() - 1.0) > 1e-6 ||
@@ -57,28 +61,27 @@ FixtureSpec load_fixture(const std::string& path) {
                       "an orthonormal rotation with det 1 within 1e-6 and a last row 0 0 0 1");
   }
   spec.nominal_hub_T_left.matrix() = T;
-  const cv::FileStorage fs = estimation::open_for_reading(path, "target, nominal_hub_T_left, threshold and views");
-  if (!fs["threshold"].empty()) {
+  if (!reader["threshold"].absent()) {
     spec.threshold = reader.read_int("threshold");
     if (spec.threshold < 1 || spec.threshold > 255) {
       throw ConfigError(path, "threshold", "is out of range", std::to_string(spec.threshold), "1..255");
     }
   }
-  const cv::FileNode views = fs["views"];
-  if (views.empty() || !views.isSeq() || views.size() == 0) {
+  const config::YamlNode views = reader["views"];
+  if (!views.is_sequence() || views.size() == 0) {
     throw ConfigError(path, "views", "is missing or empty", "", "a list of image pairs at known poses");
   }
   for (int i = 0; i < static_cast<int>(views.size()); ++i) {
-    const cv::FileNode v = views[i];
+    const config::YamlNode v = views[static_cast<std::size_t>(i)];
     FixtureImagePair p;
     p.left_path = resolve(path, view_text(path, v, "left", i));
     p.right_path = resolve(path, view_text(path, v, "right", i));
     p.pose = {view_number(path, v, "lag_deg", i), view_number(path, v, "flap_deg", i),
               view_number(path, v, "pitch_deg", i)};
-    if (!v["t_mm"].empty()) {
+    if (const config::YamlNode t_mm = v["t_mm"]; !t_mm.absent()) {
       std::vector<double> t;
-      v["t_mm"] >> t;
-      if (t.size() != 3 || !std::isfinite(t[0] + t[1] + t[2])) {
+      for (std::size_t k = 0; k < t_mm.size(); ++k) t.push_back(t_mm[k].is_number() ? t_mm[k].number() : NAN);
+      if (!t_mm.is_sequence() || t.size() != 3 || !std::isfinite(t[0] + t[1] + t[2])) {
         throw ConfigError(path, "views[" + std::to_string(i) + "].t_mm", "is not 3 finite numbers", "", "[x, y, z] mm");
       }
       p.t_mm = {t[0], t[1], t[2]};

@@ -35,7 +35,7 @@ struct FixtureSpec {
   std::vector<FixtureImagePair> views;
 };
 
-// Throws estimation::ConfigError naming the file, key and value.
+// Throws config::ConfigError naming the file, key and value.
 FixtureSpec load_fixture(const std::string& path);
 
 // Writes `spec` (paths as given) so that load_fixture reads it back; throws ConfigError naming the file.

@@ -21,7 +21,6 @@
 #include <fstream>
 #include <iostream>
 
-#include "components/estimation/config_error.hpp"
 #include "components/estimation/estimation_component.hpp"
 #include "health/health_component.hpp"
 #include "health/health_config.hpp"

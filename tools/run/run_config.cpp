@@ -1,13 +1,12 @@
 #include "tools/run/run_config.hpp"
 
-#include <opencv2/core.hpp>
-
 #include <cmath>
+#include <limits>
 #include <set>
 #include <sstream>
 
-#include "components/estimation/config_error.hpp"
-#include "components/estimation/file_storage_reader.hpp"
+#include "platform/config/config_error.hpp"
+#include "platform/config/yaml_file.hpp"
 
 namespace rsms::tools {
 
@@ -37,41 +36,41 @@ std::string number_text(double v) {
 RunConfig default_run_config() { return RunConfig{}; }
 
 RunConfig load_run_config(const std::string& path) {
-  using estimation::ConfigError;
-  cv::FileStorage fs = estimation::open_for_reading(path, "the keys in tools/docs/run.md");
+  using config::ConfigError;
+  const config::YamlFile fs = config::read_map_file(path, "the keys in tools/docs/run.md");
   RunConfig config = default_run_config();
   std::set<std::string> known{"seed", "pattern", "blade_id"};
   for (const auto& key : kNumbers) known.insert(key.name);
-  for (const auto& node : fs.root()) {
-    if (known.count(node.name()) == 0)
-      throw ConfigError(path, node.name(), "is not a key of the run configuration", "",
-                        "a key listed in tools/docs/run.md");
+  for (const std::string& name : fs.keys()) {
+    if (known.count(name) == 0)
+      throw ConfigError(path, name, "is not a key of the run configuration", "", "a key listed in tools/docs/run.md");
   }
   for (const auto& key : kNumbers) {
-    const cv::FileNode node = fs[key.name];
-    if (node.empty()) continue;
-    if (!node.isReal() && !node.isInt()) throw ConfigError(path, key.name, "is not a number", "", "a number");
-    const double v = static_cast<double>(node);
+    const config::YamlNode node = fs[key.name];
+    if (node.absent()) continue;
+    if (!node.is_number()) throw ConfigError(path, key.name, "is not a number", "", "a number");
+    const double v = node.number();
     if (!std::isfinite(v) || v < key.min || v > key.max) {
       throw ConfigError(path, key.name, "is out of range", number_text(v),
                         "[" + number_text(key.min) + ", " + number_text(key.max) + "]");
     }
     config.rig.*key.field = v == 0.0 ? 0.0 : v;  // -0 (in range) is 0: written back as 0, not as "-0"
   }
-  if (const cv::FileNode node = fs["seed"]; !node.empty()) {
-    if (!node.isInt() || static_cast<int>(node) < 0)
+  if (const config::YamlNode node = fs["seed"]; !node.absent()) {
+    if (!node.is_integer() || node.integer() < 0 || node.integer() > std::numeric_limits<int>::max())
       throw ConfigError(path, "seed", "is not a valid seed", "", "an integer >= 0");
-    config.rig.seed = static_cast<std::uint64_t>(static_cast<int>(node));
+    config.rig.seed = static_cast<std::uint64_t>(node.integer());
   }
-  if (const cv::FileNode node = fs["blade_id"]; !node.empty()) {
-    const int v = node.isInt() ? static_cast<int>(node) : -1;
+  if (const config::YamlNode node = fs["blade_id"]; !node.absent()) {
+    const long long v = node.is_integer() ? node.integer() : -1;
     if (v < 0 || v > 4) {
-      throw ConfigError(path, "blade_id", "is out of range", node.isInt() ? std::to_string(v) : "", "an integer 0..4");
+      throw ConfigError(path, "blade_id", "is out of range", node.is_integer() ? std::to_string(v) : "",
+                        "an integer 0..4");
     }
     config.rig.blade_id = static_cast<std::uint16_t>(v);
   }
-  if (const cv::FileNode node = fs["pattern"]; !node.empty()) {
-    const std::string p = node.isString() ? static_cast<std::string>(node) : "";
+  if (const config::YamlNode node = fs["pattern"]; !node.absent()) {
+    const std::string p = node.is_text() ? node.text() : "";
     if (p != "A" && p != "B" && p != "C") throw ConfigError(path, "pattern", "is not a pattern", p, "A, B or C");
     config.rig.pattern = p == "A" ? estimation::Pattern::A : p == "B" ? estimation::Pattern::B : estimation::Pattern::C;
   }

@@ -1,5 +1,5 @@
 #pragma once
-// The configuration of `rsms run` (the embedded default on the virtual rig): a cv::FileStorage YAML file
+// The configuration of `rsms run` (the embedded default on the virtual rig): a YAML file (platform/config)
 // whose every key has a unit, a default, a minimum, a maximum and a description (the table in
 // tools/docs/run.md). Every value is validated at load; an error names the file, the key, the value and the
 // bound, and the process does not start.
@@ -16,7 +16,7 @@ struct RunConfig {
 // Defaults for every key (what `rsms run` uses without --config).
 RunConfig default_run_config();
 // Reads `path`; keys not in the file keep their defaults; unknown keys are errors. Throws
-// estimation::ConfigError (file, key, value, bound).
+// config::ConfigError (file, key, value, bound).
 RunConfig load_run_config(const std::string& path);
 // The configuration as YAML text, as published in SessionConfiguration and stored by the recorder.
 std::string to_yaml(const RunConfig& config);

@@ -12,12 +12,7 @@ rsms_add_test(rsms_estimation_tests
     target_file_test.cpp
     target_model_test.cpp
     triangulator_test.cpp
-    yaml_subset_test.cpp
   DEPS
     rsms_estimation
     opencv_calib3d
 )
-
-# Only this source names folders of the repository (an absolute path would miss ccache for every file of the test).
-set_source_files_properties(yaml_subset_test.cpp PROPERTIES COMPILE_DEFINITIONS
-  "RSMS_SHIPPED_CONFIG_DIR=\"${PROJECT_SOURCE_DIR}/simulation/config\";RSMS_KNOWN_HANGS_DIR=\"${PROJECT_SOURCE_DIR}/fuzz/known-hangs\";RSMS_KNOWN_CRASHES_DIR=\"${PROJECT_SOURCE_DIR}/fuzz/known-crashes\"")

@@ -9,13 +9,15 @@
 #include <cmath>
 #include <set>
 
-#include "components/estimation/config_error.hpp"
+#include "platform/config/config_error.hpp"
 #include "tests/components/estimation/config_file_fixture.hpp"
 #include "tests/components/estimation/stereo_test_rig.hpp"
 #include "tests/support/requirement_tag.hpp"
 
 namespace rsms::estimation {
 namespace {
+
+using config::ConfigError;
 
 using Entries = std::vector<std::pair<std::string, std::string>>;
 

@@ -1,12 +1,12 @@
 #pragma once
-// ConfigError: a calibration or target file (or a model about to be written to one) failed validation.
-// Why one type: the process refuses to start on a bad file (ARCHITECTURE §5), and the operator must learn
-// which file, key, value and bound were wrong from the message alone (HLR-CFG-001), e.g.
+// ConfigError: a configuration, calibration or target file (or a model about to be written to one) failed
+// validation. Why one type: the process refuses to start on a bad file (ARCHITECTURE §5), and the operator must
+// learn which file, key, value and bound were wrong from the message alone (HLR-CFG-001), e.g.
 //   "calib.yaml: hub_T_left is not a rotation (det = 0.93, expected 1 +/- 1e-06)".
 #include <stdexcept>
 #include <string>
 
-namespace rsms::estimation {
+namespace rsms::config {
 
 class ConfigError : public std::runtime_error {
  public:
@@ -27,4 +27,7 @@ class ConfigError : public std::runtime_error {
   std::string bound_;
 };
 
-}  // namespace rsms::estimation
+// Short number formatting for error messages ("0.93", "1e-06", "nan").
+std::string format_number(double value);
+
+}  // namespace rsms::config

@@ -1,8 +1,10 @@
-#include "components/estimation/config_error.hpp"
+#include "platform/config/config_error.hpp"
 
+#include <cmath>
+#include <cstdio>
 #include <utility>
 
-namespace rsms::estimation {
+namespace rsms::config {
 namespace {
 
 std::string compose(const std::string& file, const std::string& key, const std::string& problem,
@@ -29,4 +31,11 @@ ConfigError::ConfigError(std::string file, std::string key, std::string problem,
       value_(std::move(value)),
       bound_(std::move(bound)) {}
 
-}  // namespace rsms::estimation
+std::string format_number(double value) {
+  if (std::isnan(value)) return "nan";  // printf may say "-nan"; the sign of a NaN means nothing
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.6g", value);
+  return buffer;
+}
+
+}  // namespace rsms::config
