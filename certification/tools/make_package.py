@@ -293,6 +293,11 @@ def main(argv):
         if f.is_file():
             fault_args = ["--fault-campaign", f]
 
+    # Every figure the evidence quotes traces to a results file of a named run at a commit of the history
+    # (issue 20 item 3); --complete: an unsourced record or a commit that cannot be checked fails too.
+    figures_code = step(log, "figures traced to results", [python, HERE / "check_figures.py", "--root", src,
+                                                           "--complete", "--quiet"], check=False)
+
     # 6. The trace and the report.
     log.append({"step": "total so far", "seconds": round(time.monotonic() - started, 1), "exit_code": 0})
     (out / "package-steps.json").write_text(json.dumps(log, indent=1) + "\n", encoding="utf-8")
@@ -316,13 +321,15 @@ def main(argv):
     (out / "package-steps.json").write_text(json.dumps(log, indent=1) + "\n", encoding="utf-8")
     for entry in log:
         print(f"certification: {entry['step']}: {entry['seconds']} s (exit {entry['exit_code']})")
+    if figures_code != 0:
+        print("certification: a quoted figure does not trace to a results file (check_figures.py, above)")
     if has_campaign and campaign_code != 0:
         print(f"certification: the fault campaign failed (exit {campaign_code}); see its report and HLR-FLT-001")
     if tests_code != 0:
         print(f"certification: the test suite failed (exit {tests_code}); the report lists the failing tests")
     if build_code != 0:
         print(f"certification: the coverage build failed (exit {build_code}); see its output above")
-    return code or tests_code or build_code or (campaign_code if has_campaign else 0)
+    return code or tests_code or build_code or figures_code or (campaign_code if has_campaign else 0)
 
 
 if __name__ == "__main__":
