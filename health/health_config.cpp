@@ -2,8 +2,6 @@
 
 #include <array>
 #include <cmath>
-#include <cstdio>
-#include <stdexcept>
 
 #include "platform/config/config_error.hpp"
 #include "platform/config/yaml_file.hpp"
@@ -94,39 +92,11 @@ constexpr std::array kOrderedPairs{
     OrderedPair{"latency_degraded_ms", "latency_failed_ms"},
 };
 
-const HealthParameter* find(std::string_view key) {
-  for (const auto& p : kParameters) {
-    if (p.key == key) return &p;
-  }
-  return nullptr;
-}
-
 }  // namespace
 
 std::span<const HealthParameter> health_parameters() { return kParameters; }
 
-HealthConfig::HealthConfig() {
-  for (const auto& p : kParameters) values_.emplace(std::string(p.key), p.default_value);
-}
-
-double HealthConfig::get(std::string_view key) const {
-  const auto found = values_.find(key);
-  if (found == values_.end()) throw std::out_of_range("no health parameter '" + std::string(key) + "'");
-  return found->second;
-}
-
-void HealthConfig::set(std::string_view key, double value, const std::string& source) {
-  const HealthParameter* p = find(key);
-  if (p == nullptr) throw ConfigError(source, std::string(key), "is not a health parameter", "", "");
-  const std::string bound = "[" + format_number(p->min) + ", " + format_number(p->max) + "] " + std::string(p->unit);
-  if (!std::isfinite(value) || value < p->min || value > p->max) {
-    throw ConfigError(source, std::string(key), "is out of bounds", format_number(value), bound);
-  }
-  if (p->whole_number && value != std::floor(value)) {
-    throw ConfigError(source, std::string(key), "is not a whole number", format_number(value), bound);
-  }
-  values_[std::string(key)] = value;
-}
+HealthConfig::HealthConfig() : values_(kParameters, "a health parameter") {}
 
 HealthComponentOptions HealthConfig::component_options() const {
   HealthComponentOptions o;
@@ -174,31 +144,14 @@ void check_ordered(const HealthConfig& config, const std::string& source) {
 }
 
 HealthConfig load_health_config(const std::string& path) {
-  const config::YamlFile file(path);
   HealthConfig config;
-  for (const std::string& key : file.keys()) {
-    if (find(key) == nullptr) {
-      std::string known;
-      for (const auto& p : kParameters) known += (known.empty() ? "" : ", ") + std::string(p.key);
-      throw ConfigError(path, key, "is not a health parameter", "", "one of " + known);
-    }
-    config.set(key, file.read_finite_double(key), path);
-  }
+  config.values_.load(config::YamlFile(path));
   check_ordered(config, path);
   return config;
 }
 
 std::string describe_health_parameters(const HealthConfig& current) {
-  std::string out = "key                             unit       value      default    min        max        meaning\n";
-  for (const auto& p : kParameters) {
-    char line[512];
-    std::snprintf(line, sizeof line, "%-31s %-10s %-10s %-10s %-10s %-10s %s\n", std::string(p.key).c_str(),
-                  std::string(p.unit).c_str(), format_number(current.get(p.key)).c_str(),
-                  format_number(p.default_value).c_str(), format_number(p.min).c_str(), format_number(p.max).c_str(),
-                  std::string(p.description).c_str());
-    out += line;
-  }
-  return out;
+  return config::describe_parameters(current.values());
 }
 
 }  // namespace rsms::health

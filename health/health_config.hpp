@@ -4,37 +4,35 @@
 // health/docs/README.md shows (a test keeps the docs equal to the table). A file names only the keys it
 // changes; an unknown key, a value out of bounds or thresholds that cross refuse the start with the file, key,
 // value and bound (HLR-CFG-001). A key set on the command line goes through set() and check_ordered().
-#include <map>
 #include <span>
 #include <string>
 #include <string_view>
 
 #include "health/health_component.hpp"
+#include "platform/config/parameter_table.hpp"
 
 namespace rsms::health {
 
-struct HealthParameter {
-  std::string_view key;
-  std::string_view unit;
-  double default_value;
-  double min;
-  double max;
-  std::string_view description;
-  bool whole_number = false;  // a count: a fractional value is refused
-};
+// A row of the table: platform/config's parameter (key, unit, default, min, max, description, whole_number).
+using HealthParameter = config::Parameter;
 
 std::span<const HealthParameter> health_parameters();
 
 class HealthConfig {
  public:
-  HealthConfig();                          // every default
-  double get(std::string_view key) const;  // throws std::out_of_range for a key not in the table
-  void set(std::string_view key, double value, const std::string& source);  // validated; throws ConfigError
-  // The health component's options these values select.
+  HealthConfig();                                                            // every default, from the table
+  double get(std::string_view key) const { return values_.get(key); }        // std::out_of_range for a key not there
+  void set(std::string_view key, double value, const std::string& source) {  // validated; throws ConfigError
+    values_.set(key, value, source);
+  }
+  const config::ParameterValues& values() const noexcept { return values_; }
+  // The health component's options these values select: every field that has a key, from the table (the
+  // initialisers of HealthComponentOptions' structs are not the defaults; hysteresis_fraction's 0.0 there is not 0.5).
   HealthComponentOptions component_options() const;
 
  private:
-  std::map<std::string, double, std::less<>> values_;
+  friend HealthConfig load_health_config(const std::string& path);
+  config::ParameterValues values_;
 };
 
 // Throws config::ConfigError naming `source` and the pair when a warn (or lower) key is above its fatal (or

@@ -83,14 +83,8 @@ TEST(HealthConfig, TheDocsTableIsTheCodesTable) {
   RSMS_VERIFIES("LLR-HLT-005");
   const std::string docs = rsms::test::read_text_file(RSMS_HEALTH_DOCS);
   ASSERT_FALSE(docs.empty()) << RSMS_HEALTH_DOCS;
-  const auto number = [](double v) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%g", v);
-    return std::string(text);
-  };
   for (const auto& p : rsms::health::health_parameters()) {
-    const std::string row = "| " + std::string(p.key) + " | " + std::string(p.unit) + " | " + number(p.default_value) +
-                            " | " + number(p.min) + " | " + number(p.max) + " | " + std::string(p.description) + " |";
+    const std::string row = rsms::config::parameter_docs_row(p);
     EXPECT_NE(docs.find(row), std::string::npos) << "health/docs/README.md lacks the row\n" << row;
   }
   // And no row for a key the code does not have.
