@@ -19,6 +19,7 @@ add_library(rsms_fuzz_support STATIC
   fuzz_input_file.cpp
   ${PROJECT_SOURCE_DIR}/platform/config/config_error.cpp
   ${PROJECT_SOURCE_DIR}/platform/config/yaml_file.cpp
+  ${PROJECT_SOURCE_DIR}/platform/config/parameter_table.cpp
   ${PROJECT_SOURCE_DIR}/components/estimation/file_storage_writer.cpp
   ${PROJECT_SOURCE_DIR}/components/estimation/target_model.cpp)
 target_include_directories(rsms_fuzz_support PUBLIC ${PROJECT_SOURCE_DIR})

@@ -96,7 +96,7 @@ constexpr std::array kOrderedPairs{
 
 std::span<const HealthParameter> health_parameters() { return kParameters; }
 
-HealthConfig::HealthConfig() : values_(kParameters, "a health parameter") {}
+HealthConfig::HealthConfig() : values_(kParameters, config::ParameterWording{"is not a health parameter"}) {}
 
 HealthComponentOptions HealthConfig::component_options() const {
   HealthComponentOptions o;

@@ -20,7 +20,7 @@ constexpr std::array kTable{
 };
 
 std::string error_of(const std::string& body) {
-  ParameterValues values(kTable, "a test parameter");
+  ParameterValues values(kTable, ParameterWording{"is not a test parameter"});
   try {
     values.load(YamlFile("t.yaml", "%YAML:1.0\n" + body));
   } catch (const ConfigError& e) {
@@ -31,7 +31,7 @@ std::string error_of(const std::string& body) {
 
 TEST(ParameterTable, DefaultsComeFromTheTableAndAFileChangesOnlyItsKeys) {
   RSMS_VERIFIES("LLR-CFG-001", "HLR-CFG-001");
-  ParameterValues values(kTable, "a test parameter");
+  ParameterValues values(kTable, ParameterWording{"is not a test parameter"});
   EXPECT_EQ(values.get("rate_hz"), 35.0);
   EXPECT_EQ(values.get("count"), 3.0);
   values.load(YamlFile("t.yaml", "%YAML:1.0\ncount: 7\n"));
