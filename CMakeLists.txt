@@ -27,6 +27,7 @@ find_package(fastrtps 2.9 REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc calib3d features2d imgcodecs)
 find_package(yaml-cpp 0.7 REQUIRED)  # configuration files (platform/config): libyaml-cpp-dev
+find_package(nlohmann_json 3.11 REQUIRED)  # JSON in ground tools and tests only: nlohmann-json3-dev
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
 find_package(Threads REQUIRED)
 find_package(Python3 3.9 REQUIRED COMPONENTS Interpreter)

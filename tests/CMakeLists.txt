@@ -4,7 +4,8 @@ include(GoogleTest)
 
 add_library(rsms_test_support STATIC support/requirement_tag.cpp support/subprocess.cpp)
 target_include_directories(rsms_test_support PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(rsms_test_support PUBLIC GTest::gtest PRIVATE rsms_project_options)
+# nlohmann-json: tests read the JSON they check as values (support/json_files.hpp).
+target_link_libraries(rsms_test_support PUBLIC GTest::gtest nlohmann_json::nlohmann_json PRIVATE rsms_project_options)
 
 # Every gtest case writes its XML (with the requirements it verifies) into build/test-results/; the
 # requirement checker reads them after the last test (CTest fixture rsms_results).

@@ -6,34 +6,14 @@
 
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <sstream>
 #include <string>
 
+#include "tests/support/json_files.hpp"
 #include "tests/support/requirement_tag.hpp"
 #include "tests/support/subprocess.hpp"
 
 namespace {
-
-std::string read_file(const std::filesystem::path& path) {
-  std::ifstream f(path);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
-
-// The object of path `name` ({"description": ..., "p50_ns": ...}), or "" if absent.
-std::string path_object(const std::string& json, const std::string& name) {
-  const std::regex pattern("\"" + name + "\": (\\{[^}]*\\})");
-  std::smatch m;
-  return std::regex_search(json, m, pattern) ? m[1].str() : std::string();
-}
-
-long long field(const std::string& object, const std::string& key) {
-  const std::regex pattern("\"" + key + "\": (-?[0-9]+)");
-  std::smatch m;
-  return std::regex_search(object, m, pattern) ? std::stoll(m[1].str()) : -1;
-}
 
 void check_report(const std::string& mode) {
   const std::filesystem::path json_path =
@@ -45,43 +25,46 @@ void check_report(const std::string& mode) {
       RSMS_E2E_LATENCY_PATH, {"--samples", "300", "--warmup", "30", "--rate", "250", "--mode", mode, "--domain",
                               std::to_string(domain), "--json", json_path.string()});
   ASSERT_EQ(result.exit_code, 0) << result.output;
-  const std::string json = read_file(json_path);
+  const nlohmann::json json = rsms::test::read_json_file(json_path.string());
   std::filesystem::remove(json_path);
-  EXPECT_NE(json.find("\"mode\": \"" + mode + "\""), std::string::npos) << json;
+  EXPECT_EQ(json.at("mode").get<std::string>(), mode) << json;
+  const nlohmann::json& paths = json.at("paths");
   for (const char* name : {"rsms", "fastdds_bare", "rsms_blade_state", "fastdds_bare_blade_state"}) {
     SCOPED_TRACE(name);
-    const std::string p = path_object(json, name);
-    ASSERT_FALSE(p.empty()) << json;
-    EXPECT_EQ(field(p, "measured"), 300) << p;
-    EXPECT_EQ(field(p, "received"), 300) << p;
-    EXPECT_EQ(field(p, "lost"), 0) << p;
-    const long long min = field(p, "min_ns"), p50 = field(p, "p50_ns"), p90 = field(p, "p90_ns"),
-                    p99 = field(p, "p99_ns"), max = field(p, "max_ns");
+    const nlohmann::json& p = paths.at(name);
+    EXPECT_EQ(p.at("measured").get<long long>(), 300) << p;
+    EXPECT_EQ(p.at("received").get<long long>(), 300) << p;
+    EXPECT_EQ(p.at("lost").get<long long>(), 0) << p;
+    const auto min = p.at("min_ns").get<long long>(), p50 = p.at("p50_ns").get<long long>(),
+               p90 = p.at("p90_ns").get<long long>(), p99 = p.at("p99_ns").get<long long>(),
+               max = p.at("max_ns").get<long long>();
     EXPECT_GT(min, 0) << p;
     EXPECT_LE(min, p50) << p;
     EXPECT_LE(p50, p90) << p;
     EXPECT_LE(p90, p99) << p;
     EXPECT_LE(p99, max) << p;
   }
-  EXPECT_NE(json.find("\"ratio_p99\": "), std::string::npos) << json;
+  EXPECT_TRUE(json.at("ratio_p99").is_number()) << json;
   EXPECT_NE(result.output.find("ratio RSMS / bare"), std::string::npos) << result.output;
   // The estimation path: every BladeState of the virtual rig VALID or MISSING, split at the link (bytes read ->
   // reader).
-  const std::string blade = path_object(json, "rsms_blade_state");
+  const nlohmann::json& blade = paths.at("rsms_blade_state");
   // MISSING only when a frame came too late (a loaded host: late frames are flagged, never estimated); the
   // chain itself makes every other estimate VALID.
-  EXPECT_EQ(field(blade, "valid") + field(blade, "missing"), 300) << blade;
-  EXPECT_GE(field(blade, "valid"), 150) << blade;
-  EXPECT_GT(field(blade, "read_to_reader_p50_ns"), 0) << blade;
-  EXPECT_LE(field(blade, "read_to_reader_p50_ns"), field(blade, "read_to_reader_p99_ns")) << blade;
-  EXPECT_LE(field(blade, "read_to_reader_p99_ns"), field(blade, "max_ns")) << blade;
-  EXPECT_EQ(field(path_object(json, "rsms"), "valid"), -1) << "StereoCentroids has no status";
+  EXPECT_EQ(blade.at("valid").get<long long>() + blade.at("missing").get<long long>(), 300) << blade;
+  EXPECT_GE(blade.at("valid").get<long long>(), 150) << blade;
+  EXPECT_GT(blade.at("read_to_reader_p50_ns").get<long long>(), 0) << blade;
+  EXPECT_LE(blade.at("read_to_reader_p50_ns").get<long long>(), blade.at("read_to_reader_p99_ns").get<long long>())
+      << blade;
+  EXPECT_LE(blade.at("read_to_reader_p99_ns").get<long long>(), blade.at("max_ns").get<long long>()) << blade;
+  EXPECT_FALSE(paths.at("rsms").contains("valid")) << "StereoCentroids has no status";
   // Issue 6's metric: bytes read -> BladeState, beside the bare BladeState p99 of the same run.
-  const std::string issue = path_object(json, "issue6");
-  ASSERT_FALSE(issue.empty()) << json;
-  EXPECT_EQ(field(issue, "p99_ns"), field(blade, "read_to_reader_p99_ns")) << issue;
-  EXPECT_EQ(field(issue, "bare_p99_ns"), field(path_object(json, "fastdds_bare_blade_state"), "p99_ns")) << issue;
-  EXPECT_NE(issue.find("\"ratio_p99\": "), std::string::npos) << issue;
+  const nlohmann::json& issue = json.at("issue6");
+  EXPECT_EQ(issue.at("p99_ns").get<long long>(), blade.at("read_to_reader_p99_ns").get<long long>()) << issue;
+  EXPECT_EQ(issue.at("bare_p99_ns").get<long long>(),
+            paths.at("fastdds_bare_blade_state").at("p99_ns").get<long long>())
+      << issue;
+  EXPECT_TRUE(issue.at("ratio_p99").is_number()) << issue;
   EXPECT_NE(result.output.find("issue 6: frame bytes read -> BladeState"), std::string::npos) << result.output;
 }
 

@@ -1,11 +1,10 @@
 #pragma once
-// Small readers and writers for the files and JSON summaries the process and tool tests check.
+// Small readers and writers for the files the process and tool tests check (JSON: json_files.hpp).
 #include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <sstream>
 #include <string>
 
@@ -33,14 +32,6 @@ inline std::filesystem::path fresh_temp_dir(const std::string& prefix) {
       (prefix + ::testing::UnitTest::GetInstance()->current_test_info()->name() + "-" + std::to_string(getpid()));
   std::filesystem::remove_all(dir);
   return dir;
-}
-
-// The first integer value of "key" in `json`, -1 when there is none.
-inline long long json_integer(const std::string& json, const std::string& key) {
-  const std::regex pattern("\"" + key + "\": (-?[0-9]+)");
-  std::smatch m;
-  if (!std::regex_search(json, m, pattern)) return -1;
-  return std::stoll(m[1]);
 }
 
 }  // namespace rsms::test

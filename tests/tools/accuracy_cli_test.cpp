@@ -13,36 +13,13 @@
 #include "simulation/centroid_projector.hpp"
 #include "simulation/table3_poses.hpp"
 #include "simulation/virtual_installation.hpp"
+#include "tests/support/json_files.hpp"
 #include "tests/support/requirement_tag.hpp"
 #include "tests/support/subprocess.hpp"
 
 using rsms::test::run_process;
 
 namespace {
-
-std::string read_text(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-// The number after "key": at or after `from` in a JSON text (minimal reader: our own writer's format).
-double json_number(const std::string& text, const std::string& key, std::size_t from = 0) {
-  const auto pos = text.find("\"" + key + "\":", from);
-  if (pos == std::string::npos) {
-    ADD_FAILURE() << "no key " << key;
-    return std::nan("");
-  }
-  return std::stod(text.substr(pos + key.size() + 3));
-}
-
-std::string json_string(const std::string& text, const std::string& key) {
-  const auto pos = text.find("\"" + key + "\": \"");
-  if (pos == std::string::npos) return "<missing>";
-  const auto start = pos + key.size() + 5;
-  return text.substr(start, text.find('"', start) - start);
-}
 
 // Per process: CTest runs the tests of this binary in parallel processes, which must not share files.
 std::string temp(const std::string& name) { return ::testing::TempDir() + std::to_string(getpid()) + "_" + name; }
@@ -98,29 +75,28 @@ TEST(RsmsAccuracy, CentroidsPatternCWritesTheSummaryJson) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("summary"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("0.5 deg mandatory met, 0.1 deg desired met\n"), std::string::npos) << r.output;
-  const std::string text = read_text(json);
-  const auto s = text.find("\"summary\":");
-  ASSERT_NE(s, std::string::npos) << text;
-  EXPECT_EQ(json_number(text, "cases", s), 40);
-  EXPECT_EQ(json_number(text, "valid", s), 40);
-  EXPECT_EQ(json_number(text, "recovered", s), 0);
-  EXPECT_EQ(json_number(text, "invalid", s), 0);
-  EXPECT_EQ(json_number(text, "wrong", s), 0);
-  const auto max_at = text.find("\"max_abs_error_deg\":", s);
-  const auto ideal_at = text.find("\"ideal_max_abs_error_deg\":", s);
-  ASSERT_NE(max_at, std::string::npos);
-  ASSERT_NE(ideal_at, std::string::npos);
-  ASSERT_NE(text.find("\"mean_error_deg\":", s), std::string::npos);
+  const nlohmann::json j = rsms::test::read_json_file(json);
+  const nlohmann::json& s = j.at("summary");
+  EXPECT_EQ(s.at("cases").get<int>(), 40) << s;
+  EXPECT_EQ(s.at("valid").get<int>(), 40) << s;
+  EXPECT_EQ(s.at("recovered").get<int>(), 0) << s;
+  EXPECT_EQ(s.at("invalid").get<int>(), 0) << s;
+  EXPECT_EQ(s.at("wrong").get<int>(), 0) << s;
   for (const char* angle : {"lag", "flap", "pitch"}) {
-    const double m = json_number(text, angle, max_at), ideal = json_number(text, angle, ideal_at);
+    const double m = s.at("max_abs_error_deg").at(angle).get<double>();
+    const double ideal = s.at("ideal_max_abs_error_deg").at(angle).get<double>();
     EXPECT_GT(m, 0.0) << angle;  // 0.05 px noise by default: not zero
     EXPECT_LE(m, 0.1) << angle;
     EXPECT_LE(m, ideal + 0.005) << angle;
+    EXPECT_TRUE(s.at("mean_error_deg").at(angle).is_number()) << angle;
   }
-  // 40 per-case records, each with its status.
-  std::size_t n = 0;
-  for (auto p = text.find("\"case\":"); p != std::string::npos; p = text.find("\"case\":", p + 1)) ++n;
-  EXPECT_EQ(n, 40u);
+  // 40 per-case records, each with its case number and status.
+  const nlohmann::json& cases = j.at("cases");
+  ASSERT_EQ(cases.size(), 40u);
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    EXPECT_EQ(cases[i].at("case").get<int>(), static_cast<int>(i + 1));
+    EXPECT_TRUE(cases[i].at("status").is_string()) << cases[i];
+  }
 }
 
 TEST(RsmsAccuracy, BadModePatternOrMixedOptionsAreUsageErrors) {
@@ -154,20 +130,21 @@ TEST(RsmsEstimate, OneJsonLinePerFrameWithThePoseOfEachFrame) {
   const auto lines = lines_of(r.output, "{\"frame\":");
   ASSERT_EQ(lines.size(), 40u) << r.output;
   for (std::size_t i = 0; i < lines.size(); ++i) {
-    const std::string& l = lines[i];
+    const nlohmann::json l = rsms::test::parse_json(lines[i], "line " + std::to_string(i + 1));
     const auto& pose = rsms::simulation::table3_poses()[i];
-    EXPECT_EQ(json_number(l, "frame"), pose.case_number);
-    EXPECT_EQ(json_string(l, "status"), "VALID") << l;
-    EXPECT_NEAR(json_number(l, "lag_deg"), pose.lag_deg, 1e-6) << l;
-    EXPECT_NEAR(json_number(l, "flap_deg"), pose.flap_deg, 1e-6) << l;
-    EXPECT_NEAR(json_number(l, "pitch_deg"), pose.pitch_deg, 1e-6) << l;
-    EXPECT_EQ(json_number(l, "disks_used"), 8);
-    EXPECT_LT(json_number(l, "residual_mm"), 1e-6);
-    for (const char* key : {"\"t_mm\": [", "\"sigma_deg\": {\"lag\":", "\"dropped\": \"\"", "\"reason\":"}) {
-      EXPECT_NE(l.find(key), std::string::npos) << key << " in " << l;
-    }
-    const auto sigma = l.find("\"sigma_deg\":");
-    EXPECT_GT(json_number(l, "pitch", sigma), 0.0);
+    EXPECT_EQ(l.at("frame").get<int>(), pose.case_number);
+    EXPECT_EQ(l.at("status").get<std::string>(), "VALID") << l;
+    EXPECT_NEAR(l.at("lag_deg").get<double>(), pose.lag_deg, 1e-6) << l;
+    EXPECT_NEAR(l.at("flap_deg").get<double>(), pose.flap_deg, 1e-6) << l;
+    EXPECT_NEAR(l.at("pitch_deg").get<double>(), pose.pitch_deg, 1e-6) << l;
+    EXPECT_EQ(l.at("disks_used").get<int>(), 8);
+    EXPECT_LT(l.at("residual_mm").get<double>(), 1e-6);
+    EXPECT_EQ(l.at("t_mm").size(), 3u) << l;
+    EXPECT_TRUE(l.at("t_mm").at(0).is_number()) << l;
+    EXPECT_EQ(l.at("dropped").get<std::string>(), "") << l;
+    EXPECT_TRUE(l.at("reason").is_string()) << l;
+    EXPECT_TRUE(l.at("sigma_deg").at("lag").is_number()) << l;
+    EXPECT_GT(l.at("sigma_deg").at("pitch").get<double>(), 0.0);
   }
 }
 
@@ -181,8 +158,9 @@ TEST(RsmsEstimate, MalformedRowIsReportedWithItsLineAndTheOtherFramesAreEstimate
   EXPECT_NE(r.output.find(f.csv + ":50: camera 'X' is not L or R"), std::string::npos) << r.output;
   const auto lines = lines_of(r.output, "{\"frame\":");
   ASSERT_EQ(lines.size(), 40u);
-  EXPECT_EQ(json_string(lines[3], "status"), "VALID") << lines[3];
-  EXPECT_NEAR(json_number(lines[2], "pitch_deg"), rsms::simulation::table3_pose(3).pitch_deg, 1e-6);
+  EXPECT_EQ(rsms::test::parse_json(lines[3]).at("status").get<std::string>(), "VALID") << lines[3];
+  EXPECT_NEAR(rsms::test::parse_json(lines[2]).at("pitch_deg").get<double>(),
+              rsms::simulation::table3_pose(3).pitch_deg, 1e-6);
 }
 
 TEST(RsmsEstimate, MissingFileExitsTwoAndNamesIt) {

@@ -11,6 +11,7 @@
 #include "components/estimation/calibration_file.hpp"
 #include "components/estimation/target_file.hpp"
 #include "simulation/virtual_installation.hpp"
+#include "tests/support/json_files.hpp"
 #include "tests/support/requirement_tag.hpp"
 #include "tests/support/subprocess.hpp"
 
@@ -22,25 +23,14 @@ std::string temp(const std::string& name) {
   return (std::filesystem::temp_directory_path() / ("rsms-acc-img-" + std::to_string(getpid()) + "-" + name)).string();
 }
 
-std::string read(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-// The value of "key": N (integer or number) after `from`.
-double number_after(const std::string& json, const std::string& key, std::size_t from = 0) {
-  const auto at = json.find("\"" + key + "\": ", from);
-  if (at == std::string::npos) return -1e300;
-  return std::stod(json.substr(at + key.size() + 4));
-}
-
-// The three angles of "key": {"lag": a, "flap": b, "pitch": c} after `from`.
-std::array<double, 3> triple_after(const std::string& json, const std::string& key, std::size_t from = 0) {
-  const auto at = json.find("\"" + key + "\": {", from);
-  if (at == std::string::npos) return {1e300, 1e300, 1e300};
-  return {number_after(json, "lag", at), number_after(json, "flap", at), number_after(json, "pitch", at)};
+// The first line of `output` that is a JSON object, parsed (null, and a test failure, when there is none).
+nlohmann::json json_line(const std::string& output) {
+  std::istringstream in(output);
+  for (std::string line; std::getline(in, line);) {
+    if (line.starts_with("{")) return rsms::test::parse_json(line);
+  }
+  ADD_FAILURE() << "no JSON line in " << output;
+  return nullptr;
 }
 
 // The numbers: pattern C, default lighting and noise, the calibration estimated by the rig itself
@@ -54,22 +44,24 @@ TEST(AccuracyImages, PatternCWithTheSelfEstimatedCalibrationIsWithinATenthOfADeg
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("calibration estimated from 20 rendered chessboard views"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("summary (as the paper's Table 4)"), std::string::npos) << r.output;
-  const std::string j = read(json);
-  EXPECT_NE(j.find("\"source\": \"estimated\""), std::string::npos) << j.substr(0, 400);
-  EXPECT_LT(number_after(j, "rms_stereo_px"), 0.2);
-  EXPECT_LT(std::abs(number_after(j, "baseline_error_percent")), 0.5);
-  const auto summary = j.find("\"summary\": ");
-  ASSERT_NE(summary, std::string::npos);
-  EXPECT_EQ(number_after(j, "cases", summary), 40);
-  EXPECT_EQ(number_after(j, "invalid", summary), 0);
-  EXPECT_EQ(number_after(j, "wrong", summary), 0);
-  const auto max = triple_after(j, "max_abs_error_deg", summary);
-  for (double m : max) EXPECT_LE(m, 0.1) << j.substr(summary);
-  for (const std::string key : {"mean_error_deg", "ideal_max_abs_error_deg", "min_abs_error_deg"}) {
-    EXPECT_LT(triple_after(j, key, summary)[0], 1e300) << key;  // the centroid mode's keys and Table 4's
+  const nlohmann::json j = rsms::test::read_json_file(json);
+  const nlohmann::json& calibration = j.at("calibration");
+  EXPECT_EQ(calibration.at("source").get<std::string>(), "estimated") << calibration;
+  EXPECT_LT(calibration.at("rms_stereo_px").get<double>(), 0.2);
+  EXPECT_LT(std::abs(calibration.at("baseline_error_percent").get<double>()), 0.5);
+  const nlohmann::json& summary = j.at("summary");
+  EXPECT_EQ(summary.at("cases").get<int>(), 40);
+  EXPECT_EQ(summary.at("invalid").get<int>(), 0);
+  EXPECT_EQ(summary.at("wrong").get<int>(), 0);
+  for (const char* angle : {"lag", "flap", "pitch"}) {
+    EXPECT_LE(summary.at("max_abs_error_deg").at(angle).get<double>(), 0.1) << summary;
+    for (const char* key : {"mean_error_deg", "ideal_max_abs_error_deg", "min_abs_error_deg"}) {
+      EXPECT_TRUE(summary.at(key).at(angle).is_number()) << key;  // the centroid mode's keys and Table 4's
+    }
   }
-  EXPECT_GE(number_after(j, "raw_blobs_wrong", summary), 0);
-  EXPECT_NE(read(plot).find("<svg"), std::string::npos);
+  EXPECT_GE(summary.at("raw_blobs_wrong").get<int>(), 0);
+  EXPECT_EQ(j.at("cases").size(), 40u);
+  EXPECT_NE(rsms::test::read_text_file(plot).find("<svg"), std::string::npos);
   std::filesystem::remove(json);
   std::filesystem::remove(plot);
 }
@@ -94,19 +86,17 @@ TEST(AccuracyImages, PatternsCompareAndSunlitBlobSetsAreListedRecoveredOrRefused
                                   "--true-calibration", "--json", json});
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("1 blob(s) that are no disk"), std::string::npos) << r.output;
-  std::string j = read(json);
-  auto summary = j.find("\"summary\": ");
-  EXPECT_EQ(number_after(j, "raw_blobs_wrong", summary), 40);
-  EXPECT_EQ(number_after(j, "wrong_blobs_after_recovery", summary), 0);
-  EXPECT_EQ(number_after(j, "recovered", summary), 40);
-  EXPECT_EQ(number_after(j, "wrong", summary), 0);
+  nlohmann::json summary = rsms::test::read_json_file(json).at("summary");
+  EXPECT_EQ(summary.at("raw_blobs_wrong").get<int>(), 40);
+  EXPECT_EQ(summary.at("wrong_blobs_after_recovery").get<int>(), 0);
+  EXPECT_EQ(summary.at("recovered").get<int>(), 40);
+  EXPECT_EQ(summary.at("wrong").get<int>(), 0);
   r = run_process(RSMS_CLI_PATH, {"accuracy", "--mode", "images", "--pattern", "C", "--sun", "upper",
                                   "--true-calibration", "--json", json});
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  j = read(json);
-  summary = j.find("\"summary\": ");
-  EXPECT_GT(number_after(j, "invalid", summary), 30);
-  EXPECT_EQ(number_after(j, "wrong", summary), 0);
+  summary = rsms::test::read_json_file(json).at("summary");
+  EXPECT_GT(summary.at("invalid").get<int>(), 30);
+  EXPECT_EQ(summary.at("wrong").get<int>(), 0);
   std::filesystem::remove(json);
   r = run_process(RSMS_CLI_PATH, {"accuracy", "--mode", "images", "--true-calibration", "--plot", temp("x.gif")});
   EXPECT_EQ(r.exit_code, 1) << r.output;
@@ -128,11 +118,12 @@ TEST(EstimateImages, ARenderedPairGivesItsPose) {
   r = run_process(RSMS_CLI_PATH,
                   {"estimate", "--calib", calib, "--target", target, "--left", left, "--right", right, "--json"});
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_NE(r.output.find("\"status\": \"VALID\""), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("\"blobs\": [8, 8]"), std::string::npos) << r.output;
-  EXPECT_NEAR(number_after(r.output, "lag_deg"), 3.0, 0.1) << r.output;
-  EXPECT_NEAR(number_after(r.output, "flap_deg"), 5.0, 0.1) << r.output;
-  EXPECT_NEAR(number_after(r.output, "pitch_deg"), -8.0, 0.15) << r.output;
+  const nlohmann::json estimate = json_line(r.output);
+  EXPECT_EQ(estimate.at("status").get<std::string>(), "VALID") << r.output;
+  EXPECT_EQ(estimate.at("blobs"), nlohmann::json::array({8, 8})) << r.output;
+  EXPECT_NEAR(estimate.at("lag_deg").get<double>(), 3.0, 0.1) << r.output;
+  EXPECT_NEAR(estimate.at("flap_deg").get<double>(), 5.0, 0.1) << r.output;
+  EXPECT_NEAR(estimate.at("pitch_deg").get<double>(), -8.0, 0.15) << r.output;
   r = run_process(RSMS_CLI_PATH, {"estimate", "--calib", calib, "--target", target, "--left", left});
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("--left and --right go together"), std::string::npos) << r.output;

@@ -1,5 +1,5 @@
 // rsms info as a real process on real SQLite recordings written by the recorder library (tools/recording):
-// the report and its JSON (read back with Python's json module), and the refusals that name the file.
+// the report and its JSON (read back as values), and the refusals that name the file.
 // Also: the schema version tools/docs/recording.md states is the one the code writes.
 #include <gtest/gtest.h>
 
@@ -7,6 +7,7 @@
 #include <regex>
 #include <string>
 
+#include "tests/support/json_files.hpp"
 #include "tests/support/requirement_tag.hpp"
 #include "tests/support/subprocess.hpp"
 #include "tests/support/text_files.hpp"
@@ -41,14 +42,6 @@ void write_recording(const std::string& path) {
   writer.close();
 }
 
-// The values of Python expressions on the JSON file `j` (json.load), one per line; fails on invalid JSON.
-std::string python_on_json(const std::string& json_path, const std::string& expressions) {
-  const auto r = run_process("/usr/bin/python3",
-                             {"-c", "import json, sys\nj = json.load(open(sys.argv[1]))\n" + expressions, json_path});
-  EXPECT_EQ(r.exit_code, 0) << r.output;
-  return r.output;
-}
-
 }  // namespace
 
 TEST(InfoCli, ReportsRowsPerTopicSchemaVersionTimesAndTheSessionIdentity) {
@@ -78,23 +71,25 @@ TEST(InfoCli, ReportsRowsPerTopicSchemaVersionTimesAndTheSessionIdentity) {
   EXPECT_NE(out.find("target:      pattern C, L1_mm 40., 34 bytes, digest "), std::string::npos) << out;
 
   // The JSON says the same, and is JSON (read by a real parser).
-  EXPECT_EQ(
-      python_on_json(json,
-                     "print(j['schema_version'], j['rows_total'], j['duration_s'])\n"
-                     "print(' '.join(f\"{k}={v}\" for k, v in j['rows'].items()))\n"
-                     "print(j['first_recv_time_ns'], j['last_recv_time_ns'], j['meta']['recorder_state'])\n"
-                     "s = j['sessions'][0]\n"
-                     "print(len(j['sessions']), s['session_name'], s['source_revision'], s['triggers_per_rev'],"
-                     " s['nominal_rpm'])\n"
-                     "print(s['calibration']['image_width'], s['target']['pattern'], len(s['target']['digest']))\n"
-                     "print([t['name'] for t in j['topics'] if t['rows'] == 0])"),
-      std::to_string(rec::kSchemaVersion) +
-          " 26 0.25\n"
-          "StereoCentroids=10 BladeState=12 RotorHarmonics=2 HealthStatus=1 SessionConfiguration=1\n"
-          "1000000000 1250000000 closed\n"
-          "1 rsms-test abc123 7 293\n"
-          "640 C 16\n"
-          "[]\n");
+  const nlohmann::json j = rsms::test::read_json_file(json);
+  EXPECT_EQ(j.at("schema_version").get<std::string>(), std::to_string(rec::kSchemaVersion));
+  EXPECT_EQ(j.at("rows_total").get<long long>(), 26);
+  EXPECT_EQ(j.at("duration_s").get<double>(), 0.25);
+  EXPECT_EQ(j.at("rows"), nlohmann::json::parse(R"({"StereoCentroids": 10, "BladeState": 12, "RotorHarmonics": 2,
+                                                    "HealthStatus": 1, "SessionConfiguration": 1})"));
+  EXPECT_EQ(j.at("first_recv_time_ns").get<long long>(), 1000000000);
+  EXPECT_EQ(j.at("last_recv_time_ns").get<long long>(), 1250000000);
+  EXPECT_EQ(j.at("meta").at("recorder_state").get<std::string>(), "closed");
+  ASSERT_EQ(j.at("sessions").size(), 1u);
+  const nlohmann::json& s = j.at("sessions").at(0);
+  EXPECT_EQ(s.at("session_name").get<std::string>(), "rsms-test");
+  EXPECT_EQ(s.at("source_revision").get<std::string>(), "abc123");
+  EXPECT_EQ(s.at("triggers_per_rev").get<int>(), 7);
+  EXPECT_EQ(s.at("nominal_rpm").get<double>(), 293.0);
+  EXPECT_EQ(s.at("calibration").at("image_width").get<std::string>(), "640");
+  EXPECT_EQ(s.at("target").at("pattern").get<std::string>(), "C");
+  EXPECT_EQ(s.at("target").at("digest").get<std::string>().size(), 16u);
+  for (const nlohmann::json& t : j.at("topics")) EXPECT_GT(t.at("rows").get<long long>(), 0) << t;
 
   // --json - : the JSON alone on standard output.
   const auto only_json = run_process(RSMS_CLI_PATH, {"info", file, "--json", "-"});

@@ -13,6 +13,7 @@
 
 #include "platform/dds/participant.hpp"
 #include "platform/dds/typed_writer.hpp"
+#include "tests/support/json_files.hpp"
 #include "tests/support/requirement_tag.hpp"
 #include "tests/support/subprocess.hpp"
 #include "tests/support/text_files.hpp"
@@ -97,18 +98,15 @@ TEST(TopicCli, EchoCountJsonlPrintsThatManyParseableLines) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto lines = lines_starting_with(r.output, '{');
   ASSERT_EQ(lines.size(), 3u) << r.output;
-  // Each line is a JSON object with the columns of the blade_state table (Python's json module reads them).
-  const auto parsed =
-      run_process("/usr/bin/python3", {"-c",
-                                       "import json, sys\n"
-                                       "for line in sys.argv[1:]:\n"
-                                       "    o = json.loads(line)\n"
-                                       "    print(o['status'], o['disks_used'], o['pitch_deg'], 'cdr' in o)\n",
-                                       lines[0], lines[1], lines[2]});
-  ASSERT_EQ(parsed.exit_code, 0) << parsed.output << r.output;
-  EXPECT_EQ(lines_starting_with(parsed.output, 'R').size() + lines_starting_with(parsed.output, 'V').size(), 3u)
-      << parsed.output;
-  EXPECT_NE(parsed.output.find(" 7.123456789012345 False"), std::string::npos) << parsed.output;
+  // Each line is a JSON object with the columns of the blade_state table (read back as values).
+  for (const std::string& line : lines) {
+    const nlohmann::json o = rsms::test::parse_json(line);
+    const std::string status = o.at("status").get<std::string>();
+    EXPECT_TRUE(status == "RECOVERED" || status == "VALID") << line;
+    EXPECT_GE(o.at("disks_used").get<int>(), 7) << line;
+    EXPECT_EQ(o.at("pitch_deg").get<double>(), 7.123456789012345) << line;
+    EXPECT_FALSE(o.contains("cdr")) << line;
+  }
 }
 
 TEST(TopicCli, EchoCsvHasTheRecordingColumnsAndUnknownTopicsAreUsageErrors) {

@@ -3,21 +3,13 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
-#include <fstream>
-#include <regex>
-#include <sstream>
+#include <cstdio>
 
+#include "tests/support/json_files.hpp"
 #include "tests/support/requirement_tag.hpp"
 #include "tests/support/subprocess.hpp"
 
 namespace {
-
-// The first integer value of "key" at or after `from` in `json` (-1 if absent).
-long long value_of(const std::string& json, const std::string& key, std::size_t from = 0) {
-  const std::size_t at = json.find("\"" + key + "\": ", from);
-  if (at == std::string::npos) return -1;
-  return std::stoll(json.substr(at + key.size() + 4));
-}
 
 TEST(AcquisitionProcess, SimulatedRunOf20SecondsAccountsForEveryTriggerInItsJsonSummary) {
   RSMS_VERIFIES("LLR-ACQ-024", "LLR-ACQ-019", "LLR-ACQ-020", "LLR-SIM-022");
@@ -28,33 +20,29 @@ TEST(AcquisitionProcess, SimulatedRunOf20SecondsAccountsForEveryTriggerInItsJson
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("t =   10 s: triggers"), std::string::npos) << r.output;  // a progress line
   EXPECT_NE(r.output.find("PASSED"), std::string::npos) << r.output;
-  std::ifstream in(summary);
-  ASSERT_TRUE(in) << summary;
-  std::stringstream text;
-  text << in.rdbuf();
-  const std::string json = text.str();
+  const nlohmann::json j = rsms::test::read_json_file(summary);
   std::remove(summary.c_str());
+  ASSERT_TRUE(j.is_object()) << summary;
 
-  const long long triggers = value_of(json, "triggers");
+  const auto triggers = j.at("triggers").get<long long>();
   // 20 s at 293 rpm and 7 per revolution: 683 triggers, less the two revolutions of acquiring.
   EXPECT_GT(triggers, 600);
   EXPECT_LT(triggers, 700);
-  EXPECT_EQ(value_of(json, "paired") + value_of(json, "missing"), triggers);
-  EXPECT_EQ(value_of(json, "samples"), triggers);
+  EXPECT_EQ(j.at("paired").get<long long>() + j.at("missing").get<long long>(), triggers);
+  EXPECT_EQ(j.at("samples").get<long long>(), triggers);
   for (const std::string cam : {"left", "right"}) {
     SCOPED_TRACE(cam);
-    const std::size_t at = json.find("\"" + cam + "\": {");
-    ASSERT_NE(at, std::string::npos);
-    const long long accepted = value_of(json, "accepted", at), lost = value_of(json, "lost", at);
+    const nlohmann::json& c = j.at("cameras").at(cam);
+    const auto accepted = c.at("accepted").get<long long>(), lost = c.at("lost").get<long long>();
     EXPECT_EQ(accepted + lost, triggers);
-    EXPECT_EQ(value_of(json, "rejected", at) + value_of(json, "never_arrived", at), lost);
-    EXPECT_EQ(value_of(json, "corrupted_accepted", at), 0);
-    EXPECT_GT(value_of(json, "bad_crc", at), 0);  // errors were injected and rejected
-    EXPECT_GT(value_of(json, "dropped", at), 0);
+    EXPECT_EQ(c.at("rejected").get<long long>() + c.at("never_arrived").get<long long>(), lost);
+    EXPECT_EQ(c.at("corrupted_accepted").get<long long>(), 0);
+    EXPECT_GT(c.at("link_rejections").at("bad_crc").get<long long>(), 0);  // errors were injected and rejected
+    EXPECT_GT(c.at("camera_sent").at("dropped").get<long long>(), 0);
   }
-  EXPECT_NE(json.find("\"no_corrupted_frame_accepted\": true"), std::string::npos);
-  EXPECT_NE(json.find("\"passed\": true"), std::string::npos);
-  EXPECT_NE(json.find("\"peak_end\": "), std::string::npos);
+  EXPECT_TRUE(j.at("checks").at("no_corrupted_frame_accepted").get<bool>());
+  EXPECT_TRUE(j.at("passed").get<bool>());
+  EXPECT_GT(j.at("memory_kb").at("peak_end").get<long long>(), 0);
 }
 
 TEST(AcquisitionProcess, RefusesToRunWithoutSimulateOrWithABadRate) {

@@ -22,6 +22,7 @@
 #include "simulation/centroid_projector.hpp"
 #include "simulation/rotor_model.hpp"
 #include "simulation/virtual_installation.hpp"
+#include "tests/support/json_files.hpp"
 #include "tests/support/requirement_tag.hpp"
 #include "tests/support/subprocess.hpp"
 #include "tests/support/text_files.hpp"
@@ -171,8 +172,9 @@ TEST(Failover, KillingThePrimaryHandsTheStreamToTheBackupWithinTheLease) {
     EXPECT_NE(health_result.output.find("bus: BladeState writer rsms-estimation-primary"), std::string::npos)
         << health_result.output;
     const std::string summary = rsms::test::read_text_file(health_json);
-    EXPECT_GE(rsms::test::json_integer(summary, "losses"), 1) << summary;
-    EXPECT_EQ(rsms::test::json_integer(summary, "expected"), 2) << summary;
+    const nlohmann::json writers = rsms::test::parse_json(summary, health_json).at("blade_state_writers");
+    EXPECT_GE(writers.at("losses").get<long long>(), 1) << summary;
+    EXPECT_EQ(writers.at("expected").get<long long>(), 2) << summary;
   }
 
   const std::lock_guard lock(mutex);

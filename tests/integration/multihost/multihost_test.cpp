@@ -14,6 +14,7 @@
 #include <string>
 #include <thread>
 
+#include "tests/support/json_files.hpp"
 #include "tests/support/requirement_tag.hpp"
 #include "tests/support/subprocess.hpp"
 #include "tests/support/text_files.hpp"
@@ -21,7 +22,7 @@
 
 using namespace std::chrono_literals;
 using rsms::netlab::NetnsLab;
-using rsms::test::json_integer;
+using rsms::test::read_json_file;
 using rsms::test::read_text_file;
 
 namespace {
@@ -69,14 +70,14 @@ Flow run_flow(const NetnsLab& lab, const std::vector<std::string>& env) {
   EXPECT_EQ(est.exit_code, 0) << est.output;
   EXPECT_EQ(pai_result.exit_code, 0) << pai_result.output;
 
-  const std::string acq_summary = read_text_file(acq_json);
-  const std::string est_summary = read_text_file(est_json);
-  const std::string pai_summary = read_text_file(pai_json);
-  flow.triggers = json_integer(acq_summary, "triggers");
-  flow.published = json_integer(acq_summary, "published");
-  flow.estimated = json_integer(est_summary, "samples");
-  flow.pai_samples = json_integer(pai_summary, "samples_seen");
-  flow.pai_revolutions = json_integer(pai_summary, "revolutions_seen");
+  const nlohmann::json acq_summary = read_json_file(acq_json);
+  const nlohmann::json est_summary = read_json_file(est_json);
+  const nlohmann::json pai_summary = read_json_file(pai_json);
+  flow.triggers = acq_summary.at("triggers").get<long long>();
+  flow.published = acq_summary.at("published").get<long long>();
+  flow.estimated = est_summary.at("samples").get<long long>();
+  flow.pai_samples = pai_summary.at("samples_seen").get<long long>();
+  flow.pai_revolutions = pai_summary.at("revolutions_seen").get<long long>();
   flow.acquisition_port_bytes = lab.switch_port_bytes("acquisition") - acq_before;
   flow.pai_port_bytes = lab.switch_port_bytes("pai") - pai_before;
   for (const auto& path : {acq_json, est_json, pai_json}) std::remove(path.c_str());

@@ -10,12 +10,12 @@
 #include <csignal>
 #include <cstdio>
 #include <fstream>
-#include <regex>
 #include <set>
 #include <sstream>
 #include <string>
 #include <thread>
 
+#include "tests/support/json_files.hpp"
 #include "tests/support/requirement_tag.hpp"
 #include "tests/support/subprocess.hpp"
 #include "tests/support/text_files.hpp"
@@ -24,21 +24,7 @@ using namespace std::chrono_literals;
 
 namespace {
 
-using rsms::test::json_integer;
 using rsms::test::read_text_file;
-
-// The JSON object that follows "key": in `json` (flat enough for the summaries here: up to the matching brace).
-std::string json_object(const std::string& json, const std::string& key) {
-  const auto at = json.find("\"" + key + "\": {");
-  if (at == std::string::npos) return {};
-  const auto open = json.find('{', at);
-  int depth = 0;
-  for (auto i = open; i < json.size(); ++i) {
-    if (json[i] == '{') ++depth;
-    if (json[i] == '}' && --depth == 0) return json.substr(open, i - open + 1);
-  }
-  return {};
-}
 
 std::set<std::string> list_dir(const std::string& path) {
   std::set<std::string> names;
@@ -127,33 +113,37 @@ TEST(ProcessSplit, AcquisitionEstimationHealthAndPaiRunAsFourProcessesAndStopCle
 
   // Acquisition: every record (MISSING ones too) went on the bus.
   const std::string acq_summary = read_text_file(acq_json);
-  const long long triggers = json_integer(acq_summary, "triggers");
+  const nlohmann::json acq_j = rsms::test::parse_json(acq_summary, acq_json);
+  const long long triggers = acq_j.at("triggers").get<long long>();
   EXPECT_GT(triggers, 150) << acq_summary;
-  EXPECT_EQ(json_integer(acq_summary, "published"), json_integer(acq_summary, "samples")) << acq_summary;
-  EXPECT_EQ(json_integer(acq_summary, "publish_failures"), 0) << acq_summary;
+  EXPECT_EQ(acq_j.at("published").get<long long>(), acq_j.at("samples").get<long long>()) << acq_summary;
+  EXPECT_EQ(acq_j.at("publish_failures").get<long long>(), 0) << acq_summary;
   EXPECT_NE(acq.output.find("every record published: yes"), std::string::npos) << acq.output;
 
   // Estimation took them from the bus (reliable, matched before the first trigger: all of them).
   const std::string est_summary = read_text_file(est_json);
-  EXPECT_EQ(json_integer(est_summary, "samples"), triggers) << est_summary;
-  EXPECT_GE(json_integer(est_summary, "valid"), triggers * 9 / 10) << est_summary;
+  const nlohmann::json est_j = rsms::test::parse_json(est_summary, est_json);
+  EXPECT_EQ(est_j.at("samples").get<long long>(), triggers) << est_summary;
+  EXPECT_GE(est_j.at("valid").get<long long>(), triggers * 9 / 10) << est_summary;
 
   // BladeState flowed to the PAI: revolutions and samples.
   const std::string pai_summary = read_text_file(pai_json);
-  EXPECT_GE(json_integer(pai_summary, "samples_seen"), triggers * 9 / 10) << pai_summary;
-  EXPECT_GE(json_integer(pai_summary, "revolutions_seen"), triggers / 7 - 3) << pai_summary;
+  const nlohmann::json pai_j = rsms::test::parse_json(pai_summary, pai_json);
+  EXPECT_GE(pai_j.at("samples_seen").get<long long>(), triggers * 9 / 10) << pai_summary;
+  EXPECT_GE(pai_j.at("revolutions_seen").get<long long>(), triggers / 7 - 3) << pai_summary;
   EXPECT_NE(pai_result.output.find("flap mean"), std::string::npos) << pai_result.output;
 
   // Health saw both streams, judged them OK while they flowed, and published HealthStatus for both components
   // (the PAI heard them on the bus).
   const std::string health_summary = read_text_file(health_json);
-  const std::string acq_health = json_object(health_summary, "acquisition");
-  const std::string est_health = json_object(health_summary, "estimation");
-  EXPECT_EQ(json_integer(acq_health, "records"), triggers) << health_summary;
-  EXPECT_EQ(json_integer(est_health, "records"), triggers) << health_summary;
-  EXPECT_GE(json_integer(json_object(acq_health, "states"), "ok"), 4) << health_summary;
-  EXPECT_GE(json_integer(json_object(est_health, "states"), "ok"), 4) << health_summary;
-  EXPECT_GT(json_integer(health_summary, "health_published"), 8) << health_summary;
+  const nlohmann::json health_j = rsms::test::parse_json(health_summary, health_json);
+  const nlohmann::json& acq_health = health_j.at("acquisition");
+  const nlohmann::json& est_health = health_j.at("estimation");
+  EXPECT_EQ(acq_health.at("records").get<long long>(), triggers) << health_summary;
+  EXPECT_EQ(est_health.at("records").get<long long>(), triggers) << health_summary;
+  EXPECT_GE(acq_health.at("states").at("ok").get<long long>(), 4) << health_summary;
+  EXPECT_GE(est_health.at("states").at("ok").get<long long>(), 4) << health_summary;
+  EXPECT_GT(health_j.at("health_published").get<long long>(), 8) << health_summary;
   EXPECT_NE(hlt.output.find("acquisition OK"), std::string::npos) << hlt.output;
   EXPECT_NE(pai_result.output.find("health acquisition: OK"), std::string::npos) << pai_result.output;
   EXPECT_NE(pai_result.output.find("health estimation: OK"), std::string::npos) << pai_result.output;
@@ -168,7 +158,7 @@ TEST(ProcessSplit, AcquisitionEstimationHealthAndPaiRunAsFourProcessesAndStopCle
   std::printf(
       "process split: %lld triggers; estimation %lld samples; pai %lld samples, %lld revolutions; health %lld "
       "HealthStatus\n",
-      triggers, json_integer(est_summary, "samples"), json_integer(pai_summary, "samples_seen"),
-      json_integer(pai_summary, "revolutions_seen"), json_integer(health_summary, "health_published"));
+      triggers, est_j.at("samples").get<long long>(), pai_j.at("samples_seen").get<long long>(),
+      pai_j.at("revolutions_seen").get<long long>(), health_j.at("health_published").get<long long>());
   for (const auto& path : {acq_json, health_json, est_json, pai_json}) std::remove(path.c_str());
 }

@@ -29,6 +29,7 @@
 #include "platform/dds/typed_writer.hpp"
 #include "rsms_idl/BladeStatePubSubTypes.h"
 #include "tests/integration/security/test_pki.hpp"
+#include "tests/support/json_files.hpp"
 #include "tests/support/requirement_tag.hpp"
 #include "tests/support/subprocess.hpp"
 #include "tests/support/text_files.hpp"
@@ -38,7 +39,7 @@ using namespace std::chrono_literals;
 namespace {
 
 using rsms::test::ChildProcess;
-using rsms::test::json_integer;
+using rsms::test::read_json_file;
 using rsms::test::read_text_file;
 using rsms::test::run_process;
 using rsms::test::TestPki;
@@ -145,15 +146,16 @@ TEST(SecureProcesses, EveryComponentRunsInItsOwnSecuredProcessWithItsOwnIdentity
   EXPECT_EQ(hlt.exit_code, 0) << hlt.output;
   EXPECT_EQ(pai_result.exit_code, 0) << pai_result.output;
 
-  const long long triggers = json_integer(read_text_file(acq_json), "triggers");
+  const nlohmann::json acq_summary = read_json_file(acq_json), est_summary = read_json_file(est_json),
+                       pai_summary = read_json_file(pai_json);
+  const long long triggers = acq_summary.at("triggers").get<long long>();
   EXPECT_GT(triggers, 80);
-  EXPECT_EQ(json_integer(read_text_file(acq_json), "published"), json_integer(read_text_file(acq_json), "samples"));
-  EXPECT_EQ(json_integer(read_text_file(est_json), "samples"), triggers) << read_text_file(est_json);
-  EXPECT_GE(json_integer(read_text_file(pai_json), "samples_seen"), triggers * 9 / 10) << read_text_file(pai_json);
+  EXPECT_EQ(acq_summary.at("published").get<long long>(), acq_summary.at("samples").get<long long>());
+  EXPECT_EQ(est_summary.at("samples").get<long long>(), triggers) << est_summary;
+  EXPECT_GE(pai_summary.at("samples_seen").get<long long>(), triggers * 9 / 10) << pai_summary;
   EXPECT_NE(pai_result.output.find("health acquisition: OK"), std::string::npos) << pai_result.output;
   std::printf("secured components: %lld triggers; estimation %lld samples; pai %lld samples\n", triggers,
-              json_integer(read_text_file(est_json), "samples"),
-              json_integer(read_text_file(pai_json), "samples_seen"));
+              est_summary.at("samples").get<long long>(), pai_summary.at("samples_seen").get<long long>());
   for (const auto& path : {acq_json, est_json, pai_json, health_json}) std::remove(path.c_str());
 }
 
@@ -190,7 +192,7 @@ TEST(SecureProcesses, AParticipantWithoutCertificateDiscoversNoTopicAndReceivesN
   }
   pai.signal(SIGTERM);
   const auto pai_result = pai.wait(15);
-  const long long secured_samples = json_integer(read_text_file(pai_json), "samples_seen");
+  const long long secured_samples = read_json_file(pai_json).at("samples_seen").get<long long>();
   std::remove(pai_json.c_str());
   EXPECT_GT(secured_samples, 100) << pai_result.output;
   EXPECT_EQ(secured_run_samples, 0);
@@ -260,7 +262,8 @@ TEST(SecureProcesses, AValidIdentityWithoutWritePermissionGetsNoBladeStateAccept
   const std::string summary = read_text_file(pai_json);
   EXPECT_EQ(rogue_matched, 0);
   EXPECT_EQ(good_matched, 1);
-  EXPECT_EQ(json_integer(summary, "samples_seen"), kSamples) << summary << result.output;
+  EXPECT_EQ(rsms::test::parse_json(summary, pai_json).at("samples_seen").get<long long>(), kSamples)
+      << summary << result.output;
   std::remove(pai_json.c_str());
 }
 
@@ -457,7 +460,7 @@ TEST(SecureProcesses, TheRecorderRecordsASecuredRunAndTheReplayRepublishesItInto
     const auto r = recorder.wait(15);
     EXPECT_EQ(r.exit_code, 0) << r.output;
   }
-  const long long live_states = json_integer(read_text_file(live_json), "BladeState");
+  const long long live_states = read_json_file(live_json).at("rows").at("BladeState").get<long long>();
   EXPECT_GT(live_states, 50) << read_text_file(live_json);
   {
     ChildProcess recorder(RSMS_CLI_PATH, record(replayed, replayed_json, "replay-" + partition("replay")));
@@ -471,7 +474,8 @@ TEST(SecureProcesses, TheRecorderRecordsASecuredRunAndTheReplayRepublishesItInto
     const auto r = recorder.wait(15);
     EXPECT_EQ(r.exit_code, 0) << r.output;
   }
-  EXPECT_EQ(json_integer(read_text_file(replayed_json), "BladeState"), live_states) << read_text_file(replayed_json);
+  EXPECT_EQ(read_json_file(replayed_json).at("rows").at("BladeState").get<long long>(), live_states)
+      << read_text_file(replayed_json);
   // Below the command line too: Access-Permissions refuses the replay identity a writer in a live partition.
   rsms::dds::DdsParticipant replay_identity(participant("replay", "rsms-test-replay", pki.dir(), "replay"));
   EXPECT_THROW(rsms::dds::TypedWriter<rsms::BladeStatePubSubType>(replay_identity, rsms::dds::kBladeStateTopic),

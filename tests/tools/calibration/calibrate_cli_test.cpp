@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "components/estimation/calibration_file.hpp"
+#include "tests/support/json_files.hpp"
 #include "tests/support/requirement_tag.hpp"
 #include "tests/support/subprocess.hpp"
 
@@ -33,11 +34,9 @@ TEST(CalibrateCommand, WritesACalibrationFileFromRealPhotographsAndReportsRmsAnd
   const auto model = rsms::estimation::load_calibration(out);  // the measurement core reads it
   EXPECT_NEAR(model.left_T_right.translation().norm(), 3.33 * 25.0, 2.5);
   EXPECT_NEAR(model.left.K(0, 0), 533.4, 5.0);
-  std::ifstream in(json);
-  std::stringstream text;
-  text << in.rdbuf();
-  EXPECT_NE(text.str().find("\"views_used\": 13"), std::string::npos) << text.str();
-  EXPECT_NE(text.str().find("\"hub_registration\": null"), std::string::npos) << text.str();
+  const nlohmann::json summary = rsms::test::read_json_file(json);
+  EXPECT_EQ(summary.at("views_used").get<int>(), 13) << summary;
+  EXPECT_TRUE(summary.at("hub_registration").is_null()) << summary;
   // An existing file is kept unless --force.
   const auto again = rsms::test::run_process(
       RSMS_CLI_PATH, {"calibrate", "--left", kSamples + "/left0*.jpg", "--right", kSamples + "/right0*.jpg", "--board",

@@ -8,34 +8,36 @@
 #include <sstream>
 #include <vector>
 
+#include "tests/support/json_files.hpp"
 #include "tests/support/requirement_tag.hpp"
 #include "tests/support/subprocess.hpp"
 #include "tests/support/text_files.hpp"
 
 namespace {
 
-using rsms::test::json_integer;
 using rsms::test::read_text_file;
 
-// The JSON line of the fault named `name` in the report (one fault per line).
-std::string fault_line(const std::string& report, const std::string& name) {
-  std::istringstream in(report);
-  std::string line;
-  while (std::getline(in, line))
-    if (line.find("{\"name\": \"" + name + "\"") != std::string::npos) return line;
-  return "";
+// The fault named `name` in the report's "faults" (null, and a test failure, when there is none).
+nlohmann::json fault(const nlohmann::json& report, const std::string& name) {
+  for (const nlohmann::json& f : report.at("faults")) {
+    if (f.at("name").get<std::string>() == name) return f;
+  }
+  ADD_FAILURE() << "no fault '" << name << "' in the report";
+  return nullptr;
 }
 
-double json_number(const std::string& json, const std::string& key) {
-  const std::regex re("\"" + key + "\": (-?[0-9.eE+-]+|null)");
-  std::smatch m;
-  if (!std::regex_search(json, m, re) || m[1] == "null") return -1.0;
-  return std::stod(m[1]);
+// A fault's field that is a number or null ("time_to_detect_ms", "resumed_after_ms"): a test failure when null.
+double milliseconds(const nlohmann::json& fault, const std::string& key) {
+  const nlohmann::json& v = fault.at(key);
+  if (v.is_number()) return v.get<double>();
+  ADD_FAILURE() << key << " is " << v.dump() << ", not a number: " << fault.dump();
+  return -1.0;
 }
 
 struct CampaignRun {
   rsms::test::ProcessResult run;
-  std::string report;  // the JSON report
+  std::string report;   // the JSON report
+  nlohmann::json json;  // the same, parsed (null when it is not JSON)
 };
 
 // `rsms campaign` on the plan `plan_yaml` for `duration_s`, with `extra` arguments; the plan and report files
@@ -48,10 +50,11 @@ CampaignRun run_campaign(const std::string& tag, const std::string& plan_yaml, c
   rsms::test::write_text_file(plan, plan_yaml);
   std::vector<std::string> args{"campaign", "--faults", plan, "--duration", duration_s, "--report", report_path};
   args.insert(args.end(), extra.begin(), extra.end());
-  CampaignRun r{rsms::test::run_process(RSMS_CLI_PATH, args), ""};
+  CampaignRun r{rsms::test::run_process(RSMS_CLI_PATH, args), "", nullptr};
   std::remove(plan.c_str());
   r.report = read_text_file(report_path);
   std::remove(report_path.c_str());
+  r.json = rsms::test::parse_json(r.report, report_path);
   return r;
 }
 
@@ -70,7 +73,7 @@ TEST(CampaignProcess, EveryRigFaultIsInjectedAndDetectedAndNothingWrongIsMarkedU
   RSMS_VERIFIES("LLR-CMP-002", "LLR-CMP-005", "LLR-CMP-008", "HLR-FLT-001", "HLR-REC-002", "HLR-ACT-001");
   const std::string id = std::to_string(getpid());
   const std::string domain = std::to_string(60 + getpid() % 150);
-  const auto [run, report] =
+  const auto [run, report, json] =
       run_campaign("rig", R"(%YAML:1.0
 period_s: 30
 faults:
@@ -87,38 +90,39 @@ faults:
 )",
                    "27", {"--domain", domain, "--partition", "rsms-campaign-test-" + id, "--quiet"});
   EXPECT_EQ(run.exit_code, 0) << run.output << report;
-  EXPECT_NE(report.find("\"counters_add_up\": true"), std::string::npos) << report;
-  EXPECT_EQ(json_integer(report, "wrong"), 0) << report;
-  EXPECT_EQ(json_integer(report, "corrupted_frames_accepted"), 0) << report;
-  const long long samples = json_integer(report, "samples");
+  EXPECT_TRUE(json.at("counters_add_up").get<bool>()) << report;
+  EXPECT_EQ(json.at("wrong").get<long long>(), 0) << report;
+  EXPECT_EQ(json.at("corrupted_frames_accepted").get<long long>(), 0) << report;
+  const long long samples = json.at("samples").get<long long>();
   EXPECT_GT(samples, 700) << "27 s at 35 Hz, slower and faster in the speed faults";
-  EXPECT_EQ(samples, json_integer(report, "triggers"));
+  EXPECT_EQ(samples, json.at("triggers").get<long long>());
   for (const char* name :
        {"stall", "unplug", "corruption", "drops", "sun", "spurious", "missing", "step", "ramp", "pulses"}) {
-    const std::string line = fault_line(report, name);
-    ASSERT_FALSE(line.empty()) << name << "\n" << report;
-    EXPECT_NE(line.find("\"injected\": true"), std::string::npos) << line;
-    EXPECT_NE(line.find("\"detected\": true"), std::string::npos) << line;
-    EXPECT_NE(line.find("\"verdict\": \"DETECTED\""), std::string::npos) << line;
-    for (const char* key : {"time_to_detect_ms", "outcome", "samples_affected"})
-      EXPECT_NE(line.find(std::string("\"") + key + "\""), std::string::npos) << key << ": " << line;
+    const nlohmann::json f = fault(json, name);
+    ASSERT_TRUE(f.is_object()) << name << "\n" << report;
+    EXPECT_TRUE(f.at("injected").get<bool>()) << f;
+    EXPECT_TRUE(f.at("detected").get<bool>()) << f;
+    EXPECT_EQ(f.at("verdict").get<std::string>(), "DETECTED") << f;
+    EXPECT_TRUE(f.at("time_to_detect_ms").is_number()) << f;
+    EXPECT_FALSE(f.at("outcome").get<std::string>().empty()) << f;
+    EXPECT_GE(f.at("samples_affected").get<long long>(), 0) << f;
   }
   // A blob-level fault is detected by the record of a frame it damaged (the rig's ground truth), nothing else.
   for (const char* name : {"sun", "spurious", "missing"}) {
-    const std::string line = fault_line(report, name);
-    EXPECT_NE(line.find("damaged by the fault"), std::string::npos) << line;
-    EXPECT_GT(json_integer(line, "frames_damaged"), 0) << line;
+    const nlohmann::json f = fault(json, name);
+    EXPECT_NE(f.at("detected_by").get<std::string>().find("damaged by the fault"), std::string::npos) << f;
+    EXPECT_GT(f.at("frames_damaged").get<long long>(), 0) << f;
   }
-  EXPECT_NE(report.find("\"complete\": true"), std::string::npos) << report;
+  EXPECT_TRUE(json.at("complete").get<bool>()) << report;
   // The sunlight of the lower position loses at most one sample per revolution (paper §5.1.4): 2 s at 293 rpm
   // is 9.8 revolutions, and each lost sample is a record with its reason.
   // (MISSING records are frames late on a loaded host, not the sun's: the sun's losses are its INVALID samples.)
-  const std::string sun = fault_line(report, "sun");
-  EXPECT_LE(json_integer(sun, "invalid"), 11) << sun;
+  const nlohmann::json sun = fault(json, "sun");
+  EXPECT_LE(sun.at("samples_during").at("invalid").get<long long>(), 11) << sun;
   // Issue 7: a camera stall detected within two trigger periods.
-  const double stall_ms = json_number(fault_line(report, "stall"), "time_to_detect_ms");
+  const double stall_ms = milliseconds(fault(json, "stall"), "time_to_detect_ms");
   EXPECT_GE(stall_ms, 0.0);
-  EXPECT_LE(stall_ms, 2.0 * kTriggerPeriodMs * kBudgetScale) << fault_line(report, "stall");
+  EXPECT_LE(stall_ms, 2.0 * kTriggerPeriodMs * kBudgetScale) << fault(json, "stall");
 }
 
 TEST(CampaignProcess, ABadFaultPlanStopsTheCampaignBeforeItStarts) {
@@ -138,80 +142,83 @@ TEST(CampaignProcess, KillingTheEstimationProcessIsDetectedWithinTheLeaseAndEver
   RSMS_VERIFIES("LLR-CMP-002", "LLR-CMP-004", "HLR-FLT-001", "HLR-ACT-001");
   const std::string id = std::to_string(getpid());
   const std::string domain = std::to_string(60 + (getpid() + 11) % 150);
-  const auto [run, report] = run_campaign("kill", R"(%YAML:1.0
+  const auto [run, report, json] = run_campaign("kill", R"(%YAML:1.0
 period_s: 12
 faults:
   - {name: with backup, kind: estimation_killed, backup: "yes", start_s: 2.0, duration_s: 2.0}
   - {name: alone, kind: estimation_killed, backup: "no", start_s: 7.0, duration_s: 1.0}
 )",
-                                          "12", {"--domain", domain, "--partition", "rsms-campaign-kill-" + id});
+                                                "12", {"--domain", domain, "--partition", "rsms-campaign-kill-" + id});
   EXPECT_EQ(run.exit_code, 0) << run.output << report;
   EXPECT_NE(run.output.find("estimation in processes of its own (primary and backup)"), std::string::npos)
       << run.output;
-  EXPECT_NE(report.find("\"counters_add_up\": true"), std::string::npos) << report;
-  EXPECT_EQ(json_integer(report, "unaccounted"), 0) << report;
-  EXPECT_EQ(json_integer(report, "wrong"), 0) << report;
+  EXPECT_TRUE(json.at("counters_add_up").get<bool>()) << report;
+  EXPECT_EQ(json.at("unaccounted").get<long long>(), 0) << report;
+  EXPECT_EQ(json.at("wrong").get<long long>(), 0) << report;
   constexpr double kReaderLeaseMs = 150.0;  // rsms.BladeState.reader (the writer offers 100 ms)
-  const std::string backup = fault_line(report, "with backup");
-  const std::string alone = fault_line(report, "alone");
-  for (const std::string& line : {backup, alone}) {
-    EXPECT_NE(line.find("\"injected\": true"), std::string::npos) << line;
-    EXPECT_NE(line.find("\"detected\": true"), std::string::npos) << line;
-    const double ms = json_number(line, "time_to_detect_ms");
-    EXPECT_GT(ms, 0.0) << line;
-    EXPECT_LE(ms, kReaderLeaseMs * kBudgetScale) << line;
-    EXPECT_NE(line.find("BladeState writers alive"), std::string::npos) << "health named the writers: " << line;
+  const nlohmann::json backup = fault(json, "with backup");
+  const nlohmann::json alone = fault(json, "alone");
+  for (const nlohmann::json& f : {backup, alone}) {
+    EXPECT_TRUE(f.at("injected").get<bool>()) << f;
+    EXPECT_TRUE(f.at("detected").get<bool>()) << f;
+    const double ms = milliseconds(f, "time_to_detect_ms");
+    EXPECT_GT(ms, 0.0) << f;
+    EXPECT_LE(ms, kReaderLeaseMs * kBudgetScale) << f;
+    EXPECT_NE(f.at("detected_by").get<std::string>().find("BladeState writers alive"), std::string::npos)
+        << "health named the writers: " << f;
   }
   // With a backup the stream goes on: at most the lease plus one trigger period without a sample.
-  EXPECT_LE(json_integer(backup, "lost_with_process"), static_cast<long long>(kReaderLeaseMs / kTriggerPeriodMs) + 1)
+  EXPECT_LE(backup.at("lost_with_process").get<long long>(),
+            static_cast<long long>(kReaderLeaseMs / kTriggerPeriodMs) + 1)
       << backup;
   // Alone, every trigger until the restarted process answers is lost, and counted (1 s down and its restart).
-  EXPECT_GE(json_integer(alone, "lost_with_process"), 30) << alone;
+  EXPECT_GE(alone.at("lost_with_process").get<long long>(), 30) << alone;
 }
 
 TEST(CampaignProcess, ANetworkPartitionIsDetectedWithinTheLeaseCountedAndTheStreamResumesByItself) {
   RSMS_VERIFIES("LLR-CMP-006", "LLR-CMP-002", "LLR-DDS-008", "HLR-FLT-001", "HLR-ACT-001");
   if (geteuid() != 0) GTEST_SKIP() << "the campaign's network lab needs root (network namespaces)";
-  const auto [run, report] = run_campaign("partition", R"(%YAML:1.0
+  const auto [run, report, json] = run_campaign("partition", R"(%YAML:1.0
 period_s: 12
 faults:
   - {name: partition, kind: network_partition, start_s: 3.0, duration_s: 1.5}
   - {name: restart, kind: estimation_killed, backup: "no", start_s: 6.5, duration_s: 0.5}
   - {name: partition at the restart, kind: network_partition, start_s: 7.0, duration_s: 1.0}
 )",
-                                          "11", {"--domain", "9", "--quiet"});
+                                                "11", {"--domain", "9", "--quiet"});
   EXPECT_EQ(run.exit_code, 0) << run.output << report;
   EXPECT_NE(run.output.find("the estimation on its own computer (10.61.0.1)"), std::string::npos) << run.output;
-  EXPECT_NE(report.find("\"counters_add_up\": true"), std::string::npos) << report;
-  EXPECT_EQ(json_integer(report, "unaccounted"), 0) << report;
-  EXPECT_EQ(json_integer(report, "wrong"), 0) << report;
-  const std::string line = fault_line(report, "partition");
-  EXPECT_NE(line.find("\"injected\": true"), std::string::npos) << line;
-  EXPECT_NE(line.find("\"detected\": true"), std::string::npos) << line;
+  EXPECT_TRUE(json.at("counters_add_up").get<bool>()) << report;
+  EXPECT_EQ(json.at("unaccounted").get<long long>(), 0) << report;
+  EXPECT_EQ(json.at("wrong").get<long long>(), 0) << report;
+  const nlohmann::json line = fault(json, "partition");
+  EXPECT_TRUE(line.at("injected").get<bool>()) << line;
+  EXPECT_TRUE(line.at("detected").get<bool>()) << line;
   constexpr double kReaderLeaseMs = 150.0;
-  const double ms = json_number(line, "time_to_detect_ms");
+  const double ms = milliseconds(line, "time_to_detect_ms");
   EXPECT_GT(ms, 0.0) << line;
   EXPECT_LE(ms, kReaderLeaseMs * kBudgetScale) << line;
-  EXPECT_NE(line.find("rsms-estimation-primary"), std::string::npos) << "health named the writer: " << line;
+  EXPECT_NE(line.at("detected_by").get<std::string>().find("rsms-estimation-primary"), std::string::npos)
+      << "health named the writer: " << line;
   // 1.5 s without a link at 35 Hz: about 52 triggers, each counted; then the stream is back by itself. How soon
   // depends on the reliable writers' heartbeats (in-order delivery waits for the repair of what the partition
   // lost; 80 to 970 ms measured): within the judge's 5 s (kResumeWithinS), else the run fails.
-  const long long lost = json_integer(line, "lost_in_partition");
+  const long long lost = line.at("lost_in_partition").get<long long>();
   EXPECT_GE(lost, 40) << line;
   EXPECT_LE(lost, 70) << line;
-  const double resumed = json_number(line, "resumed_after_ms");
+  const double resumed = milliseconds(line, "resumed_after_ms");
   EXPECT_GE(resumed, 0.0) << line;
   EXPECT_LE(resumed, 5000.0) << line;
   // The estimation restarted as its link goes down: its participants wait for the link (LLR-DDS-008), and the
   // stream is back by itself once it is up, every trigger meanwhile counted.
-  const std::string at_restart = fault_line(report, "partition at the restart");
-  EXPECT_NE(at_restart.find("\"injected\": true"), std::string::npos) << at_restart;
-  const double resumed_at_restart = json_number(at_restart, "resumed_after_ms");
+  const nlohmann::json at_restart = fault(json, "partition at the restart");
+  EXPECT_TRUE(at_restart.at("injected").get<bool>()) << at_restart;
+  const double resumed_at_restart = milliseconds(at_restart, "resumed_after_ms");
   EXPECT_GE(resumed_at_restart, 0.0) << at_restart;
   EXPECT_LE(resumed_at_restart, 5000.0) << at_restart;
-  EXPECT_EQ(json_integer(report, "samples") + json_integer(report, "lost_in_partition") +
-                json_integer(report, "lost_with_process"),
-            json_integer(report, "triggers"));
+  EXPECT_EQ(json.at("samples").get<long long>() + json.at("lost_in_partition").get<long long>() +
+                json.at("lost_with_process").get<long long>(),
+            json.at("triggers").get<long long>());
   // Nothing of the lab is left behind: a campaign's namespaces (rsms-cmpPID-...) exist only while it runs.
   const auto netns = rsms::test::run_process("/usr/sbin/ip", {"netns", "list"});
   const std::regex lab_ns("rsms-cmp([0-9]+)-");
@@ -248,15 +255,17 @@ faults:
     std::remove(plan.c_str());
     const std::string report = read_text_file(report_path);
     std::remove(report_path.c_str());
+    const nlohmann::json json = rsms::test::parse_json(report, report_path);
     EXPECT_EQ(run.exit_code, optional ? 0 : 1) << run.output << report;
     EXPECT_NE(run.output.find(optional ? ": PASSED" : ": FAILED"), std::string::npos) << run.output;
     EXPECT_NE(run.output.find("NOT complete (not injected: 'partition')"), std::string::npos) << run.output;
-    EXPECT_NE(report.find("\"complete\": false"), std::string::npos) << report;
-    EXPECT_NE(report.find("\"not_injected\": [\"partition\"]"), std::string::npos) << report;
-    EXPECT_NE(report.find(optional ? "\"passed\": true" : "\"passed\": false"), std::string::npos) << report;
-    const std::string line = fault_line(report, "partition");
-    EXPECT_NE(line.find("\"verdict\": \"NOT INJECTED\""), std::string::npos) << line;
-    EXPECT_NE(line.find("needs root"), std::string::npos) << "the reason: " << line;
-    EXPECT_NE(fault_line(report, "stall").find("\"verdict\": \"DETECTED\""), std::string::npos) << report;
+    EXPECT_FALSE(json.at("complete").get<bool>()) << report;
+    EXPECT_EQ(json.at("not_injected"), nlohmann::json::array({"partition"})) << report;
+    EXPECT_EQ(json.at("passed").get<bool>(), optional) << report;
+    const nlohmann::json line = fault(json, "partition");
+    EXPECT_EQ(line.at("verdict").get<std::string>(), "NOT INJECTED") << line;
+    EXPECT_NE(line.at("not_injected_reason").get<std::string>().find("needs root"), std::string::npos)
+        << "the reason: " << line;
+    EXPECT_EQ(fault(json, "stall").at("verdict").get<std::string>(), "DETECTED") << report;
   }
 }

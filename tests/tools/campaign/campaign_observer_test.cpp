@@ -9,6 +9,7 @@
 
 #include "tools/campaign/campaign_report.hpp"
 
+#include "tests/support/json_files.hpp"
 #include "tests/support/requirement_tag.hpp"
 
 namespace {
@@ -317,11 +318,11 @@ TEST(CampaignObserver, AFaultThatWasNotInjectedFailsTheCampaignUnlessThePlanMark
     EXPECT_FALSE(r.complete);
     EXPECT_EQ(r.not_injected, std::vector<std::string>{"network_partition"});
     EXPECT_EQ(rsms::campaign::passed(r, rsms::campaign::RunFacts{}), optional);
-    const std::string json = rsms::campaign::to_json(r, rsms::campaign::RunFacts{});
-    EXPECT_NE(json.find("\"complete\": false"), std::string::npos) << json;
-    EXPECT_NE(json.find("\"not_injected\": [\"network_partition\"]"), std::string::npos) << json;
-    EXPECT_NE(json.find("\"verdict\": \"NOT INJECTED\""), std::string::npos) << json;
-    EXPECT_NE(json.find(optional ? "\"passed\": true" : "\"passed\": false"), std::string::npos) << json;
+    const nlohmann::json json = rsms::test::parse_json(rsms::campaign::to_json(r, rsms::campaign::RunFacts{}));
+    EXPECT_FALSE(json.at("complete").get<bool>()) << json;
+    EXPECT_EQ(json.at("not_injected"), nlohmann::json::array({"network_partition"})) << json;
+    EXPECT_EQ(json.at("faults").at(1).at("verdict").get<std::string>(), "NOT INJECTED") << json;
+    EXPECT_EQ(json.at("passed").get<bool>(), optional) << json;
   }
   // Everything injected: complete. A fault the run ended before is not scheduled: not complete, not failed.
   const FaultPlan plan = plan_of({fault(FaultKind::kLostPulses, 1.0, 0.5), fault(FaultKind::kCameraStall, 20.0, 1.0)});
@@ -393,7 +394,7 @@ TEST(CampaignObserver, TheCountersAddUpOnlyWhenCountsKeptApartAgree) {
   EXPECT_TRUE(rsms::campaign::passed(r, facts));
   facts.unverifiable_frames = 1;
   EXPECT_FALSE(rsms::campaign::passed(r, facts));
-  EXPECT_NE(rsms::campaign::to_json(r, facts).find("\"unverifiable_frames\": 1"), std::string::npos);
+  EXPECT_EQ(rsms::test::parse_json(rsms::campaign::to_json(r, facts)).at("unverifiable_frames").get<long long>(), 1);
 }
 
 TEST(CampaignObserver, ABlobFaultIsDetectedOnlyByTheRecordOfAFrameItDamaged) {
@@ -464,9 +465,8 @@ TEST(CampaignObserver, ACameraFaultThatDamagedNoFrameIsNothingDamagedNotDetected
     EXPECT_EQ(f.nothing_damaged, flipped == 0 ? 1U : 0U);
     EXPECT_EQ(f.time_to_detect_ms.has_value(), flipped != 0) << "no time to detect for what damaged nothing";
     EXPECT_TRUE(rsms::campaign::passed(r, rsms::campaign::RunFacts{})) << "damaging nothing fails nothing";
-    const std::string json = rsms::campaign::to_json(r, rsms::campaign::RunFacts{});
-    EXPECT_NE(json.find(flipped == 0 ? "\"verdict\": \"NOTHING DAMAGED\"" : "\"verdict\": \"DETECTED\""),
-              std::string::npos)
+    const nlohmann::json json = rsms::test::parse_json(rsms::campaign::to_json(r, rsms::campaign::RunFacts{}));
+    EXPECT_EQ(json.at("faults").at(0).at("verdict").get<std::string>(), flipped == 0 ? "NOTHING DAMAGED" : "DETECTED")
         << json;
   }
 }

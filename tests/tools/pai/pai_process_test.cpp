@@ -12,6 +12,7 @@
 #include "platform/dds/typed_writer.hpp"
 #include "rsms_idl/BladeStatePubSubTypes.h"
 #include "rsms_idl/RotorHarmonicsPubSubTypes.h"
+#include "tests/support/json_files.hpp"
 #include "tests/support/requirement_tag.hpp"
 #include "tests/support/subprocess.hpp"
 
@@ -72,11 +73,9 @@ TEST(PaiProcess, ShowsEveryRevolutionAndSaysWhenDataStop) {
   EXPECT_NE(result.output.find("(V6 R1 D0 I0 M0)"), std::string::npos) << result.output;
   EXPECT_NE(result.output.find("DATA STOPPED"), std::string::npos) << result.output;
 
-  std::ifstream in(summary);
-  std::stringstream json;
-  json << in.rdbuf();
-  EXPECT_NE(json.str().find("\"revolutions_seen\": 5"), std::string::npos) << json.str();
-  EXPECT_NE(json.str().find("\"samples_seen\": 35"), std::string::npos) << json.str();
+  const nlohmann::json json = rsms::test::read_json_file(summary);
+  EXPECT_EQ(json.at("revolutions_seen").get<long long>(), 5) << json;
+  EXPECT_EQ(json.at("samples_seen").get<long long>(), 35) << json;
   std::remove(summary.c_str());
 }
 

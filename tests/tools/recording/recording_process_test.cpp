@@ -20,6 +20,7 @@
 #include "platform/dds/typed_writer.hpp"
 #include "simulation/centroid_projector.hpp"
 #include "simulation/virtual_installation.hpp"
+#include "tests/support/json_files.hpp"
 #include "tests/support/requirement_tag.hpp"
 #include "tests/support/subprocess.hpp"
 #include "tests/tools/recording/background_process.hpp"
@@ -185,12 +186,11 @@ TEST(RecordProcess, RecordsEverySamplePublishedAndSummarisesRowsPerTopic) {
                      "SessionConfiguration 1"),
             std::string::npos)
       << out;
-  const std::string json = read_file(dir.file("summary.json"));
-  EXPECT_NE(json.find("\"rows\": {\"StereoCentroids\": 60, \"BladeState\": 60, \"RotorHarmonics\": 8, "
-                      "\"HealthStatus\": 3, \"SessionConfiguration\": 1}"),
-            std::string::npos)
+  const nlohmann::json json = rsms::test::read_json_file(dir.file("summary.json"));
+  EXPECT_EQ(json.at("rows"), nlohmann::json::parse(R"({"StereoCentroids": 60, "BladeState": 60, "RotorHarmonics": 8,
+                                                       "HealthStatus": 3, "SessionConfiguration": 1})"))
       << json;
-  EXPECT_NE(json.find("\"stopped_by\": \"SIGTERM\""), std::string::npos) << json;
+  EXPECT_EQ(json.at("stopped_by").get<std::string>(), "SIGTERM") << json;
 
   rec::RecordingReader reader(dir.file("rec.sqlite"));
   EXPECT_EQ(reader.meta().at("recorder_state"), "closed");
@@ -309,7 +309,8 @@ TEST(ReplayProcess, RepublishesWhatWasRecordedInOrder) {
     EXPECT_EQ(sub.inbox.count(rec::Topic::kSessionConfiguration), 1u);
     EXPECT_EQ(sub.inbox.count(rec::Topic::kRotorHarmonics), 57u);
     EXPECT_TRUE(eventually([&] { return sub.inbox.count(rec::Topic::kHealthStatus) == 4u; }));
-    EXPECT_NE(read_file(dir.file("replay.json")).find("\"BladeState\": 400"), std::string::npos);
+    const nlohmann::json replay = rsms::test::read_json_file(dir.file("replay.json"));
+    EXPECT_EQ(replay.at("published").at("BladeState").get<long long>(), 400) << replay;
   }
   EXPECT_EQ(rsms::test::new_fastdds_shm_files(shm_before), std::set<std::string>{});
 }
@@ -463,10 +464,16 @@ TEST(ReplayProcess, ReprocessIsBitIdenticalRunToRunAndMatchesTheRecordedAngles) 
   const std::string a = read_file(dir.file("first.json"));
   EXPECT_FALSE(a.empty());
   EXPECT_EQ(a, read_file(dir.file("second.json")));  // bit-identical angles: 17 digits, same text
-  EXPECT_NE(a.find("\"samples\": 40, \"estimated\": 39, \"incomplete\": 1"), std::string::npos) << a.substr(0, 400);
-  EXPECT_NE(a.find("\"compared\": 39, \"identical\": 39, \"differing\": 0"), std::string::npos) << a.substr(0, 400);
-  EXPECT_NE(a.find("\"RECOVERED\": 1"), std::string::npos) << a.substr(0, 400);
-  EXPECT_NE(a.find("\"INVALID\": 1"), std::string::npos) << a.substr(0, 400);
+  const nlohmann::json j = rsms::test::parse_json(a, dir.file("first.json"));
+  EXPECT_EQ(j.at("samples").get<long long>(), 40) << a.substr(0, 400);
+  EXPECT_EQ(j.at("estimated").get<long long>(), 39) << a.substr(0, 400);
+  EXPECT_EQ(j.at("incomplete").get<long long>(), 1) << a.substr(0, 400);
+  EXPECT_EQ(j.at("compared").get<long long>(), 39) << a.substr(0, 400);
+  EXPECT_EQ(j.at("identical").get<long long>(), 39) << a.substr(0, 400);
+  EXPECT_EQ(j.at("differing").get<long long>(), 0) << a.substr(0, 400);
+  EXPECT_EQ(j.at("status").at("RECOVERED").get<long long>(), 1) << a.substr(0, 400);
+  EXPECT_EQ(j.at("status").at("INVALID").get<long long>(), 1) << a.substr(0, 400);
+  EXPECT_EQ(j.at("results").size(), 40u) << a.substr(0, 400);
   EXPECT_NE(first.output.find("39 bit-identical"), std::string::npos) << first.output;
 }
 

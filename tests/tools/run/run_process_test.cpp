@@ -4,16 +4,15 @@
 #include <unistd.h>
 
 #include <fstream>
-#include <regex>
 #include <sstream>
 
+#include "tests/support/json_files.hpp"
 #include "tests/support/requirement_tag.hpp"
 #include "tests/support/subprocess.hpp"
 #include "tests/support/text_files.hpp"
 
 namespace {
 
-using rsms::test::json_integer;
 using rsms::test::read_text_file;
 
 }  // namespace
@@ -35,31 +34,35 @@ TEST(RunProcess, TheWholeChainRunsAndThePaiSeesItsRevolutions) {
   EXPECT_NE(run.output.find("counters add up: yes"), std::string::npos) << run.output;
 
   const std::string summary = read_text_file(run_json);
-  const long long triggers = json_integer(summary, "triggers");
+  const nlohmann::json j = rsms::test::parse_json(summary, run_json);
+  const nlohmann::json& samples = j.at("samples");
+  const nlohmann::json& memory = j.at("memory_kb");
+  const long long triggers = j.at("triggers").get<long long>();
   EXPECT_GT(triggers, 150) << summary;  // 6 s at 293 rpm and 7 per revolution: about 205
-  const long long counted = json_integer(summary, "valid") + json_integer(summary, "recovered") +
-                            json_integer(summary, "degraded") + json_integer(summary, "invalid") +
-                            json_integer(summary, "missing");
+  const long long counted = samples.at("valid").get<long long>() + samples.at("recovered").get<long long>() +
+                            samples.at("degraded").get<long long>() + samples.at("invalid").get<long long>() +
+                            samples.at("missing").get<long long>();
   EXPECT_EQ(counted, triggers) << summary;
-  EXPECT_EQ(json_integer(summary, "samples_published"), triggers) << summary;
-  EXPECT_EQ(json_integer(summary, "corrupted_frames_accepted"), 0) << summary;
+  EXPECT_EQ(j.at("samples_published").get<long long>(), triggers) << summary;
+  EXPECT_EQ(j.at("corrupted_frames_accepted").get<long long>(), 0) << summary;
   // Every accepted frame was checked against what its camera sent: none was too old to verify (the exit
   // status depends on it too).
-  EXPECT_EQ(json_integer(summary, "unverifiable_frames"), 0) << summary;
+  EXPECT_EQ(j.at("unverifiable_frames").get<long long>(), 0) << summary;
   EXPECT_NE(run.output.find(", unverifiable frames 0, counters add up: yes"), std::string::npos) << run.output;
-  EXPECT_NE(summary.find("\"counters_add_up\": true"), std::string::npos) << summary;
-  EXPECT_GE(json_integer(summary, "valid"), triggers * 9 / 10) << summary;
+  EXPECT_TRUE(j.at("counters_add_up").get<bool>()) << summary;
+  EXPECT_GE(samples.at("valid").get<long long>(), triggers * 9 / 10) << summary;
   // Memory: a 6 s run has no 10 s point (no growth measured), but its end and peak RSS.
-  EXPECT_EQ(json_integer(summary, "rss_after_10s"), -1) << summary;
-  EXPECT_GT(json_integer(summary, "rss_end"), 1000) << summary;
-  EXPECT_GE(json_integer(summary, "peak"), json_integer(summary, "rss_end")) << summary;
+  EXPECT_EQ(memory.at("rss_after_10s").get<long long>(), -1) << summary;
+  EXPECT_GT(memory.at("rss_end").get<long long>(), 1000) << summary;
+  EXPECT_GE(memory.at("peak").get<long long>(), memory.at("rss_end").get<long long>()) << summary;
   EXPECT_NE(run.output.find("rsms run: memory: RSS"), std::string::npos) << run.output;
 
   ASSERT_EQ(pai_result.exit_code, 0) << pai_result.output;
   const std::string pai_summary = read_text_file(pai_json);
+  const nlohmann::json pai_j = rsms::test::parse_json(pai_summary, pai_json);
   // The PAI joined before the run started: it sees (nearly) every sample and every revolution.
-  EXPECT_GE(json_integer(pai_summary, "samples_seen"), triggers * 9 / 10) << pai_summary;
-  EXPECT_GE(json_integer(pai_summary, "revolutions_seen"), json_integer(summary, "revolutions") - 2) << pai_summary;
+  EXPECT_GE(pai_j.at("samples_seen").get<long long>(), triggers * 9 / 10) << pai_summary;
+  EXPECT_GE(pai_j.at("revolutions_seen").get<long long>(), j.at("revolutions").get<long long>() - 2) << pai_summary;
   EXPECT_NE(pai_result.output.find("flap mean"), std::string::npos) << pai_result.output;
   std::remove(run_json.c_str());
   std::remove(pai_json.c_str());
