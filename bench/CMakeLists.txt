@@ -22,4 +22,4 @@ target_link_libraries(rsms_blob_extraction_bench PRIVATE rsms_smart_camera openc
 # rsms_e2e_latency: pty bytes -> acquisition [-> estimation] -> DDS reader vs Fast DDS bare one-way, same or two processes (LLR-BENCH-001).
 add_executable(rsms_e2e_latency e2e_latency.cpp)
 target_link_libraries(rsms_e2e_latency PRIVATE rsms_acquisition_component rsms_estimation_component rsms_estimation_stage
-  rsms_simulated_cameras rsms_platform_dds util rsms_project_options)
+  rsms_simulated_cameras rsms_platform_dds util rsms_json rsms_project_options)

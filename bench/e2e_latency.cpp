@@ -70,7 +70,7 @@
 #include "rsms_idl/StereoCentroidsPubSubTypes.h"
 #include "simulation/projected_blob_source.hpp"
 #include "simulation/virtual_installation.hpp"
-#include "tools/rsms/json_writer.hpp"
+#include "tools/json/json.hpp"
 
 namespace {
 
@@ -770,21 +770,30 @@ Stats stats_of(std::vector<std::int64_t> v) {
   return s;
 }
 
-std::string path_json(const PathResult& r, const Stats& s) {
-  namespace json = rsms::cli::json;
-  std::ostringstream o;
-  o << "{\"description\": " << json::string(r.description) << ", \"measured\": " << r.measured
-    << ", \"received\": " << r.latency_ns.size() << ", \"lost\": " << (r.measured - r.latency_ns.size())
-    << ", \"min_ns\": " << s.min << ", \"p50_ns\": " << s.p50 << ", \"p90_ns\": " << s.p90 << ", \"p99_ns\": " << s.p99
-    << ", \"max_ns\": " << s.max << ", \"mean_ns\": " << json::number(s.mean);
+rsms::json::Json path_json(const PathResult& r, const Stats& s) {
+  rsms::json::Json o{{"description", r.description},
+                     {"measured", r.measured},
+                     {"received", r.latency_ns.size()},
+                     {"lost", r.measured - r.latency_ns.size()},
+                     {"min_ns", s.min},
+                     {"p50_ns", s.p50},
+                     {"p90_ns", s.p90},
+                     {"p99_ns", s.p99},
+                     {"max_ns", s.max},
+                     {"mean_ns", s.mean}};
   if (!r.link_ns.empty()) {
     const Stats link = stats_of(r.link_ns), after = stats_of(r.after_read_ns);
-    o << ", \"link_p50_ns\": " << link.p50 << ", \"link_p99_ns\": " << link.p99
-      << ", \"read_to_reader_p50_ns\": " << after.p50 << ", \"read_to_reader_p99_ns\": " << after.p99;
+    o["link_p50_ns"] = link.p50;
+    o["link_p99_ns"] = link.p99;
+    o["read_to_reader_p50_ns"] = after.p50;
+    o["read_to_reader_p99_ns"] = after.p99;
   }
-  if (r.valid >= 0) o << ", \"valid\": " << r.valid << ", \"missing\": " << r.by_status[4];
-  o << ", \"error\": " << json::string(r.error) << "}";
-  return o.str();
+  if (r.valid >= 0) {
+    o["valid"] = r.valid;
+    o["missing"] = r.by_status[4];
+  }
+  o["error"] = r.error;
+  return o;
 }
 
 std::optional<Options> parse(int argc, char** argv, std::string& error) {
@@ -939,24 +948,36 @@ int main(int argc, char** argv) {
         issue.p99 > 0 && issue.p99 <= 300'000 && issue_ratio_p99 <= 3.0 ? "met" : "not met");
 
     if (!o.json_file.empty()) {
-      namespace json = rsms::cli::json;
+      using rsms::json::Json;
+      const Json report{
+          {"tool", "rsms_e2e_latency"},
+          {"mode", mode},
+          {"samples", o.samples},
+          {"warmup", o.warmup},
+          {"rate_hz", o.rate_hz},
+          {"domain", o.domain},
+          {"secure", !o.secure_dir.empty()},
+          {"realtime_priority", o.realtime_priority},
+          {"message", "rsms::StereoCentroids, 8 blobs per camera; rsms::BladeState"},
+          {"transport", "UDPv4 on 127.0.0.1 (rsms.participant.loopback, no shared memory)"},
+          {"clock", "CLOCK_MONOTONIC"},
+          {"paths", Json{{"rsms", path_json(rsms_path, rs)},
+                         {"fastdds_bare", path_json(bare_path, bs)},
+                         {"rsms_blade_state", path_json(blade_path, ls)},
+                         {"fastdds_bare_blade_state", path_json(bare_blade_path, lbs)}}},
+          {"ratio_p50", ratio_p50},
+          {"ratio_p99", ratio_p99},
+          {"issue6", Json{{"definition",
+                           "frame bytes read by the acquisition -> BladeState delivered to the reader, vs Fast DDS "
+                           "bare one-way BladeState"},
+                          {"p50_ns", issue.p50},
+                          {"p99_ns", issue.p99},
+                          {"bare_p50_ns", lbs.p50},
+                          {"bare_p99_ns", lbs.p99},
+                          {"ratio_p50", issue_ratio_p50},
+                          {"ratio_p99", issue_ratio_p99}}}};
       std::ofstream f(o.json_file);
-      f << "{\"tool\": \"rsms_e2e_latency\", \"mode\": \"" << mode << "\", \"samples\": " << o.samples
-        << ", \"warmup\": " << o.warmup << ", \"rate_hz\": " << json::number(o.rate_hz) << ", \"domain\": " << o.domain
-        << ", \"secure\": " << (o.secure_dir.empty() ? "false" : "true")
-        << ", \"realtime_priority\": " << o.realtime_priority
-        << ", \"message\": \"rsms::StereoCentroids, 8 blobs per camera; rsms::BladeState\", \"transport\": "
-           "\"UDPv4 on 127.0.0.1 (rsms.participant.loopback, no shared memory)\", \"clock\": \"CLOCK_MONOTONIC\",\n"
-           " \"paths\": {\n  \"rsms\": "
-        << path_json(rsms_path, rs) << ",\n  \"fastdds_bare\": " << path_json(bare_path, bs)
-        << ",\n  \"rsms_blade_state\": " << path_json(blade_path, ls)
-        << ",\n  \"fastdds_bare_blade_state\": " << path_json(bare_blade_path, lbs)
-        << "},\n \"ratio_p50\": " << json::number(ratio_p50) << ", \"ratio_p99\": " << json::number(ratio_p99)
-        << ",\n \"issue6\": {\"definition\": \"frame bytes read by the acquisition -> BladeState delivered to the "
-           "reader, vs Fast DDS bare one-way BladeState\", \"p50_ns\": "
-        << issue.p50 << ", \"p99_ns\": " << issue.p99 << ", \"bare_p50_ns\": " << lbs.p50
-        << ", \"bare_p99_ns\": " << lbs.p99 << ", \"ratio_p50\": " << json::number(issue_ratio_p50)
-        << ", \"ratio_p99\": " << json::number(issue_ratio_p99) << "}}\n";
+      f << rsms::json::to_text(report, 1) << "\n";
       if (!f) {
         std::fprintf(stderr, "rsms_e2e_latency: cannot write %s\n", o.json_file.c_str());
         return 1;

@@ -5,6 +5,7 @@ execute_process(COMMAND git rev-parse --short HEAD WORKING_DIRECTORY ${PROJECT_S
 if(NOT rsms_revision)
   set(rsms_revision unknown)
 endif()
+add_subdirectory(json)  # rsms_json: JSON output of the ground tools (nlohmann-json)
 add_subdirectory(pai)
 add_subdirectory(run)
 add_subdirectory(recording)

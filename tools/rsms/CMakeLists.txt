@@ -9,7 +9,7 @@ add_executable(rsms main.cpp subcommands.cpp cmd_help.cpp cmd_accuracy.cpp cmd_e
 target_compile_definitions(rsms PRIVATE RSMS_VERSION="${PROJECT_VERSION}")
 target_link_libraries(rsms PRIVATE rsms_cli_framework rsms_simulation rsms_estimation rsms_project_options
   rsms_pai rsms_platform_dds rsms_platform_runtime rsms_estimation_component
-  rsms_run rsms_session_publisher rsms_health_thread rsms_health)
+  rsms_run rsms_session_publisher rsms_health_thread rsms_health rsms_json)
 set_target_properties(rsms PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 target_sources(rsms PRIVATE cmd_record.cpp cmd_replay.cpp cmd_replay_reprocess.cpp cmd_export.cpp)  # recorder
 target_link_libraries(rsms PRIVATE rsms_recording)  # record, replay, export

@@ -11,23 +11,10 @@
 #include "tools/rsms/campaign_json.hpp"
 #include "tools/rsms/command_line.hpp"
 #include "tools/rsms/error_plot.hpp"
-#include "tools/rsms/json_writer.hpp"
 
 namespace po = boost::program_options;
 
 namespace rsms::cli {
-namespace {
-
-std::string summary_json(const simulation::CampaignSummary& s) {
-  auto a = [](const std::array<double, 3>& v) { return json::angles(v[0], v[1], v[2]); };
-  return "{\"cases\": " + std::to_string(s.cases) + ", \"valid\": " + std::to_string(s.valid) +
-         ", \"recovered\": " + std::to_string(s.recovered) + ", \"invalid\": " + std::to_string(s.invalid) +
-         ", \"wrong\": " + std::to_string(s.wrong) + ", \"max_abs_error_deg\": " + a(s.max_abs_error_deg) +
-         ", \"mean_error_deg\": " + a(s.mean_error_deg) +
-         ", \"ideal_max_abs_error_deg\": " + a(s.ideal_max_abs_error_deg) + "}";
-}
-
-}  // namespace
 
 int run_accuracy(const std::vector<std::string>& args) {
   po::options_description options("Options");
@@ -196,20 +183,23 @@ int run_accuracy(const std::vector<std::string>& args) {
       std::cerr << "rsms accuracy: cannot write '" << path << "'\n";
       return kExitFailure;
     }
-    out << "{\"mode\": \"centroids\", \"pattern\": "
-        << json::string(std::string(1, estimation::pattern_letter(opt.pattern)))
-        << ", \"noise_px\": " << json::number(opt.noise_px) << ", \"fault\": " << json::string(fault)
-        << ", \"seed\": " << opt.seed << ",\n \"cases\": [\n";
-    for (std::size_t i = 0; i < run.cases.size(); ++i) {
-      const auto& c = run.cases[i];
-      const auto& e = c.estimate;
-      out << "  {"
-          << case_fields(c.pose, e, c.error_deg,
-                         json::angles(c.ideal_error_deg[0], c.ideal_error_deg[1], c.ideal_error_deg[2]))
-          << ", \"wrong\": " << (c.wrong ? "true" : "false") << ", \"fault\": " << json::string(c.fault)
-          << ", \"reason\": " << json::string(e.reason) << "}" << (i + 1 < run.cases.size() ? ",\n" : "\n");
+    json::Json cases = json::Json::array();
+    for (const auto& c : run.cases) {
+      json::Json one = case_fields(c.pose, c.estimate, c.error_deg,
+                                   json::angles(c.ideal_error_deg[0], c.ideal_error_deg[1], c.ideal_error_deg[2]));
+      one["wrong"] = c.wrong;
+      one["fault"] = c.fault;
+      one["reason"] = c.estimate.reason;
+      cases.push_back(std::move(one));
     }
-    out << " ],\n \"summary\": " << summary_json(s) << "}\n";
+    const json::Json doc{{"mode", "centroids"},
+                         {"pattern", std::string(1, estimation::pattern_letter(opt.pattern))},
+                         {"noise_px", opt.noise_px},
+                         {"fault", fault},
+                         {"seed", opt.seed},
+                         {"cases", std::move(cases)},
+                         {"summary", summary_fields(s)}};
+    out << json::to_text(doc, 1) << "\n";
   }
   return kExitOk;
 }

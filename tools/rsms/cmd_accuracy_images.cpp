@@ -16,26 +16,21 @@
 #include "tools/rsms/accuracy_images.hpp"
 #include "tools/rsms/campaign_json.hpp"
 #include "tools/rsms/error_plot.hpp"
-#include "tools/rsms/json_writer.hpp"
 
 namespace rsms::cli {
 namespace {
 
-std::string angles_or_null(const std::array<double, 3>& v) {
-  if (!std::isfinite(v[0] + v[1] + v[2])) return "null";
+json::Json angles_or_null(const std::array<double, 3>& v) {
+  if (!std::isfinite(v[0] + v[1] + v[2])) return nullptr;
   return json::angles(v[0], v[1], v[2]);
 }
 
-std::string summary_json(const simulation::ImageCampaignSummary& s) {
-  auto a = [](const std::array<double, 3>& v) { return json::angles(v[0], v[1], v[2]); };
-  return "{\"cases\": " + std::to_string(s.cases) + ", \"valid\": " + std::to_string(s.valid) +
-         ", \"recovered\": " + std::to_string(s.recovered) + ", \"invalid\": " + std::to_string(s.invalid) +
-         ", \"wrong\": " + std::to_string(s.wrong) + ", \"max_abs_error_deg\": " + a(s.max_abs_error_deg) +
-         ", \"mean_error_deg\": " + a(s.mean_error_deg) +
-         ", \"ideal_max_abs_error_deg\": " + a(s.ideal_max_abs_error_deg) +
-         ", \"min_abs_error_deg\": " + a(s.min_abs_error_deg) +
-         ", \"raw_blobs_wrong\": " + std::to_string(s.raw_blobs_wrong) +
-         ", \"wrong_blobs_after_recovery\": " + std::to_string(s.wrong_blobs_after_recovery) + "}";
+json::Json summary_json(const simulation::ImageCampaignSummary& s) {
+  json::Json j = summary_fields(s);
+  j["min_abs_error_deg"] = json::angles(s.min_abs_error_deg[0], s.min_abs_error_deg[1], s.min_abs_error_deg[2]);
+  j["raw_blobs_wrong"] = s.raw_blobs_wrong;
+  j["wrong_blobs_after_recovery"] = s.wrong_blobs_after_recovery;
+  return j;
 }
 
 void print_cases(const simulation::ImageCampaignResult& run) {
@@ -68,16 +63,16 @@ int run_accuracy_images(const AccuracyImagesOptions& o) {
   const auto rig = simulation::default_virtual_installation();
   estimation::StereoModel calibration;
   std::string calibration_text;
-  std::ostringstream calibration_json;
+  json::Json calibration_json;
   try {
     if (!o.calib_path.empty()) {
       calibration = estimation::load_calibration(o.calib_path);
       calibration_text = "calibration file " + o.calib_path;
-      calibration_json << "{\"source\": \"file\", \"path\": " << json::string(o.calib_path) << "}";
+      calibration_json = json::Json{{"source", "file"}, {"path", o.calib_path}};
     } else if (o.true_calibration) {
       calibration = rig.stereo;
       calibration_text = "the rig's TRUE calibration (--true-calibration)";
-      calibration_json << "{\"source\": \"truth\"}";
+      calibration_json = json::Json{{"source", "truth"}};
     } else {
       std::printf("calibrating the virtual rig from rendered chessboard and fixture views ...\n");
       std::fflush(stdout);
@@ -92,13 +87,14 @@ int run_accuracy_images(const AccuracyImagesOptions& o) {
                     v.stereo.views_used, v.stereo.rms_stereo_px, v.baseline_error_percent, v.hub.views_used,
                     v.hub.rms_residual_mm, v.hub_rotation_error_deg, v.hub_translation_error_mm);
       calibration_text = text;
-      calibration_json << "{\"source\": \"estimated\", \"board_views\": " << v.stereo.views_used
-                       << ", \"rms_stereo_px\": " << json::number(v.stereo.rms_stereo_px)
-                       << ", \"baseline_error_percent\": " << json::number(v.baseline_error_percent)
-                       << ", \"fixture_views\": " << v.hub.views_used
-                       << ", \"hub_rms_residual_mm\": " << json::number(v.hub.rms_residual_mm)
-                       << ", \"hub_rotation_error_deg\": " << json::number(v.hub_rotation_error_deg)
-                       << ", \"hub_translation_error_mm\": " << json::number(v.hub_translation_error_mm) << "}";
+      calibration_json = json::Json{{"source", "estimated"},
+                                    {"board_views", v.stereo.views_used},
+                                    {"rms_stereo_px", v.stereo.rms_stereo_px},
+                                    {"baseline_error_percent", v.baseline_error_percent},
+                                    {"fixture_views", v.hub.views_used},
+                                    {"hub_rms_residual_mm", v.hub.rms_residual_mm},
+                                    {"hub_rotation_error_deg", v.hub_rotation_error_deg},
+                                    {"hub_translation_error_mm", v.hub_translation_error_mm}};
     }
   } catch (const std::exception& e) {
     std::cerr << "rsms accuracy: " << e.what() << "\n";
@@ -185,32 +181,34 @@ int run_accuracy_images(const AccuracyImagesOptions& o) {
     }
     // One pattern: the centroid mode's layout (cases + summary); several: one such object per pattern.
     auto pattern_json = [&](estimation::Pattern p, const simulation::ImageCampaignResult& run) {
-      std::ostringstream j;
-      j << "{\"mode\": \"images\", \"pattern\": " << json::string(std::string(1, estimation::pattern_letter(p)))
-        << ", \"sun\": " << json::string(std::string(simulation::sun_position_name(o.sun))) << ", \"seed\": " << o.seed
-        << ", \"calibration\": " << calibration_json.str() << ",\n \"cases\": [\n";
-      for (std::size_t i = 0; i < run.cases.size(); ++i) {
-        const auto& c = run.cases[i];
-        const auto& e = c.estimate;
-        j << "  {" << case_fields(c.pose, e, c.error_deg, angles_or_null(c.ideal_error_deg))
-          << ", \"wrong\": " << (c.wrong ? "true" : "false") << ", \"blobs\": [" << c.blobs[0] << ", " << c.blobs[1]
-          << "], \"flags\": [" << int{c.flags[0]} << ", " << int{c.flags[1]}
-          << "], \"raw_blobs_wrong\": " << (c.raw_blobs_wrong ? "true" : "false")
-          << ", \"blob_problem\": " << json::string(c.blob_problem) << ", \"reason\": " << json::string(e.reason) << "}"
-          << (i + 1 < run.cases.size() ? ",\n" : "\n");
+      json::Json cases = json::Json::array();
+      for (const auto& c : run.cases) {
+        json::Json one = case_fields(c.pose, c.estimate, c.error_deg, angles_or_null(c.ideal_error_deg));
+        one["wrong"] = c.wrong;
+        one["blobs"] = {c.blobs[0], c.blobs[1]};
+        one["flags"] = {int{c.flags[0]}, int{c.flags[1]}};
+        one["raw_blobs_wrong"] = c.raw_blobs_wrong;
+        one["blob_problem"] = c.blob_problem;
+        one["reason"] = c.estimate.reason;
+        cases.push_back(std::move(one));
       }
-      j << " ],\n \"summary\": " << summary_json(run.summary) << "}";
-      return j.str();
+      return json::Json{{"mode", "images"},
+                        {"pattern", std::string(1, estimation::pattern_letter(p))},
+                        {"sun", std::string(simulation::sun_position_name(o.sun))},
+                        {"seed", o.seed},
+                        {"calibration", calibration_json},
+                        {"cases", std::move(cases)},
+                        {"summary", summary_json(run.summary)}};
     };
+    json::Json doc;
     if (runs.size() == 1) {
-      out << pattern_json(runs[0].first, runs[0].second) << "\n";
+      doc = pattern_json(runs[0].first, runs[0].second);
     } else {
-      out << "{\"mode\": \"images\", \"patterns\": [\n";
-      for (std::size_t r = 0; r < runs.size(); ++r) {
-        out << pattern_json(runs[r].first, runs[r].second) << (r + 1 < runs.size() ? ",\n" : "\n");
-      }
-      out << "]}\n";
+      json::Json patterns = json::Json::array();
+      for (const auto& [pattern, run] : runs) patterns.push_back(pattern_json(pattern, run));
+      doc = json::Json{{"mode", "images"}, {"patterns", std::move(patterns)}};
     }
+    out << json::to_text(doc, 1) << "\n";
   }
   return kExitOk;
 }

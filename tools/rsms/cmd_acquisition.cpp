@@ -23,10 +23,10 @@
 #include "platform/runtime/runtime.hpp"
 #include "rsms_idl/StereoCentroidsPubSubTypes.h"
 #include "simulation/rendered_blob_source.hpp"
+#include "tools/json/json.hpp"
 #include "tools/recording/recorded_blob_source.hpp"
 #include "tools/rsms/command_line.hpp"
 #include "tools/rsms/dds_options.hpp"
-#include "tools/rsms/json_writer.hpp"
 #include "tools/rsms/realtime_option.hpp"
 #include "tools/run/health_thread.hpp"
 #include "tools/run/process_memory.hpp"
@@ -361,57 +361,80 @@ class SimulatedAcquisitionRun {
                            bool passed) const {
     const auto& c = rig_.final_counters();
     const auto& a = rig_.audit().counters();
-    auto b = [](bool v) { return v ? "true" : "false"; };
-    std::ostringstream o;
-    o << "{\"mode\": \"simulate\", \"duration_s\": " << json::number(elapsed_s_)
-      << ", \"rpm\": " << json::number(options_.rpm)
-      << ", \"byte_error_rate\": " << json::number(options_.byte_error_rate)
-      << ", \"drop_rate\": " << json::number(options_.drop_rate) << ", \"seed\": " << options_.seed
-      << ",\n \"triggers\": " << c.triggers << ", \"paired\": " << c.paired << ", \"missing\": " << c.missing
-      << ", \"samples\": " << c.samples;
+    json::Json o{{"mode", "simulate"},
+                 {"duration_s", elapsed_s_},
+                 {"rpm", options_.rpm},
+                 {"byte_error_rate", options_.byte_error_rate},
+                 {"drop_rate", options_.drop_rate},
+                 {"seed", options_.seed},
+                 {"triggers", c.triggers},
+                 {"paired", c.paired},
+                 {"missing", c.missing},
+                 {"samples", c.samples}};
     if (options_.publish) {
-      o << ",\n \"published\": " << published_ << ", \"published_missing\": " << published_missing_
-        << ", \"publish_failures\": " << publish_failures_ << ", \"health_published\": " << health_published_
-        << ", \"domain\": " << options_.dds.domain_id;
+      o["published"] = published_;
+      o["published_missing"] = published_missing_;
+      o["publish_failures"] = publish_failures_;
+      o["health_published"] = health_published_.load();
+      o["domain"] = options_.dds.domain_id;
     }
-    o << ",\n \"trigger_generator\": {\"pulses\": " << c.trigger_generator.pulses
-      << ", \"pulses_late\": " << c.trigger_generator.pulses_late
-      << ", \"pulses_missing\": " << c.trigger_generator.pulses_missing
-      << ", \"pulses_spurious\": " << c.trigger_generator.pulses_spurious
-      << ", \"pulses_outlier\": " << c.trigger_generator.pulses_outlier
-      << ", \"relocks\": " << c.trigger_generator.relocks
-      << ", \"triggers_extrapolated\": " << c.trigger_generator.triggers_extrapolated << "},\n \"cameras\": {";
+    o["trigger_generator"] = json::Json{{"pulses", c.trigger_generator.pulses},
+                                        {"pulses_late", c.trigger_generator.pulses_late},
+                                        {"pulses_missing", c.trigger_generator.pulses_missing},
+                                        {"pulses_spurious", c.trigger_generator.pulses_spurious},
+                                        {"pulses_outlier", c.trigger_generator.pulses_outlier},
+                                        {"relocks", c.trigger_generator.relocks},
+                                        {"triggers_extrapolated", c.trigger_generator.triggers_extrapolated}};
+    json::Json cameras;
     for (int cam = 0; cam < 2; ++cam) {
       const auto& ac = c.camera[cam].assembler;
       const auto& d = c.camera[cam].decoder;
       const auto& au = a.camera[cam];
       const auto sent = rig_.camera(cam).log().counters();
-      o << (cam == 0 ? "\n  \"left\": " : ",\n  \"right\": ") << "{\"accepted\": " << ac.accepted
-        << ", \"lost\": " << ac.never_arrived << ", \"rejected\": " << au.lost_rejected
-        << ", \"never_arrived\": " << au.lost_never_arrived << ", \"corrupted_accepted\": " << au.corrupted_accepted
-        << ", \"unverifiable\": " << au.unverifiable << ",\n   \"link_rejections\": {\"bad_crc\": " << d.bad_crc
-        << ", \"bad_length\": " << d.bad_length << ", \"bad_count\": " << d.bad_count
-        << ", \"truncated\": " << d.truncated << ", \"garbage_bytes\": " << d.garbage_bytes
-        << ", \"wrong_camera_id\": " << c.camera[cam].wrong_camera_id
-        << "},\n   \"assembler_discards\": {\"late\": " << ac.late << ", \"duplicate\": " << ac.duplicate
-        << ", \"mismatched\": " << ac.mismatched << ", \"unexpected\": " << ac.unexpected
-        << "},\n   \"camera_sent\": {\"frames\": " << sent.triggers << ", \"sent\": " << sent.sent
-        << ", \"corrupted\": " << sent.corrupted << ", \"bits_flipped\": " << sent.bits_flipped
-        << ", \"dropped\": " << sent.dropped << ", \"stalled\": " << sent.stalled << ", \"overrun\": " << sent.overrun
-        << ", \"bytes_written\": " << sent.bytes_written << "},\n   \"link\": {\"bytes_in\": " << d.bytes_in
-        << ", \"opens\": " << c.camera[cam].link_opens << ", \"losses\": " << c.camera[cam].link_losses << "}}";
+      cameras[cam == 0 ? "left" : "right"] =
+          json::Json{{"accepted", ac.accepted},
+                     {"lost", ac.never_arrived},
+                     {"rejected", au.lost_rejected},
+                     {"never_arrived", au.lost_never_arrived},
+                     {"corrupted_accepted", au.corrupted_accepted},
+                     {"unverifiable", au.unverifiable},
+                     {"link_rejections", json::Json{{"bad_crc", d.bad_crc},
+                                                    {"bad_length", d.bad_length},
+                                                    {"bad_count", d.bad_count},
+                                                    {"truncated", d.truncated},
+                                                    {"garbage_bytes", d.garbage_bytes},
+                                                    {"wrong_camera_id", c.camera[cam].wrong_camera_id}}},
+                     {"assembler_discards", json::Json{{"late", ac.late},
+                                                       {"duplicate", ac.duplicate},
+                                                       {"mismatched", ac.mismatched},
+                                                       {"unexpected", ac.unexpected}}},
+                     {"camera_sent", json::Json{{"frames", sent.triggers},
+                                                {"sent", sent.sent},
+                                                {"corrupted", sent.corrupted},
+                                                {"bits_flipped", sent.bits_flipped},
+                                                {"dropped", sent.dropped},
+                                                {"stalled", sent.stalled},
+                                                {"overrun", sent.overrun},
+                                                {"bytes_written", sent.bytes_written}}},
+                     {"link", json::Json{{"bytes_in", d.bytes_in},
+                                         {"opens", c.camera[cam].link_opens},
+                                         {"losses", c.camera[cam].link_losses}}}};
     }
-    o << "},\n \"memory_kb\": {\"rss_start\": " << memory_start_.rss_kb
-      << ", \"rss_after_10s\": " << memory_warm_.rss_kb << ", \"rss_end\": " << memory_end_.rss_kb
-      << ", \"peak_start\": " << memory_start_.peak_kb << ", \"peak_after_10s\": " << memory_warm_.peak_kb
-      << ", \"peak_end\": " << memory_end_.peak_kb << ", \"peak_growth_after_10s\": " << growth_kb
-      << "},\n \"checks\": {\"records_equal_triggers\": " << b(records_ok)
-      << ", \"left_accounted\": " << b(camera_ok[0]) << ", \"right_accounted\": " << b(camera_ok[1])
-      << ", \"no_corrupted_frame_accepted\": " << b(corruption_ok)
-      << ", \"memory_flat\": " << (memory_evaluated ? b(memory_ok) : "null")
-      << ", \"every_record_published\": " << (options_.publish ? b(published_ok) : "null")
-      << "},\n \"passed\": " << b(passed) << "}\n";
-    return o.str();
+    o["cameras"] = std::move(cameras);
+    o["memory_kb"] = json::Json{{"rss_start", memory_start_.rss_kb},      {"rss_after_10s", memory_warm_.rss_kb},
+                                {"rss_end", memory_end_.rss_kb},          {"peak_start", memory_start_.peak_kb},
+                                {"peak_after_10s", memory_warm_.peak_kb}, {"peak_end", memory_end_.peak_kb},
+                                {"peak_growth_after_10s", growth_kb}};
+    // null: not judged (a run too short for the memory check; no bus without --publish).
+    o["checks"] =
+        json::Json{{"records_equal_triggers", records_ok},
+                   {"left_accounted", camera_ok[0]},
+                   {"right_accounted", camera_ok[1]},
+                   {"no_corrupted_frame_accepted", corruption_ok},
+                   {"memory_flat", memory_evaluated ? json::Json(memory_ok) : json::Json(nullptr)},
+                   {"every_record_published", options_.publish ? json::Json(published_ok) : json::Json(nullptr)}};
+    o["passed"] = passed;
+    return json::to_text(o, 1) + "\n";
   }
 
   Options options_;

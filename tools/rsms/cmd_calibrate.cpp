@@ -15,8 +15,8 @@
 #include "tools/calibration/hub_registration.hpp"
 #include "tools/calibration/stereo_calibration.hpp"
 #include "tools/calibration/virtual_rig_calibration.hpp"
+#include "tools/json/json.hpp"
 #include "tools/rsms/command_line.hpp"
-#include "tools/rsms/json_writer.hpp"
 
 namespace po = boost::program_options;
 
@@ -45,25 +45,22 @@ void print_registration(const calibration::HubRegistrationResult& r) {
 
 std::string result_json(const calibration::StereoCalibrationResult& s,
                         const std::optional<calibration::HubRegistrationResult>& h, const std::string& out) {
-  std::ostringstream o;
-  o << "{\"calibration_file\": " << json::string(out) << ", \"views_used\": " << s.views_used << ", \"rejected\": [";
-  for (std::size_t i = 0; i < s.rejected.size(); ++i) {
-    o << (i ? ", " : "") << "{\"left\": " << json::string(s.rejected[i].left_name)
-      << ", \"right\": " << json::string(s.rejected[i].right_name)
-      << ", \"reason\": " << json::string(s.rejected[i].reason) << "}";
+  json::Json rejected = json::Json::array();
+  for (const auto& r : s.rejected) {
+    rejected.push_back(json::Json{{"left", r.left_name}, {"right", r.right_name}, {"reason", r.reason}});
   }
-  o << "], \"rms_left_px\": " << json::number(s.rms_left_px) << ", \"rms_right_px\": " << json::number(s.rms_right_px)
-    << ", \"rms_stereo_px\": " << json::number(s.rms_stereo_px)
-    << ", \"baseline_mm\": " << json::number(s.baseline_mm()) << ", \"hub_registration\": ";
-  if (!h) {
-    o << "null";
-  } else {
-    o << "{\"views_used\": " << h->views_used << ", \"rejected\": " << h->rejected.size()
-      << ", \"rms_residual_mm\": " << json::number(h->rms_residual_mm)
-      << ", \"max_residual_mm\": " << json::number(h->max_residual_mm) << "}";
+  json::Json hub = nullptr;
+  if (h) {
+    hub = json::Json{{"views_used", h->views_used},
+                     {"rejected", h->rejected.size()},
+                     {"rms_residual_mm", h->rms_residual_mm},
+                     {"max_residual_mm", h->max_residual_mm}};
   }
-  o << "}\n";
-  return o.str();
+  const json::Json result{{"calibration_file", out},         {"views_used", s.views_used},
+                          {"rejected", std::move(rejected)}, {"rms_left_px", s.rms_left_px},
+                          {"rms_right_px", s.rms_right_px},  {"rms_stereo_px", s.rms_stereo_px},
+                          {"baseline_mm", s.baseline_mm()},  {"hub_registration", std::move(hub)}};
+  return json::to_text(result, 1) + "\n";
 }
 
 int write_json(const std::string& path, const std::string& text) {

@@ -13,8 +13,8 @@
 #include "components/estimation/sample_estimator.hpp"
 #include "components/estimation/target_file.hpp"
 #include "simulation/camera_blobs.hpp"
+#include "tools/json/json.hpp"
 #include "tools/rsms/command_line.hpp"
-#include "tools/rsms/json_writer.hpp"
 
 namespace po = boost::program_options;
 
@@ -46,15 +46,18 @@ bool parse_double(const std::string& s, double& v) {
   }
 }
 
-std::string estimate_json(long long frame, const estimation::SampleEstimate& e) {
-  return "{\"frame\": " + std::to_string(frame) + ", \"status\": " + json::string(estimation::to_string(e.status)) +
-         ", \"lag_deg\": " + json::number(e.angles.lag_deg) + ", \"flap_deg\": " + json::number(e.angles.flap_deg) +
-         ", \"pitch_deg\": " + json::number(e.angles.pitch_deg) + ", \"t_mm\": [" + json::number(e.t_mm.x()) + ", " +
-         json::number(e.t_mm.y()) + ", " + json::number(e.t_mm.z()) +
-         "], \"sigma_deg\": " + json::angles(e.sigma.lag_deg, e.sigma.flap_deg, e.sigma.pitch_deg) +
-         ", \"disks_used\": " + std::to_string(e.disks_used) +
-         ", \"dropped\": " + json::string(e.dropped ? std::string(1, e.dropped) : "") +
-         ", \"residual_mm\": " + json::number(e.residual_mm) + ", \"reason\": " + json::string(e.reason) + "}";
+json::Json estimate_json(long long frame, const estimation::SampleEstimate& e) {
+  return json::Json{{"frame", frame},
+                    {"status", estimation::to_string(e.status)},
+                    {"lag_deg", e.angles.lag_deg},
+                    {"flap_deg", e.angles.flap_deg},
+                    {"pitch_deg", e.angles.pitch_deg},
+                    {"t_mm", {e.t_mm.x(), e.t_mm.y(), e.t_mm.z()}},
+                    {"sigma_deg", json::angles(e.sigma.lag_deg, e.sigma.flap_deg, e.sigma.pitch_deg)},
+                    {"disks_used", e.disks_used},
+                    {"dropped", e.dropped ? std::string(1, e.dropped) : std::string()},
+                    {"residual_mm", e.residual_mm},
+                    {"reason", e.reason}};
 }
 
 }  // namespace
@@ -125,10 +128,10 @@ int run_estimate(const std::vector<std::string>& args) {
         }
         seen[static_cast<std::size_t>(side)] = simulation::camera_blobs(image, extractor);
       }
-      std::string line = estimate_json(0, estimator->estimate(seen[0].blobs, seen[1].blobs));
-      line.pop_back();  // the closing brace: the blobs follow
-      std::cout << line << ", \"blobs\": [" << seen[0].blobs.size() << ", " << seen[1].blobs.size()
-                << "], \"frame_flags\": [" << int{seen[0].flags} << ", " << int{seen[1].flags} << "]}\n";
+      json::Json line = estimate_json(0, estimator->estimate(seen[0].blobs, seen[1].blobs));
+      line["blobs"] = {seen[0].blobs.size(), seen[1].blobs.size()};
+      line["frame_flags"] = {int{seen[0].flags}, int{seen[1].flags}};
+      std::cout << json::to_text(line) << "\n";
       return kExitOk;
     } catch (const std::exception& e) {
       std::cerr << "rsms estimate: " << e.what() << "\n";
@@ -174,7 +177,9 @@ int run_estimate(const std::vector<std::string>& args) {
     if (frames.empty() || frames.back().number != frame) frames.push_back({frame, {}, {}});
     (f[1] == "L" ? frames.back().left : frames.back().right).push_back({{x, y}, area});
   }
-  for (const Frame& fr : frames) std::cout << estimate_json(fr.number, estimator->estimate(fr.left, fr.right)) << "\n";
+  for (const Frame& fr : frames) {
+    std::cout << json::to_text(estimate_json(fr.number, estimator->estimate(fr.left, fr.right))) << "\n";
+  }
   if (bad_rows > 0) std::cerr << "rsms estimate: " << bad_rows << " malformed row(s) skipped\n";
   return kExitOk;
 }

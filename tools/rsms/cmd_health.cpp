@@ -22,9 +22,9 @@
 #include "health/health_config.hpp"
 #include "platform/dds/wire_names.hpp"
 #include "platform/runtime/runtime.hpp"
+#include "tools/json/json.hpp"
 #include "tools/rsms/command_line.hpp"
 #include "tools/rsms/dds_options.hpp"
-#include "tools/rsms/json_writer.hpp"
 #include "tools/rsms/realtime_option.hpp"
 
 namespace po = boost::program_options;
@@ -60,10 +60,9 @@ struct StateCounts {
         break;
     }
   }
-  std::string json() const {
-    return "{\"published\": " + std::to_string(published) + ", \"ok\": " + std::to_string(ok) +
-           ", \"degraded\": " + std::to_string(degraded) + ", \"failed\": " + std::to_string(failed) +
-           ", \"stale\": " + std::to_string(stale) + "}";
+  json::Json as_json() const {
+    return json::Json{
+        {"published", published}, {"ok", ok}, {"degraded", degraded}, {"failed", failed}, {"stale", stale}};
   }
 };
 
@@ -223,32 +222,35 @@ int run_health(const std::vector<std::string>& args) {
             << ")\n";
   if (vm.count("summary-json") != 0) {
     const std::string path = vm["summary-json"].as<std::string>();
+    json::Json units = json::Json::object();
+    for (const auto& [source, states] : unit_states) units[source] = states.as_json();
+    const json::Json summary{
+        {"windows", component.windows()},
+        {"health_published", component.published()},
+        {"acquisition", json::Json{{"records", a.records},
+                                   {"paired", a.paired},
+                                   {"missing", a.missing},
+                                   {"states", acquisition_states.as_json()}}},
+        {"estimation", json::Json{{"records", e.records},
+                                  {"valid", e.valid},
+                                  {"recovered", e.recovered},
+                                  {"degraded", e.degraded},
+                                  {"invalid", e.invalid},
+                                  {"missing", e.missing},
+                                  {"states", estimation_states.as_json()}}},
+        {"blade_state_writers", json::Json{{"alive", component.blade_state_writers().alive_count()},
+                                           {"expected", component.blade_state_writers().expected_count()},
+                                           {"losses", component.blade_state_writers().losses()},
+                                           {"changes", bus_changes}}},
+        {"units", std::move(units)},
+        {"bus", json::Json{{"blade_state_deadlines_missed", component.blade_state_bus().deadlines_missed()},
+                           {"blade_state_samples_lost", component.blade_state_bus().samples_lost()},
+                           {"centroids_deadlines_missed", component.centroids_bus().deadlines_missed()},
+                           {"centroids_samples_lost", component.centroids_bus().samples_lost()}}},
+        {"external_watchdog_strokes", component.strokes()},
+        {"events", events}};
     std::ofstream out(path);
-    out << "{\"windows\": " << component.windows() << ", \"health_published\": " << component.published()
-        << ", \"acquisition\": {\"records\": " << a.records << ", \"paired\": " << a.paired
-        << ", \"missing\": " << a.missing << ", \"states\": " << acquisition_states.json()
-        << "}, \"estimation\": {\"records\": " << e.records << ", \"valid\": " << e.valid
-        << ", \"recovered\": " << e.recovered << ", \"degraded\": " << e.degraded << ", \"invalid\": " << e.invalid
-        << ", \"missing\": " << e.missing << ", \"states\": " << estimation_states.json()
-        << "}, \"blade_state_writers\": {\"alive\": " << component.blade_state_writers().alive_count()
-        << ", \"expected\": " << component.blade_state_writers().expected_count()
-        << ", \"losses\": " << component.blade_state_writers().losses() << ", \"changes\": [";
-    for (std::size_t i = 0; i < bus_changes.size(); ++i) {
-      out << (i == 0 ? "" : ", ") << json::string(bus_changes[i]);
-    }
-    out << "]}, \"units\": {";
-    bool first = true;
-    for (const auto& [source, states] : unit_states) {
-      out << (first ? "" : ", ") << json::string(source) << ": " << states.json();
-      first = false;
-    }
-    out << "}, \"bus\": {\"blade_state_deadlines_missed\": " << component.blade_state_bus().deadlines_missed()
-        << ", \"blade_state_samples_lost\": " << component.blade_state_bus().samples_lost()
-        << ", \"centroids_deadlines_missed\": " << component.centroids_bus().deadlines_missed()
-        << ", \"centroids_samples_lost\": " << component.centroids_bus().samples_lost()
-        << "}, \"external_watchdog_strokes\": " << component.strokes() << ", \"events\": [";
-    for (std::size_t i = 0; i < events.size(); ++i) out << (i == 0 ? "" : ", ") << json::string(events[i]);
-    out << "]}\n";
+    out << json::to_text(summary, 1) << "\n";
     if (!out) {
       std::cerr << "rsms health: cannot write " << path << "\n";
       return kExitFailure;

@@ -14,10 +14,10 @@
 #include <string>
 #include <vector>
 
+#include "tools/json/json.hpp"
 #include "tools/recording/recording_reader.hpp"
 #include "tools/recording/recording_schema.hpp"
 #include "tools/rsms/command_line.hpp"
-#include "tools/rsms/json_writer.hpp"
 
 namespace po = boost::program_options;
 namespace rec = rsms::recording;
@@ -194,47 +194,49 @@ void print_report(std::ostream& out, const RecordingInfo& info) {
   }
 }
 
-std::string identity_json(const TextIdentity& id) {
-  std::string out = "{";
-  for (const auto& [key, value] : id.fields) out += json::string(key) + ": " + json::string(value) + ", ";
-  return out + "\"bytes\": " + std::to_string(id.bytes) + ", \"digest\": " + json::string(id.digest) + "}";
+json::Json identity_json(const TextIdentity& id) {
+  json::Json out = json::Json::object();
+  for (const auto& [key, value] : id.fields) out[key] = value;
+  out["bytes"] = id.bytes;
+  out["digest"] = id.digest;
+  return out;
 }
 
-std::string optional_ns(const std::optional<std::int64_t>& ns) { return ns ? std::to_string(*ns) : "null"; }
+json::Json optional_ns(const std::optional<std::int64_t>& ns) { return ns ? json::Json(*ns) : json::Json(nullptr); }
 
 std::string report_json(const RecordingInfo& info) {
-  std::string out = "{\"file\": " + json::string(info.file);
-  out += ", \"schema_version\": " + json::string(info.meta_value("schema_version"));
-  out += ", \"meta\": {";
-  for (auto it = info.meta.begin(); it != info.meta.end(); ++it) {
-    out += (it == info.meta.begin() ? "" : ", ") + json::string(it->first) + ": " + json::string(it->second);
+  json::Json meta = json::Json::object(), rows = json::Json::object(), topics = json::Json::array(),
+             sessions = json::Json::array();
+  for (const auto& [key, value] : info.meta) meta[key] = value;
+  for (const auto& t : info.topics) {
+    rows[t.name] = t.rows;
+    topics.push_back(json::Json{{"name", t.name},
+                                {"rows", t.rows},
+                                {"first_recv_time_ns", optional_ns(t.first_ns)},
+                                {"last_recv_time_ns", optional_ns(t.last_ns)}});
   }
-  out += "}, \"duration_s\": " + json::number(info.duration_s());
-  out += ", \"first_recv_time_ns\": " + optional_ns(info.first_ns);
-  out += ", \"last_recv_time_ns\": " + optional_ns(info.last_ns);
-  out += ", \"rows_total\": " + std::to_string(info.total_rows()) + ", \"rows\": {";
-  for (std::size_t i = 0; i < info.topics.size(); ++i) {
-    out += (i == 0 ? "" : ", ") + json::string(info.topics[i].name) + ": " + std::to_string(info.topics[i].rows);
+  for (const auto& s : info.sessions) {
+    sessions.push_back(json::Json{{"session_name", s.name},
+                                  {"software_version", s.software_version},
+                                  {"source_revision", s.source_revision},
+                                  {"start_wall_time_ns", s.start_wall_time_ns},
+                                  {"triggers_per_rev", s.triggers_per_rev},
+                                  {"nominal_rpm", s.nominal_rpm},
+                                  {"calibration", identity_json(s.calibration)},
+                                  {"target", identity_json(s.target)},
+                                  {"config", identity_json(s.config)}});
   }
-  out += "}, \"topics\": [";
-  for (std::size_t i = 0; i < info.topics.size(); ++i) {
-    const auto& t = info.topics[i];
-    out += std::string(i == 0 ? "" : ", ") + "{\"name\": " + json::string(t.name) +
-           ", \"rows\": " + std::to_string(t.rows) + ", \"first_recv_time_ns\": " + optional_ns(t.first_ns) +
-           ", \"last_recv_time_ns\": " + optional_ns(t.last_ns) + "}";
-  }
-  out += "], \"sessions\": [";
-  for (std::size_t i = 0; i < info.sessions.size(); ++i) {
-    const auto& s = info.sessions[i];
-    out += std::string(i == 0 ? "" : ", ") + "{\"session_name\": " + json::string(s.name) +
-           ", \"software_version\": " + json::string(s.software_version) +
-           ", \"source_revision\": " + json::string(s.source_revision) +
-           ", \"start_wall_time_ns\": " + std::to_string(s.start_wall_time_ns) +
-           ", \"triggers_per_rev\": " + std::to_string(s.triggers_per_rev) +
-           ", \"nominal_rpm\": " + json::number(s.nominal_rpm) + ", \"calibration\": " + identity_json(s.calibration) +
-           ", \"target\": " + identity_json(s.target) + ", \"config\": " + identity_json(s.config) + "}";
-  }
-  return out + "]}\n";
+  const json::Json report{{"file", info.file},
+                          {"schema_version", info.meta_value("schema_version")},
+                          {"meta", std::move(meta)},
+                          {"duration_s", info.duration_s()},
+                          {"first_recv_time_ns", optional_ns(info.first_ns)},
+                          {"last_recv_time_ns", optional_ns(info.last_ns)},
+                          {"rows_total", info.total_rows()},
+                          {"rows", std::move(rows)},
+                          {"topics", std::move(topics)},
+                          {"sessions", std::move(sessions)}};
+  return json::to_text(report, 1) + "\n";
 }
 
 InfoOptions parse(const std::vector<std::string>& args, std::optional<int>& exit_now) {

@@ -39,7 +39,6 @@
 #include "tools/recording/text_format.hpp"
 #include "tools/rsms/command_line.hpp"
 #include "tools/rsms/dds_options.hpp"
-#include "tools/rsms/json_writer.hpp"
 
 namespace po = boost::program_options;
 namespace rec = rsms::recording;
@@ -200,13 +199,13 @@ class RowPrinter {
       } else if (type == SQLITE_INTEGER) {
         value = std::to_string(q.column_int(c));
       } else if (type == SQLITE_FLOAT) {
-        value = json::number(q.column_double(c));
+        value = rec::json_number(q.column_double(c));
       } else {
         value = q.column_text(c);
         const bool json_column = name.ends_with("_blobs") || name.ends_with("_harmonics") || name == "counters";
-        if (!json_column) value = json::string(value);
+        if (!json_column) value = rec::json_string(value);
       }
-      return (first ? "" : ", ") + json::string(name) + ": " + value;
+      return (first ? "" : ", ") + rec::json_string(name) + ": " + value;
     }
     if (type == SQLITE_INTEGER) {
       value = std::to_string(q.column_int(c));
