@@ -15,6 +15,8 @@ packages=(
   libeigen3-dev libopencv-dev libboost-dev libboost-program-options-dev libsqlite3-dev
   # configuration files: YAML parsed by yaml-cpp 0.7 (platform/config; OpenCV 4.6's parser hangs on damaged files)
   libyaml-cpp-dev
+  # JSON in the ground tools and tests (never airborne): nlohmann-json 3.11, header-only
+  nlohmann-json3-dev
   # real chessboard photographs (OpenCV's stereo sample pairs left01..right14) for the calibration tests
   opencv-doc
   # tests and benchmarks
