@@ -138,6 +138,27 @@ TEST(RecoveryDecisions, TheEstimatorMarksASampleInvalidWhenRecoveryFindsNoConsis
   EXPECT_NE(e.reason.find("no consistent disk set"), std::string::npos) << e.reason;
 }
 
+// The status names every record and log line carries, and the estimator's accessors: before this test only the
+// integration tests called them, and a justification written for the switch's default edge (certification/
+// coverage/justifications.csv) matched the whole uncovered function (issue 22).
+TEST(RecoveryDecisions, EveryStatusHasItsNameAndTheEstimatorShowsWhatItWasMadeWith) {
+  RSMS_VERIFIES("HLR-QLT-001");
+  EXPECT_EQ(estimation::to_string(estimation::SampleStatus::kValid), "VALID");
+  EXPECT_EQ(estimation::to_string(estimation::SampleStatus::kRecovered), "RECOVERED");
+  EXPECT_EQ(estimation::to_string(estimation::SampleStatus::kDegraded), "DEGRADED");
+  EXPECT_EQ(estimation::to_string(estimation::SampleStatus::kInvalid), "INVALID");
+  EXPECT_EQ(estimation::to_string(estimation::SampleStatus::kMissing), "MISSING");
+  const Rig rig;
+  estimation::EstimatorParameters params;
+  params.centroid_sigma_px = 0.07;
+  const estimation::SampleEstimator estimator(rig.installation.stereo, rig.target, params);
+  EXPECT_EQ(estimator.parameters().centroid_sigma_px, 0.07);
+  EXPECT_EQ(estimator.model().image_width, rig.installation.stereo.image_width);
+  EXPECT_EQ(estimator.target().p_f0_hub[3], rig.target.p_f0_hub[3]);
+  EXPECT_EQ(estimator.layout().left.e_column_on_left, rig.layout.left.e_column_on_left);
+  EXPECT_EQ(estimator.layout().right.first_row_on_top, rig.layout.right.first_row_on_top);
+}
+
 TEST(RecoveryDecisions, AnInstallationTheMatcherCannotUseIsRefusedNamingTheImage) {
   RSMS_VERIFIES("LLR-EST-052", "HLR-CFG-001");
   const Rig rig;
