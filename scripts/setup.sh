@@ -31,6 +31,8 @@ packages=(
   libssl-dev openssl
   # fuzzing (fuzz/, -DRSMS_FUZZ=ON): clang with the libFuzzer runtime
   clang libclang-rt-14-dev
+  # MC/DC of the core (RSMS_MCDC=ON, certification package): clang 19's -fcoverage-mcdc, llvm-cov-19, llvm-profdata-19
+  clang-19 llvm-19
 )
 
 missing=()
