@@ -124,7 +124,11 @@ TEST(TopicCli, EchoCsvHasTheRecordingColumnsAndUnknownTopicsAreUsageErrors) {
                           "recovered,degraded,invalid,missing,counters\n"),
             std::string::npos)
       << r.output;
-  EXPECT_EQ(lines_starting_with(r.output, '1').size(), 2u) << r.output;  // recv_time_ns: a steady-clock count
+  // Data rows start with recv_time_ns, a steady-clock count: any leading digit (it was '1' only on a machine up
+  // for less than ~3 h).
+  std::size_t rows = 0;
+  for (char digit = '0'; digit <= '9'; ++digit) rows += lines_starting_with(r.output, digit).size();
+  EXPECT_EQ(rows, 2u) << r.output;
 
   const auto unknown = run_process(RSMS_CLI_PATH, topic_args({"topic", "echo", "BladeStates"}));
   EXPECT_EQ(unknown.exit_code, 2) << unknown.output;
