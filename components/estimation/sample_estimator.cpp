@@ -52,6 +52,10 @@ SampleEstimator::SampleEstimator(const StereoModel& model, const TargetModel& ta
   }
 }
 
+const EstimatorParameters& SampleEstimator::parameters() const { return params_; }
+const StereoModel& SampleEstimator::model() const { return model_; }
+const TargetModel& SampleEstimator::target() const { return target_; }
+
 SampleEstimate SampleEstimator::estimate(std::span<const Blob> left, std::span<const Blob> right) const {
   SampleEstimate out;
   const RecoveryParameters& rp = params_.recovery;

@@ -55,9 +55,11 @@ class SampleEstimator {
   SampleEstimate estimate(std::span<const Blob> left, std::span<const Blob> right) const;
 
   const MatchingLayout& layout() const { return layout_; }
-  const EstimatorParameters& parameters() const { return params_; }
-  const StereoModel& model() const { return model_; }
-  const TargetModel& target() const { return target_; }
+  // Out of line so that the core's own tests measure them: an inline accessor's coverage is counted where an
+  // airborne .cpp instantiates it, here the shells, which the core tests do not run (certification/docs).
+  const EstimatorParameters& parameters() const;
+  const StereoModel& model() const;
+  const TargetModel& target() const;
 
  private:
   StereoModel model_;
