@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "components/acquisition/big_endian.hpp"
 #include "components/acquisition/crc16.hpp"
 
 namespace rsms::acquisition {
@@ -12,16 +13,10 @@ namespace {
 constexpr std::byte kSync0{kSyncWord >> 8};
 constexpr std::byte kSync1{kSyncWord & 0xFF};
 
-inline unsigned u8(std::byte b) { return std::to_integer<unsigned>(b); }
-inline std::uint16_t load_be16(const std::byte* p) { return static_cast<std::uint16_t>((u8(p[0]) << 8) | u8(p[1])); }
-inline std::uint32_t load_be32(const std::byte* p) {
-  return (std::uint32_t{u8(p[0])} << 24) | (std::uint32_t{u8(p[1])} << 16) | (std::uint32_t{u8(p[2])} << 8) |
-         std::uint32_t{u8(p[3])};
-}
-inline void store_be16(std::byte* p, std::uint16_t v) {
-  p[0] = std::byte(v >> 8);
-  p[1] = std::byte(v & 0xFF);
-}
+using big_endian::u8;
+constexpr auto load_be16 = big_endian::load16;
+constexpr auto load_be32 = big_endian::load32;
+constexpr auto store_be16 = big_endian::store16;
 
 // The length byte is valid iff it is 8 + 6 n with n <= kMaxBlobs.
 inline bool valid_length(unsigned length) {

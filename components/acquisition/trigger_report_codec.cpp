@@ -5,6 +5,7 @@
 #include <cstring>
 #include <numbers>
 
+#include "components/acquisition/big_endian.hpp"
 #include "components/acquisition/crc16.hpp"
 
 namespace rsms::acquisition {
@@ -27,14 +28,9 @@ constexpr std::size_t kOffCrc = 23;
 static_assert(kOffCrc + 2 == kTriggerFrameBytes);
 static_assert(kOffCrc - kTriggerFramePrefixBytes == kTriggerBodyBytes);
 
-inline unsigned u8(std::byte b) { return std::to_integer<unsigned>(b); }
-inline std::uint32_t load_be32(const std::byte* p) {
-  return (std::uint32_t{u8(p[0])} << 24) | (std::uint32_t{u8(p[1])} << 16) | (std::uint32_t{u8(p[2])} << 8) |
-         std::uint32_t{u8(p[3])};
-}
-inline void store_be32(std::byte* p, std::uint32_t v) {
-  for (int i = 0; i < 4; ++i) p[i] = std::byte((v >> (24 - 8 * i)) & 0xFF);
-}
+using big_endian::u8;
+constexpr auto load_be32 = big_endian::load32;
+constexpr auto store_be32 = big_endian::store32;
 
 bool valid_index(unsigned triggers_per_rev, unsigned k) { return triggers_per_rev != 0 && k < triggers_per_rev; }
 
@@ -55,15 +51,14 @@ std::size_t encode_trigger_report(const TriggerReport& r, std::span<std::byte> o
   store_be32(p + kOffTime, r.time_us);
   store_be32(p + kOffPeriod, r.period_us);
   const std::uint16_t crc = crc16_ibm3740({p, kOffCrc});
-  p[kOffCrc] = std::byte(crc >> 8);
-  p[kOffCrc + 1] = std::byte(crc & 0xFF);
+  big_endian::store16(p + kOffCrc, crc);
   return kTriggerFrameBytes;
 }
 
 TriggerReportDecoder::TriggerReportDecoder(Sink sink) : sink_(std::move(sink)) {}
 
 bool TriggerReportDecoder::try_frame(const std::byte* p, std::uint64_t pos) {
-  const std::uint16_t sent_crc = static_cast<std::uint16_t>((u8(p[kOffCrc]) << 8) | u8(p[kOffCrc + 1]));
+  const std::uint16_t sent_crc = big_endian::load16(p + kOffCrc);
   if (crc16_ibm3740({p, kOffCrc}) != sent_crc) {
     ++counters_.bad_crc;
     // A candidate starting inside an open bad-CRC candidate does not replace it: the outer one is the frame
