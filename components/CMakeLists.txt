@@ -2,3 +2,4 @@
 add_subdirectory(acquisition)
 add_subdirectory(estimation)
 add_subdirectory(smart_camera)
+add_subdirectory(rotor_state)

@@ -20,6 +20,7 @@ rsms_add_test(rsms_accuracy_images_cli_tests SOURCES accuracy_images_cli_test.cp
 add_dependencies(rsms_accuracy_images_cli_tests rsms)
 target_compile_definitions(rsms_accuracy_images_cli_tests PRIVATE RSMS_CLI_PATH="$<TARGET_FILE:rsms>")
 add_subdirectory(campaign)
+add_subdirectory(view)
 
 # rsms_inspect_cli_tests: rsms info on real recordings and rsms topic list|echo|hz against real publishers
 # (LLR-CLI-050..056; tools/docs/inspect.md).

@@ -1,0 +1,1 @@
+# platform/deployment: filled in by its issue's work (see the issue tracker).

@@ -1,0 +1,1 @@
+# tests/platform/deployment: filled in by its issue's work (see the issue tracker).

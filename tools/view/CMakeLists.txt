@@ -1,0 +1,1 @@
+# tools/view: filled in by its issue's work (see the issue tracker).
