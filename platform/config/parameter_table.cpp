@@ -22,7 +22,10 @@ std::string choice_list(const Parameter& p) {
 
 ParameterValues::ParameterValues(std::span<const Parameter> table, ParameterWording wording)
     : table_(table), wording_(wording) {
-  for (const auto& p : table_) values_.emplace(std::string(p.key), p.default_value);
+  for (const auto& p : table_) {
+    values_.emplace(std::string(p.key), p.default_value);
+    if (p.free_text) texts_.emplace(std::string(p.key), std::string(p.default_text));
+  }
 }
 
 const Parameter* ParameterValues::find(std::string_view key) const noexcept {
@@ -40,39 +43,89 @@ double ParameterValues::get(std::string_view key) const {
 
 std::string_view ParameterValues::text(std::string_view key) const {
   const Parameter* p = find(key);
+  if (p != nullptr && p->free_text) return texts_.find(key)->second;
   if (p == nullptr || p->choices.empty()) throw std::out_of_range("no text parameter '" + std::string(key) + "'");
   return p->choices[static_cast<std::size_t>(get(key))];
 }
 
-void ParameterValues::set(std::string_view key, double value, const std::string& source) {
-  const Parameter* p = find(key);
-  if (p == nullptr) {
-    throw ConfigError(source, std::string(key), std::string(wording_.unknown_key), "",
-                      wording_.unknown_key_bound.empty() ? "one of " + parameter_keys(table_)
-                                                         : std::string(wording_.unknown_key_bound));
-  }
-  std::string bound = "[" + format_number(p->min) + ", " + format_number(p->max) + "]";
-  if (wording_.unit_in_bound) bound += " " + std::string(p->unit);
-  if (!std::isfinite(value) || value < p->min || value > p->max) {
-    throw ConfigError(source, std::string(key), std::string(wording_.out_of_bounds), format_number(value), bound);
-  }
-  if (p->whole_number && value != std::floor(value)) {
-    throw ConfigError(source, std::string(key), "is not a whole number", format_number(value), bound);
-  }
-  values_[std::string(key)] = value == 0.0 ? 0.0 : value;  // -0 (in bounds) is 0: written back as 0, not "-0"
+void ParameterValues::refuse_unknown(const std::string& name, const std::string& source,
+                                     std::span<const std::string_view> sections) const {
+  std::string known = parameter_keys(table_);
+  for (std::string_view s : sections) known += ", " + std::string(s);
+  throw ConfigError(source, name, std::string(wording_.unknown_key), "",
+                    wording_.unknown_key_bound.empty() ? "one of " + known : std::string(wording_.unknown_key_bound));
 }
 
-void ParameterValues::load(const YamlFile& file) {
-  for (const std::string& key : file.keys()) {
+void ParameterValues::set(std::string_view key, double value, const std::string& source) {
+  const Parameter* p = find(key);
+  if (p == nullptr) refuse_unknown(std::string(key), source, {});
+  assign(*p, std::string(key), value, source);
+}
+
+void ParameterValues::set_text(std::string_view key, std::string_view value, const std::string& source) {
+  const Parameter* p = find(key);
+  if (p == nullptr) refuse_unknown(std::string(key), source, {});
+  assign_text(*p, std::string(key), value, source);
+}
+
+void ParameterValues::assign(const Parameter& p, const std::string& name, double value, const std::string& source) {
+  std::string bound = "[" + format_number(p.min) + ", " + format_number(p.max) + "]";
+  if (wording_.unit_in_bound) bound += " " + std::string(p.unit);
+  if (!std::isfinite(value) || value < p.min || value > p.max) {
+    throw ConfigError(source, name, std::string(wording_.out_of_bounds), format_number(value), bound);
+  }
+  if (p.whole_number && value != std::floor(value)) {
+    throw ConfigError(source, name, "is not a whole number", format_number(value), bound);
+  }
+  values_[std::string(p.key)] = value == 0.0 ? 0.0 : value;  // -0 (in bounds) is 0: written back as 0, not "-0"
+}
+
+void ParameterValues::assign_text(const Parameter& p, const std::string& name, std::string_view value,
+                                  const std::string& source) {
+  if (!p.free_text) throw ConfigError(source, name, "is not a text key", std::string(value), "a number or a word");
+  const std::string bound = "printable text of at most " + std::to_string(kMaxParameterTextBytes) + " bytes";
+  if (value.size() > kMaxParameterTextBytes)
+    throw ConfigError(source, name, "is too long", std::to_string(value.size()) + " bytes", bound);
+  // A control character (a tab, an escape read from "\e") in a path or an address is a mistake the operator
+  // cannot see in the file; refused rather than passed on to open().
+  for (const char c : value) {
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7F)
+      throw ConfigError(source, name, "holds a control character", "code " + std::to_string(int(c)), bound);
+  }
+  texts_[std::string(p.key)] = std::string(value);
+}
+
+void ParameterValues::load(const YamlFile& file) { load(file, file.root()); }
+
+void ParameterValues::load(const YamlFile& file, const YamlNode& map, std::span<const std::string_view> sections) {
+  if (map.absent() || map.is_null()) return;
+  if (!map.is_map()) {
+    if (map.name().empty()) file.keys();  // the top level: the file's own refusal ("is not a map of keys")
+    throw ConfigError(file.path(), map.name(), "is not a map of keys", "", "a map of " + parameter_keys(table_));
+  }
+  for (const std::string& key : map.keys()) {
+    const YamlNode node = map[key];
+    if (std::find(sections.begin(), sections.end(), key) != sections.end()) continue;
     const Parameter* p = find(key);
-    if (p == nullptr || p->choices.empty()) {
-      set(key, p == nullptr ? 0.0 : file.read_finite_double(key), file.path());  // set() refuses an unknown key
+    if (p == nullptr) refuse_unknown(node.name(), file.path(), sections);
+    if (p->free_text) {
+      if (node.absent() || node.is_null() || node.is_map() || node.is_sequence())
+        throw ConfigError(file.path(), node.name(), "is not text", "", "a scalar (" + std::string(p->unit) + ")");
+      assign_text(*p, node.name(), node.text(), file.path());
       continue;
     }
-    const YamlNode node = file[key];
+    if (p->choices.empty()) {
+      if (node.is_null() || node.absent()) throw ConfigError(file.path(), node.name(), "is missing", "", "");
+      if (!node.is_number()) throw ConfigError(file.path(), node.name(), "is not a number", "", "a finite number");
+      if (!std::isfinite(node.number())) {
+        throw ConfigError(file.path(), node.name(), "is not finite", format_number(node.number()), "a finite number");
+      }
+      assign(*p, node.name(), node.number(), file.path());
+      continue;
+    }
     const auto chosen = std::find(p->choices.begin(), p->choices.end(), node.text());
     if (!node.is_text() || chosen == p->choices.end())
-      throw ConfigError(file.path(), key, "is not one of its words", node.text(), choice_list(*p));
+      throw ConfigError(file.path(), node.name(), "is not one of its words", node.text(), choice_list(*p));
     values_[key] = static_cast<double>(chosen - p->choices.begin());
   }
 }
@@ -87,12 +140,13 @@ std::string describe_parameters(const ParameterValues& current) {
   std::string out = "key                             unit       value      default    min        max        meaning\n";
   for (const auto& p : current.table()) {
     char line[512];
-    const bool word = !p.choices.empty();
+    const bool word = !p.choices.empty() || p.free_text;
     std::snprintf(line, sizeof line, "%-31s %-10s %-10s %-10s %-10s %-10s %s\n", std::string(p.key).c_str(),
                   std::string(p.unit).c_str(),
                   word ? std::string(current.text(p.key)).c_str() : format_number(current.get(p.key)).c_str(),
-                  word ? std::string(p.choices[static_cast<std::size_t>(p.default_value)]).c_str()
-                       : format_number(p.default_value).c_str(),
+                  p.free_text          ? std::string(p.default_text).c_str()
+                  : !p.choices.empty() ? std::string(p.choices[static_cast<std::size_t>(p.default_value)]).c_str()
+                                       : format_number(p.default_value).c_str(),
                   word ? "-" : format_number(p.min).c_str(), word ? "-" : format_number(p.max).c_str(),
                   std::string(p.description).c_str());
     out += line;
@@ -101,6 +155,11 @@ std::string describe_parameters(const ParameterValues& current) {
 }
 
 std::string parameter_docs_row(const Parameter& p) {
+  if (p.free_text) {
+    return "| " + std::string(p.key) + " | " + std::string(p.unit) + " | " +
+           (p.default_text.empty() ? std::string("-") : std::string(p.default_text)) + " | - | - | " +
+           std::string(p.description) + " |";
+  }
   const auto number = [](double v) {
     char text[32];
     std::snprintf(text, sizeof text, "%.10g", v);

@@ -5,6 +5,7 @@
 // file's docs show it, row for row (parameter_docs_row, which every docs test compares with its docs page).
 // A file names only the keys it changes; an unknown key or a value out of bounds refuses the start with the file,
 // key, value and bound (HLR-CFG-001).
+#include <cstddef>
 #include <map>
 #include <span>
 #include <string>
@@ -25,7 +26,24 @@ struct Parameter {
   // A text key: its value is one of these words (the value held is the word's index; default_value, min and max
   // are indices). Empty: a number.
   std::span<const std::string_view> choices = {};
+  // A free-text key (a device path, a file, an address, a name): its value is the scalar as written, at most
+  // kMaxParameterTextBytes bytes of printable text, default `default_text`; default_value, min and max are unused.
+  // Why a kind of its own and not a word: a path cannot be listed in advance, and a file that names a device must
+  // still say the key, the value and the bound when the value is wrong.
+  bool free_text = false;
+  std::string_view default_text = "";
 };
+
+inline constexpr std::size_t kMaxParameterTextBytes = 1024;
+
+// A free-text row: `text_parameter("device", "path", "", "the tty of the camera link")`.
+constexpr Parameter text_parameter(std::string_view key, std::string_view unit, std::string_view default_text,
+                                   std::string_view description) {
+  Parameter p{key, unit, 0.0, 0.0, 0.0, description};
+  p.free_text = true;
+  p.default_text = default_text;
+  return p;
+}
 
 // How one file's refusals are worded (its tests and docs quote them).
 struct ParameterWording {
@@ -43,18 +61,32 @@ class ParameterValues {
 
   std::span<const Parameter> table() const noexcept { return table_; }
   const Parameter* find(std::string_view key) const noexcept;
-  double get(std::string_view key) const;             // throws std::out_of_range for a key not in the table
-  std::string_view text(std::string_view key) const;  // a text key's word (std::out_of_range as get)
+  double get(std::string_view key) const;  // throws std::out_of_range for a key not in the table
+  // A word key's word or a free-text key's text (std::out_of_range for a number key or one not in the table).
+  std::string_view text(std::string_view key) const;
   // Validated against the table; throws ConfigError naming `source`, the key, the value and the bound.
   void set(std::string_view key, double value, const std::string& source);
+  // A free-text key's value, validated as load() validates it.
+  void set_text(std::string_view key, std::string_view value, const std::string& source);
   // Every top-level key of `file` on top of the current values: an unknown key, a value that is not a number or one
   // out of bounds throws ConfigError naming the file, the key, the value and the bound.
   void load(const YamlFile& file);
+  // Every key of `map`, a map of `file` (its top level or a section such as "blades[0].left"), on top of the
+  // current values; errors name the key by its path in the file ("blades[0].left.baud"). Keys in `sections` are
+  // left to the caller (parameter_sections.hpp reads them) and are named among the known keys in the refusal of an
+  // unknown one. A `map` that is absent or `key:` with nothing after it changes nothing.
+  void load(const YamlFile& file, const YamlNode& map, std::span<const std::string_view> sections = {});
 
  private:
+  void assign(const Parameter& p, const std::string& name, double value, const std::string& source);
+  void assign_text(const Parameter& p, const std::string& name, std::string_view value, const std::string& source);
+  [[noreturn]] void refuse_unknown(const std::string& name, const std::string& source,
+                                   std::span<const std::string_view> sections) const;
+
   std::span<const Parameter> table_;
   ParameterWording wording_;
   std::map<std::string, double, std::less<>> values_;
+  std::map<std::string, std::string, std::less<>> texts_;  // free-text keys
 };
 
 // The keys of a table, comma-separated ("one of ..." in messages).
@@ -64,7 +96,7 @@ std::string parameter_keys(std::span<const Parameter> table);
 std::string describe_parameters(const ParameterValues& current);
 
 // A parameter's row in its docs page: "| key | unit | default | min | max | description |" (numbers as %.10g; a
-// text key: its default word and "-" for min and max).
+// word key: its default word and "-" for min and max; a free-text key: its default text, "-" when empty).
 std::string parameter_docs_row(const Parameter& p);
 
 }  // namespace rsms::config

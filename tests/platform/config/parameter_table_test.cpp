@@ -55,5 +55,86 @@ TEST(ParameterTable, EveryMistakeNamesTheFileKeyValueAndBound) {
   EXPECT_EQ(error_of(""), "");
 }
 
+constexpr std::array<std::string_view, 2> kLinkWords{"serial", "udp"};
+
+constexpr std::array kSectionTable{
+    Parameter{"baud", "baud", 115200.0, 1200.0, 4000000.0, "bit rate", true},
+    Parameter{"link", "-", 0.0, 0.0, 1.0, "the kind of link", false, kLinkWords},
+    text_parameter("device", "path", "", "the tty"),
+    text_parameter("bind_address", "IPv4", "127.0.0.1", "where to listen"),
+};
+
+std::string text_error(const std::string& body, const std::string& section = "") {
+  ParameterValues values(kSectionTable, ParameterWording{"is not a link key"});
+  try {
+    const YamlFile file("d.yaml", "%YAML:1.0\n" + body);
+    values.load(file, section.empty() ? file.root() : file.root()[section]);
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ParameterTable, AFreeTextKeyHoldsTheScalarAsWrittenWithItsDefaultFromTheTable) {
+  RSMS_VERIFIES("LLR-DEP-001", "LLR-CFG-001");
+  ParameterValues values(kSectionTable, ParameterWording{"is not a link key"});
+  EXPECT_EQ(values.text("device"), "");
+  EXPECT_EQ(values.text("bind_address"), "127.0.0.1");
+  EXPECT_EQ(values.text("link"), "serial");
+  EXPECT_THROW(values.text("baud"), std::out_of_range);
+  values.load(YamlFile("d.yaml", "%YAML:1.0\ndevice: /dev/ttyUSB0\nbind_address: 10.0.0.2\nlink: udp\n"));
+  EXPECT_EQ(values.text("device"), "/dev/ttyUSB0");
+  EXPECT_EQ(values.text("bind_address"), "10.0.0.2");  // a dotted quad is text, not a number
+  EXPECT_EQ(values.text("link"), "udp");
+  values.load(YamlFile("d.yaml", "%YAML:1.0\ndevice: 42\n"));  // a scalar that reads as a number is still text
+  EXPECT_EQ(values.text("device"), "42");
+  values.set_text("device", "/dev/ttyS3", "cli");
+  EXPECT_EQ(values.text("device"), "/dev/ttyS3");
+  EXPECT_EQ(parameter_docs_row(kSectionTable[2]), "| device | path | - | - | - | the tty |");
+  EXPECT_EQ(parameter_docs_row(kSectionTable[3]), "| bind_address | IPv4 | 127.0.0.1 | - | - | where to listen |");
+  EXPECT_NE(describe_parameters(values).find("/dev/ttyS3"), std::string::npos);
+}
+
+TEST(ParameterTable, AFreeTextMistakeNamesTheFileKeyValueAndBound) {
+  RSMS_VERIFIES("LLR-DEP-001", "HLR-CFG-001");
+  EXPECT_EQ(text_error("device:\n  - a\n"), "d.yaml: device is not text (expected a scalar (path))");
+  EXPECT_EQ(text_error("device:\n"), "d.yaml: device is not text (expected a scalar (path))");
+  EXPECT_EQ(text_error("device: \"/dev/tty\\tS0\"\n"),
+            "d.yaml: device holds a control character (code 9, expected printable text of at most 1024 bytes)");
+  EXPECT_EQ(text_error("device: " + std::string(1025, 'a') + "\n"),
+            "d.yaml: device is too long (1025 bytes, expected printable text of at most 1024 bytes)");
+  ParameterValues values(kSectionTable, ParameterWording{"is not a link key"});
+  EXPECT_THROW(values.set_text("baud", "fast", "cli"), ConfigError);
+  EXPECT_THROW(values.set_text("nothing", "x", "cli"), ConfigError);
+}
+
+TEST(ParameterTable, ASectionsKeysAreNamedByTheirPathInTheFile) {
+  RSMS_VERIFIES("LLR-DEP-002", "HLR-CFG-001");
+  EXPECT_EQ(text_error("left:\n  baud: 9600\n", "left"), "");
+  EXPECT_EQ(text_error("left:\n  baud: 100\n", "left"),
+            "d.yaml: left.baud is out of bounds (100, expected [1200, 4e+06] baud)");
+  EXPECT_EQ(text_error("left:\n  bod: 9600\n", "left"),
+            "d.yaml: left.bod is not a link key (expected one of baud, link, device, bind_address)");
+  EXPECT_EQ(text_error("left:\n  link: can\n", "left"),
+            "d.yaml: left.link is not one of its words (can, expected serial or udp)");
+  EXPECT_EQ(text_error("left:\n  baud:\n", "left"), "d.yaml: left.baud is missing");
+  EXPECT_EQ(text_error("left: 3\n", "left"),
+            "d.yaml: left is not a map of keys (expected a map of baud, link, device, bind_address)");
+  // Keys the caller reads as sections are skipped, and named among the known keys when another is wrong.
+  ParameterValues values(kSectionTable, ParameterWording{"is not a link key"});
+  constexpr std::array<std::string_view, 1> kSections{"left"};
+  const YamlFile file("d.yaml", "%YAML:1.0\nbaud: 9600\nleft:\n  baud: 19200\n");
+  values.load(file, file.root(), kSections);
+  EXPECT_EQ(values.get("baud"), 9600.0);
+  try {
+    values.load(YamlFile("d.yaml", "%YAML:1.0\nright: 1\n"), YamlFile("d.yaml", "%YAML:1.0\nright: 1\n").root(),
+                kSections);
+    ADD_FAILURE() << "an unknown key was taken";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "d.yaml: right is not a link key (expected one of baud, link, device, bind_address, left)");
+  }
+}
+
 }  // namespace
 }  // namespace rsms::config
