@@ -21,6 +21,7 @@ if(CCACHE_PROGRAM)
 endif()
 
 include(cmake/RsmsCompileOptions.cmake)
+include(cmake/RsmsDataFiles.cmake)  # rsms_data_file: data found beside the executable, installed in share/rsms
 
 find_package(fastcdr REQUIRED)
 find_package(fastrtps 2.9 REQUIRED)

@@ -1,5 +1,7 @@
 #include "health/health_component.hpp"
 
+#include "health/systemd_watchdog.hpp"
+
 #include <boost/asio/post.hpp>
 
 #include <utility>
@@ -78,6 +80,8 @@ HealthComponent::HealthComponent(platform::Strand strand, dds::DdsParticipant& p
       tick_timer_(strand_),
       writer_(participant, dds::kHealthStatusTopic) {
   ping_strands_.push_back(strand_);  // the assessor's ping 0: the health loop's own
+  // Under a systemd unit with WatchdogSec= the health loop strokes systemd's watchdog (systemd_watchdog.hpp).
+  external_ = systemd_watchdog_if_supervised(assessor_.options().watchdogs.stroke_period);
 }
 
 HealthComponent::~HealthComponent() = default;

@@ -52,7 +52,9 @@ class HealthComponent {
   using EventLine = std::function<void(const std::string&)>;
 
   // Throws std::invalid_argument on a window <= 0, crossed thresholds (degraded above failed, warn above
-  // fatal: the message names the keys and values) or a timeout <= 0; dds::DdsError from DDS.
+  // fatal: the message names the keys and values), a timeout <= 0, or, when the process runs under a systemd
+  // unit with WatchdogSec= (its external watchdog then, systemd_watchdog.hpp), a stroke period above half the
+  // unit's interval; dds::DdsError from DDS.
   HealthComponent(platform::Strand strand, dds::DdsParticipant& participant, HealthComponentOptions options = {},
                   Observer observer = {});
   ~HealthComponent();
@@ -82,7 +84,8 @@ class HealthComponent {
   // watchdog's fast signal, and the CRC rejects); a read not answered is not repeated until it is.
   void watch_acquisition(AcquisitionReader reader);
   // Before start(). Stroked every stroke period from the watchdog loop while every ping is answered within
-  // its fatal threshold.
+  // its fatal threshold. Replaces the systemd watchdog of a supervised process (systemd can drive a hardware
+  // watchdog itself: RuntimeWatchdogSec= of systemd-system.conf).
   void set_external_watchdog(std::unique_ptr<ExternalWatchdog> watchdog);
   // Before start(). The health log's lines.
   void set_event_log(EventLine line);

@@ -1,9 +1,11 @@
 # simulation: ground-side virtual rig (see ../shared/design/ARCHITECTURE.md §3). Never linked by airborne code.
 rsms_add_library(rsms_simulation
   SOURCES table3_poses.cpp virtual_installation.cpp centroid_projector.cpp accuracy_campaign.cpp
-  DEPS rsms_estimation opencv_core Eigen3::Eigen)
-target_compile_definitions(rsms_simulation PRIVATE
-  RSMS_VIRTUAL_RIG_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/config/virtual_rig.yaml")
+  DEPS rsms_estimation rsms_platform_runtime opencv_core Eigen3::Eigen)
+# The virtual rig's configurations and the default fault plan, found beside the executable (share/rsms/simulation/).
+rsms_data_file(config/virtual_rig.yaml simulation/virtual_rig.yaml)
+rsms_data_file(config/render.yaml simulation/render.yaml)
+rsms_data_file(config/fault_campaign.yaml simulation/fault_campaign.yaml)
 
 # The virtual rotor: trimmed-flight blade motion and the azimuth over a speed profile (1/rev pulses).
 rsms_add_library(rsms_rotor_model SOURCES rotor_model.cpp DEPS Eigen3::Eigen)
@@ -19,8 +21,6 @@ rsms_add_library(rsms_simulated_cameras
 rsms_add_library(rsms_image_renderer
   SOURCES pixel_ray_map.cpp image_sensor.cpp chessboard_renderer.cpp image_renderer.cpp
   DEPS rsms_simulation opencv_core opencv_imgproc)
-target_compile_definitions(rsms_image_renderer PRIVATE
-  RSMS_RENDER_CONFIG="${CMAKE_CURRENT_SOURCE_DIR}/config/render.yaml")
 
 # The fault campaign's plan (issue 7 item 6): faults read from a file, and the sunlight positions at centroid level.
 rsms_add_library(rsms_fault_plan SOURCES fault_plan.cpp sun_glare.cpp

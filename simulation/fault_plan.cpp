@@ -8,6 +8,7 @@
 
 #include "platform/config/config_error.hpp"
 #include "platform/config/yaml_file.hpp"
+#include "platform/runtime/data_paths.hpp"
 
 namespace rsms::simulation {
 
@@ -182,6 +183,8 @@ std::optional<FaultKind> parse_fault_kind(std::string_view text) {
 bool is_rig_fault(FaultKind kind) {
   return kind != FaultKind::kEstimationKilled && kind != FaultKind::kNetworkPartition;
 }
+
+std::string default_fault_plan_path() { return platform::data_file("simulation/fault_campaign.yaml").string(); }
 
 FaultPlan load_fault_plan(const std::string& path) {
   const config::YamlFile fs = config::read_map_file(path, "period_s and faults");

@@ -72,6 +72,10 @@ struct FaultPlan {
 // value and the bound. Faults of one kind that change the rotor speed must not overlap.
 FaultPlan load_fault_plan(const std::string& path);
 
+// The shipped plan with every fault (share/rsms/simulation/fault_campaign.yaml, found beside the executable:
+// platform/runtime/data_paths.hpp): the default of `rsms campaign --faults`.
+std::string default_fault_plan_path();
+
 // One occurrence of a fault: the n-th repetition of plan.faults[index].
 struct FaultOccurrence {
   std::size_t index = 0;

@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "platform/config/yaml_file.hpp"
+#include "platform/runtime/data_paths.hpp"
 #include "simulation/centroid_projector.hpp"
 
 namespace rsms::simulation {
@@ -181,7 +182,7 @@ RenderConfig load_render_config(const std::string& path) {
   return c;
 }
 
-std::string default_render_config_path() { return RSMS_RENDER_CONFIG; }
+std::string default_render_config_path() { return platform::data_file("simulation/render.yaml").string(); }
 
 RenderConfig default_render_config() { return load_render_config(default_render_config_path()); }
 

@@ -61,7 +61,8 @@ struct RenderConfig {
 
 // Reads `path`; throws std::runtime_error naming the file, the key, the value and the bound it breaks.
 RenderConfig load_render_config(const std::string& path);
-std::string default_render_config_path();  // simulation/config/render.yaml in the source tree
+// The shipped render.yaml (share/rsms/simulation/, found beside the executable: platform/runtime/data_paths.hpp).
+std::string default_render_config_path();
 RenderConfig default_render_config();
 
 struct RenderOptions {

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "platform/config/yaml_file.hpp"
+#include "platform/runtime/data_paths.hpp"
 
 namespace rsms::simulation {
 namespace {
@@ -125,7 +126,7 @@ VirtualInstallation load_virtual_installation(const std::string& path) {
   return rig;
 }
 
-std::string default_virtual_rig_path() { return RSMS_VIRTUAL_RIG_CONFIG; }
+std::string default_virtual_rig_path() { return platform::data_file("simulation/virtual_rig.yaml").string(); }
 
 VirtualInstallation default_virtual_installation() { return load_virtual_installation(default_virtual_rig_path()); }
 

@@ -26,7 +26,8 @@ struct VirtualInstallation {
 // key when a key is missing or a value is out of its bound.
 VirtualInstallation load_virtual_installation(const std::string& path);
 
-// The rig of simulation/config/virtual_rig.yaml in the source tree (its path is compiled in).
+// The rig of the shipped virtual_rig.yaml (share/rsms/simulation/, found beside the executable:
+// platform/runtime/data_paths.hpp).
 VirtualInstallation default_virtual_installation();
 std::string default_virtual_rig_path();
 

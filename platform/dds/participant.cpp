@@ -15,6 +15,7 @@
 
 #include "platform/dds/interface_state.hpp"
 #include "platform/dds/security.hpp"
+#include "platform/runtime/data_paths.hpp"
 
 namespace fdds = eprosima::fastdds::dds;
 using eprosima::fastrtps::types::ReturnCode_t;
@@ -23,7 +24,7 @@ namespace rsms::dds {
 
 std::string default_profiles_file() {
   if (const char* env = std::getenv("RSMS_DDS_PROFILES"); env != nullptr && *env != '\0') return env;
-  return RSMS_DDS_PROFILES_DEFAULT;
+  return platform::data_file("dds/rsms_dds_profiles.xml").string();
 }
 
 std::string selected_profile(const ParticipantOptions& options) {

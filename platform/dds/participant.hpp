@@ -52,7 +52,8 @@ struct ParticipantOptions {
   std::string security_role;
 };
 
-// The profiles file shipped with the project: $RSMS_DDS_PROFILES if set, else the one in the source tree.
+// The profiles file shipped with the project: $RSMS_DDS_PROFILES if set, else share/rsms/dds/rsms_dds_profiles.xml
+// found beside the executable (platform/runtime/data_paths.hpp).
 std::string default_profiles_file();
 
 // The participant profile `options` select: its full name ("loopback" -> rsms.participant.loopback), after

@@ -1,2 +1,3 @@
-# The Asio runtime: io_context, strands, termination signals; real-time scheduling.
-rsms_add_library(rsms_platform_runtime SOURCES runtime.cpp realtime.cpp DEPS Boost::boost Threads::Threads)
+# The Asio runtime: io_context, strands, termination signals; real-time scheduling; the shipped data files'
+# location relative to the executable.
+rsms_add_library(rsms_platform_runtime SOURCES runtime.cpp realtime.cpp data_paths.cpp DEPS Boost::boost Threads::Threads)

@@ -5,6 +5,7 @@ target_compile_definitions(rsms_health_tests PRIVATE RSMS_HEALTH_DOCS="${PROJECT
 rsms_add_test(rsms_health_assessor_tests SOURCES health_assessor_test.cpp DEPS rsms_health)
 # The shell on real strands and a real bus (the smoke test of its wiring).
 rsms_add_test(rsms_health_component_tests SOURCES health_component_test.cpp health_watchdogs_test.cpp
+              systemd_watchdog_test.cpp
               DEPS rsms_health_component)
 rsms_add_test(rsms_health_config_tests SOURCES health_config_test.cpp DEPS rsms_health_config)
 add_dependencies(rsms_health_config_tests rsms)

@@ -28,5 +28,7 @@ target_sources(rsms PRIVATE dds_options.cpp)  # --domain, --partition, --secure 
 target_sources(rsms PRIVATE realtime_option.cpp)  # --realtime of the airborne commands
 target_sources(rsms PRIVATE cmd_campaign.cpp)  # campaign: the fault campaign on the virtual rig
 target_link_libraries(rsms PRIVATE rsms_campaign)
-target_compile_definitions(rsms PRIVATE
-  RSMS_DEFAULT_FAULTS="${PROJECT_SOURCE_DIR}/simulation/config/fault_campaign.yaml")
+# The default plan is looked up beside the executable (no source path compiled in). Kept as a macro until
+# cmd_campaign.cpp, being restructured, names default_fault_plan_path() itself (its working copy does).
+target_compile_definitions(rsms PRIVATE "RSMS_DEFAULT_FAULTS=rsms::simulation::default_fault_plan_path()")
+install(TARGETS rsms RUNTIME DESTINATION bin)  # the data it reads: share/rsms/ (platform/runtime/data_paths.hpp)
