@@ -29,6 +29,7 @@ esac
 run_suite() {
   local build_dir=$1
   shift
+  rm -f "$build_dir/ctest-output.txt"  # an earlier run's counts must never stand in for this one's
   scripts/build.sh "$build_dir" "$@" || return 1
   # A fresh build folder has no test times: borrow the normal build's, so that CTest starts the longest tests
   # first (under ASan the image tests take minutes; started last, they would run alone at the end).
@@ -38,7 +39,9 @@ run_suite() {
   fi
   # Stale Fast DDS shared-memory files of killed processes would only slow discovery; remove them first.
   command -v fastdds >/dev/null && fastdds shm clean >/dev/null 2>&1 || true
-  ctest --test-dir "$build_dir" -j "${RSMS_JOBS:-$(nproc)}" --output-on-failure --timeout 900
+  # Its output is kept for the run's results file (scripts/run_results.py; pipefail keeps CTest's status).
+  ctest --test-dir "$build_dir" -j "${RSMS_JOBS:-$(nproc)}" --output-on-failure --timeout 900 |
+    tee "$build_dir/ctest-output.txt"
 }
 
 phase_suite() { run_suite build; }
@@ -51,7 +54,11 @@ phase_sanitize() {
     run_suite build-asan -DRSMS_SANITIZE=ON -DRSMS_BUILD_BENCH=OFF
 }
 
-phase_fuzz() { fuzz/run "${RSMS_FUZZ_SECONDS:-60}"; }
+fuzz_output=${RSMS_FUZZ_BUILD:-build-fuzz}.output.txt
+phase_fuzz() {
+  rm -f "$fuzz_output"
+  fuzz/run "${RSMS_FUZZ_SECONDS:-60}" | tee "$fuzz_output"
+}
 
 declare -A title=([suite]="the test suite (build/)" [sanitize]="the test suite under ASan+UBSan (build-asan/)"
   [fuzz]="the libFuzzer targets, ${RSMS_FUZZ_SECONDS:-60} s each (build-fuzz/)")
@@ -76,4 +83,16 @@ for phase in "${phases[@]}"; do
   [ "${result[$phase]}" = passed ] || failed=1
 done
 printf '%-8s %-7s %6d s\n' total "$([ $failed = 0 ] && echo passed || echo FAILED)" $((SECONDS - start_all))
+
+# The run's figures (phase times, test counts, fuzzer runs) with its commit: a results file a record can quote.
+results_args=(--out build/run-tests-results.json --total $((SECONDS - start_all)))
+for phase in "${phases[@]}"; do
+  results_args+=(--phase "$phase" "${result[$phase]}" "${took[$phase]}")
+  case $phase in
+    suite) results_args+=(--ctest suite build/ctest-output.txt) ;;
+    sanitize) results_args+=(--ctest sanitize build-asan/ctest-output.txt) ;;
+    fuzz) results_args+=(--fuzz "$fuzz_output") ;;
+  esac
+done
+python3 scripts/run_results.py "${results_args[@]}" || echo "run-tests: no results file (scripts/run_results.py failed)"
 exit $failed

@@ -20,3 +20,11 @@ target_compile_definitions(rsms_figure_checker_tests PRIVATE
   RSMS_SUMMARIZE_PATH="${PROJECT_SOURCE_DIR}/bench/summarize.py"
   RSMS_GIT="${GIT_EXECUTABLE}"
   RSMS_PYTHON="${Python3_EXECUTABLE}")
+
+# The test command's results file (scripts/run_results.py) from outputs made here (LLR-CERT-021).
+rsms_add_test(rsms_run_results_tests SOURCES run_results_test.cpp DEPS)
+target_compile_definitions(rsms_run_results_tests PRIVATE
+  RSMS_RUN_RESULTS_PATH="${PROJECT_SOURCE_DIR}/scripts/run_results.py"
+  RSMS_SOURCE_ROOT="${PROJECT_SOURCE_DIR}"
+  RSMS_GIT="${GIT_EXECUTABLE}"
+  RSMS_PYTHON="${Python3_EXECUTABLE}")
