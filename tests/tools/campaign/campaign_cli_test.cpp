@@ -200,12 +200,25 @@ faults:
   EXPECT_LE(ms, kReaderLeaseMs * kBudgetScale) << line;
   EXPECT_NE(line.at("detected_by").get<std::string>().find("rsms-estimation-primary"), std::string::npos)
       << "health named the writer: " << line;
-  // 1.5 s without a link at 35 Hz: about 52 triggers, each counted; then the stream is back by itself. How soon
-  // depends on the reliable writers' heartbeats (in-order delivery waits for the repair of what the partition
-  // lost; 80 to 970 ms measured): within the judge's 5 s (kResumeWithinS), else the run fails.
+  // 1.5 s without a link at 34 Hz: about 51 triggers, each either lost (counted) or answered late, when the
+  // reliable writers repair what the partition held back once the link is up. How many are repaired depends on
+  // timing (the CI's ASan run repaired 31 of them, a normal build usually none), but never more than the
+  // histories hold: 32 StereoCentroids queued for the estimation plus 8 BladeStates it kept (rsms_dds_profiles.xml),
+  // so at least ~51 - 40 are lost. Lost plus answered is every trigger from the injection to a second after the
+  // end (kSettleAfterFaultS): 2.5 s, about 85.
   const long long lost = line.at("lost_in_partition").get<long long>();
-  EXPECT_GE(lost, 40) << line;
-  EXPECT_LE(lost, 70) << line;
+  const double partition_triggers = 1500.0 / kTriggerPeriodMs;
+  constexpr long long kRepairableAtMost = 32 + 8;
+  EXPECT_GE(lost, static_cast<long long>(partition_triggers) - kRepairableAtMost - 2) << line;
+  EXPECT_LE(lost, static_cast<long long>(partition_triggers) + 8) << line;
+  const nlohmann::json& during = line.at("samples_during");
+  long long answered = 0;
+  for (const char* status : {"valid", "recovered", "degraded", "invalid", "missing"})
+    answered += during.at(status).get<long long>();
+  const double window_triggers = 2500.0 / kTriggerPeriodMs;
+  EXPECT_NEAR(static_cast<double>(lost + answered), window_triggers, 5.0) << line;
+  // Then the stream is back by itself. How soon depends on the reliable writers' heartbeats (in-order delivery
+  // waits for the repair; 80 to 970 ms measured): within the judge's 5 s (kResumeWithinS), else the run fails.
   const double resumed = milliseconds(line, "resumed_after_ms");
   EXPECT_GE(resumed, 0.0) << line;
   EXPECT_LE(resumed, 5000.0) << line;
