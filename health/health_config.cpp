@@ -134,19 +134,25 @@ HealthComponentOptions HealthConfig::component_options() const {
   return o;
 }
 
-void check_ordered(const HealthConfig& config, const std::string& source) {
+void check_ordered(const HealthConfig& config, const std::string& source, const std::string& section) {
+  const std::string prefix = section.empty() ? "" : section + ".";
   for (const auto& pair : kOrderedPairs) {
     if (config.get(pair.low) > config.get(pair.high)) {
-      throw ConfigError(source, std::string(pair.low), "is above " + std::string(pair.high),
+      throw ConfigError(source, prefix + std::string(pair.low), "is above " + prefix + std::string(pair.high),
                         format_number(config.get(pair.low)), "<= " + format_number(config.get(pair.high)));
     }
   }
 }
 
 HealthConfig load_health_config(const std::string& path) {
+  const config::YamlFile file(path);
+  return load_health_config(file, file.root());
+}
+
+HealthConfig load_health_config(const config::YamlFile& file, const config::YamlNode& section) {
   HealthConfig config;
-  config.values_.load(config::YamlFile(path));
-  check_ordered(config, path);
+  config.values_.load(file, section);
+  check_ordered(config, file.path(), section.name());
   return config;
 }
 

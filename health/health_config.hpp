@@ -31,17 +31,21 @@ class HealthConfig {
   HealthComponentOptions component_options() const;
 
  private:
-  friend HealthConfig load_health_config(const std::string& path);
+  friend HealthConfig load_health_config(const config::YamlFile& file, const config::YamlNode& section);
   config::ParameterValues values_;
 };
 
 // Throws config::ConfigError naming `source` and the pair when a warn (or lower) key is above its fatal (or
 // upper) key: loss_degraded_fraction / loss_failed_fraction, ping_*_warn_s / ping_*_fatal_s, ...
-void check_ordered(const HealthConfig& config, const std::string& source);
+// `section`: the keys' section in the file ("health" names them "health.loss_degraded_fraction"); empty: top level.
+void check_ordered(const HealthConfig& config, const std::string& source, const std::string& section = "");
 
 // Reads `path` (YAML, platform/config; keys of health_parameters()), on top of the defaults. Throws
 // config::ConfigError naming the file, key, value and bound.
 HealthConfig load_health_config(const std::string& path);
+// The keys of `section`, a map of `file` (the `health:` section of a deployment file, platform/deployment; or the
+// file's top level), on top of the defaults, checked as a file is. Errors name the key by its path ("health.window_s").
+HealthConfig load_health_config(const config::YamlFile& file, const config::YamlNode& section);
 
 // The table as text: key, unit, default, min, max, description (for --print-config).
 std::string describe_health_parameters(const HealthConfig& current);

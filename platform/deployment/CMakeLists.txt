@@ -1,1 +1,6 @@
-# platform/deployment: filled in by its issue's work (see the issue tracker).
+# rsms_deployment (airborne): the deployment configuration, one file per computer (docs/README.md): its tables on
+# platform/config, the link budget of every serial link, and the checks at load (files, devices). It composes the
+# configurations of the components it deploys, so it links their cores: the acquisition codecs (frame sizes) and the
+# health table (the `health:` section), not their shells.
+rsms_add_library(rsms_deployment SOURCES link_budget.cpp device_access.cpp deployment_config.cpp
+  DEPS rsms_platform_config rsms_acquisition rsms_health_config rsms_platform_dds)
