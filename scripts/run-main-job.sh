@@ -9,4 +9,4 @@ cd "$(dirname "$0")/.."
 scripts/setup.sh
 scripts/build.sh build
 mkdir -p build/main-job
-exec build/bin/rsms run --duration 60 --summary-json build/main-job/run-summary.json "$@"
+exec build/bin/rsms run --duration 60 --json build/main-job/run-summary.json "$@"

@@ -3,7 +3,9 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -124,11 +126,16 @@ TEST(RsmsAccuracy, BadModePatternOrMixedOptionsAreUsageErrors) {
 TEST(RsmsEstimate, OneJsonLinePerFrameWithThePoseOfEachFrame) {
   RSMS_VERIFIES("LLR-CLI-012");
   const EstimateFiles f;
-  const auto r = run_process(RSMS_CLI_PATH,
-                             {"estimate", "--calib", f.calib, "--target", f.target, "--centroids", f.csv, "--json"});
+  const std::string json = temp("estimate_lines.jsonl");
+  const auto r = run_process(
+      RSMS_CLI_PATH, {"estimate", "--calib", f.calib, "--target", f.target, "--centroids", f.csv, "--json", json});
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto lines = lines_of(r.output, "{\"frame\":");
   ASSERT_EQ(lines.size(), 40u) << r.output;
+  std::ifstream file(json);
+  const std::string written((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(lines_of(written, "{\"frame\":"), lines);  // --json FILE: the same lines
+  std::remove(json.c_str());
   for (std::size_t i = 0; i < lines.size(); ++i) {
     const nlohmann::json l = rsms::test::parse_json(lines[i], "line " + std::to_string(i + 1));
     const auto& pose = rsms::simulation::table3_poses()[i];
@@ -146,6 +153,27 @@ TEST(RsmsEstimate, OneJsonLinePerFrameWithThePoseOfEachFrame) {
     EXPECT_TRUE(l.at("sigma_deg").at("lag").is_number()) << l;
     EXPECT_GT(l.at("sigma_deg").at("pitch").get<double>(), 0.0);
   }
+}
+
+// `--json` used to be a switch that did nothing; scripts that still pass it get the same lines and a
+// deprecation line, and --quiet with --json FILE leaves standard output empty.
+TEST(RsmsEstimate, TheOldJsonSwitchStillWorksAndQuietLeavesTheFileAlone) {
+  RSMS_VERIFIES("LLR-CLI-062", "LLR-CLI-064");
+  const EstimateFiles f;
+  const auto old = run_process(RSMS_CLI_PATH,
+                               {"estimate", "--calib", f.calib, "--target", f.target, "--json", "--centroids", f.csv});
+  ASSERT_EQ(old.exit_code, 0) << old.output;
+  EXPECT_EQ(lines_of(old.output, "{\"frame\":").size(), 40u) << old.output;
+  EXPECT_NE(old.output.find("rsms estimate: --json without FILE is deprecated"), std::string::npos) << old.output;
+  const std::string json = temp("estimate_quiet.jsonl");
+  const auto quiet = run_process(RSMS_CLI_PATH, {"estimate", "--calib", f.calib, "--target", f.target, "--centroids",
+                                                 f.csv, "--json", json, "--quiet"});
+  ASSERT_EQ(quiet.exit_code, 0) << quiet.output;
+  EXPECT_EQ(quiet.output, "");
+  std::ifstream file(json);
+  const std::string written((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(lines_of(written, "{\"frame\":"), lines_of(old.output, "{\"frame\":"));
+  std::remove(json.c_str());
 }
 
 TEST(RsmsEstimate, MalformedRowIsReportedWithItsLineAndTheOtherFramesAreEstimated) {

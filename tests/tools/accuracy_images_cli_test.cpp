@@ -116,7 +116,7 @@ TEST(EstimateImages, ARenderedPairGivesItsPose) {
                        {"render", "--pose", "3,5,-8", "--out-left", left, "--out-right", right, "--pattern", "C"});
   ASSERT_EQ(r.exit_code, 0) << r.output;
   r = run_process(RSMS_CLI_PATH,
-                  {"estimate", "--calib", calib, "--target", target, "--left", left, "--right", right, "--json"});
+                  {"estimate", "--calib", calib, "--target", target, "--left", left, "--right", right});
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const nlohmann::json estimate = json_line(r.output);
   EXPECT_EQ(estimate.at("status").get<std::string>(), "VALID") << r.output;

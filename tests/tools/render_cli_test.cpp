@@ -56,3 +56,27 @@ TEST(RenderCli, ABadPoseOrSunIsAUsageErrorNamingTheValue) {
   EXPECT_NE(dir.output.find("/nonexistent_dir/left.png"), std::string::npos) << dir.output;
   std::remove(right.c_str());
 }
+
+// The images are products: one that exists is kept, and the command says which, unless --force.
+TEST(RenderCli, AnImageThatExistsIsNotOverwrittenWithoutForce) {
+  RSMS_VERIFIES("LLR-CLI-063");
+  const std::string left = temp("render_kept_left.png"), right = temp("render_kept_right.png");
+  std::FILE* f = std::fopen(left.c_str(), "w");
+  ASSERT_NE(f, nullptr);
+  std::fputs("not an image yet", f);
+  std::fclose(f);
+  const auto refused =
+      run_process(RSMS_CLI_PATH, {"render", "--pose", "0,0,0", "--out-left", left, "--out-right", right});
+  EXPECT_EQ(refused.exit_code, 2) << refused.output;
+  EXPECT_NE(refused.output.find("--out-left: '" + left + "' exists (use --force to overwrite)"), std::string::npos)
+      << refused.output;
+  EXPECT_TRUE(cv::imread(left, cv::IMREAD_UNCHANGED).empty());   // still the old contents
+  EXPECT_TRUE(cv::imread(right, cv::IMREAD_UNCHANGED).empty());  // nothing written when refused
+  const auto forced =
+      run_process(RSMS_CLI_PATH, {"render", "--pose", "0,0,0", "--out-left", left, "--out-right", right, "--force"});
+  ASSERT_EQ(forced.exit_code, 0) << forced.output;
+  EXPECT_EQ(cv::imread(left, cv::IMREAD_UNCHANGED).cols, 640);
+  EXPECT_EQ(cv::imread(right, cv::IMREAD_UNCHANGED).cols, 640);
+  std::remove(left.c_str());
+  std::remove(right.c_str());
+}

@@ -18,6 +18,7 @@ struct AccuracyImagesOptions {
   bool true_calibration = false;  // use the rig's true model (for comparison only)
   std::string json_path;
   std::string plot_path;  // .svg or .png
+  bool quiet = false;     // no table per case
 };
 
 int run_accuracy_images(const AccuracyImagesOptions& options);

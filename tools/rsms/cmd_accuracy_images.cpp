@@ -122,7 +122,7 @@ int run_accuracy_images(const AccuracyImagesOptions& o) {
       std::cerr << "rsms accuracy: " << e.what() << "\n";
       return kExitFailure;
     }
-    print_cases(runs.back().second);
+    if (!o.quiet) print_cases(runs.back().second);
   }
 
   // The paper's Table 4: max, min and mean error per angle and the cases with wrongly detected blobs.

@@ -59,6 +59,7 @@ struct Options {
   int stall_camera = -1;              // 0 left, 1 right: stalled (frames made, not written) for a while
   double stall_at_s = 2.0;            // after the first trigger
   double stall_for_s = 1.0;           // 0: until the end
+  bool quiet = false;                 // no progress lines
 };
 
 // With --publish: how long discovery may settle before the first trigger, so that subscribers already on the bus
@@ -189,19 +190,21 @@ class SimulatedAcquisitionRun {
     timer.async_wait([this, &timer, n](const boost::system::error_code& ec) {
       if (ec || finishing_) return;
       if (n == 1) memory_warm_ = read_memory();
-      rig_.acquisition().read_counters([this, n](const acquisition::AcquisitionCounters& c) {
-        const auto& a = rig_.audit().counters();
-        const Memory m = read_memory();
-        std::printf(
-            "t = %4d s: triggers %llu paired %llu missing %llu | left accepted %llu lost %llu | right accepted %llu "
-            "lost %llu | corrupted accepted %llu | rss %ld kB\n",
-            10 * n, static_cast<unsigned long long>(c.triggers), static_cast<unsigned long long>(c.paired),
-            static_cast<unsigned long long>(c.missing), static_cast<unsigned long long>(a.camera[0].accepted),
-            static_cast<unsigned long long>(a.camera[0].lost), static_cast<unsigned long long>(a.camera[1].accepted),
-            static_cast<unsigned long long>(a.camera[1].lost),
-            static_cast<unsigned long long>(a.camera[0].corrupted_accepted + a.camera[1].corrupted_accepted), m.rss_kb);
-        std::fflush(stdout);
-      });
+      if (!options_.quiet)
+        rig_.acquisition().read_counters([this, n](const acquisition::AcquisitionCounters& c) {
+          const auto& a = rig_.audit().counters();
+          const Memory m = read_memory();
+          std::printf(
+              "t = %4d s: triggers %llu paired %llu missing %llu | left accepted %llu lost %llu | right accepted %llu "
+              "lost %llu | corrupted accepted %llu | rss %ld kB\n",
+              10 * n, static_cast<unsigned long long>(c.triggers), static_cast<unsigned long long>(c.paired),
+              static_cast<unsigned long long>(c.missing), static_cast<unsigned long long>(a.camera[0].accepted),
+              static_cast<unsigned long long>(a.camera[0].lost), static_cast<unsigned long long>(a.camera[1].accepted),
+              static_cast<unsigned long long>(a.camera[1].lost),
+              static_cast<unsigned long long>(a.camera[0].corrupted_accepted + a.camera[1].corrupted_accepted),
+              m.rss_kb);
+          std::fflush(stdout);
+        });
       schedule_progress(timer, n + 1);
     });
   }
@@ -469,41 +472,42 @@ int run_acquisition(const std::vector<std::string>& args) {
   po::options_description options("Options");
   Options o;
   options.add_options()("simulate", po::bool_switch(), "simulated cameras on pseudo-terminals (required for now)")(
-      "duration", po::value<double>(&o.duration_s)->default_value(60.0), "run time, seconds")(
-      "rpm", po::value<double>(&o.rpm)->default_value(293.0), "rotor speed, rpm (constant)")(
-      "byte-error-rate", po::value<double>(&o.byte_error_rate)->default_value(0.0),
+      "duration", po::value<double>(&o.duration_s)->default_value(60.0)->value_name("S"), "run time, seconds")(
+      "rpm", po::value<double>(&o.rpm)->default_value(293.0)->value_name("R"), "rotor speed, rpm (constant)")(
+      "byte-error-rate", po::value<double>(&o.byte_error_rate)->default_value(0.0)->value_name("X"),
       "probability per byte of one flipped bit, [0, 1]")(
-      "drop-rate", po::value<double>(&o.drop_rate)->default_value(0.0), "probability per frame of not sending it")(
-      "seed", po::value<std::uint64_t>(&o.seed)->default_value(1), "seed of the centroid noise and the faults")(
-      "processing-delay-ms", po::value<double>(&o.processing_delay_ms)->default_value(20.0),
-      "camera processing time from trigger to frame, ms")("blade", po::value<int>(&o.blade)->default_value(0),
-                                                          "blade id of the samples, 0..4")(
-      "cameras", po::value<std::string>(&o.cameras)->default_value("projected"),
+      "drop-rate", po::value<double>(&o.drop_rate)->default_value(0.0)->value_name("Y"),
+      "probability per frame of not sending it")("seed",
+                                                 po::value<std::uint64_t>(&o.seed)->default_value(1)->value_name("N"),
+                                                 "seed of the centroid noise and the faults")(
+      "processing-delay-ms", po::value<double>(&o.processing_delay_ms)->default_value(20.0)->value_name("MS"),
+      "camera processing time from trigger to frame, ms")(
+      "blade", po::value<int>(&o.blade)->default_value(0)->value_name("B"), "blade id of the samples, 0..4")(
+      "cameras", po::value<std::string>(&o.cameras)->default_value("projected")->value_name("projected|images"),
       "what the cameras see: projected (centroids of the camera model at each trigger's true azimuth) or\n"
       "images (the target rendered at each k's nominal azimuth, through the smart-camera firmware model)")(
-      "from-recording", po::value<std::string>(&o.from_recording),
+      "from-recording", po::value<std::string>(&o.from_recording)->value_name("FILE"),
       "the cameras send the blobs of this recording (rsms record) instead of projected ones")(
       "publish", po::bool_switch(&o.publish),
       "also publish every StereoCentroids (MISSING records included) on DDS, for `rsms estimation` and\n"
       "`rsms health` in other processes (the first trigger after 1.5 s of discovery), and the HealthStatus of\n"
       "camera-L, camera-R and trigger judged from the acquisition's own counters (component acquisition-self)")(
-      "wait-for-readers", po::value<int>(&o.wait_for_readers)->default_value(0),
+      "wait-for-readers", po::value<int>(&o.wait_for_readers)->default_value(0)->value_name("N"),
       "with --publish: the first trigger once N StereoCentroids readers have matched instead of after 1.5 s\n"
       "(at most 30 s, then exit 1): no record is lost to a discovery slower than the settle time")(
-      "stall-camera", po::value<std::string>(),
+      "stall-camera", po::value<std::string>()->value_name("left|right"),
       "left or right: that camera stalls (frames made, not written) at --stall-at for --stall-for")(
-      "stall-at", po::value<double>(&o.stall_at_s)->default_value(2.0),
+      "stall-at", po::value<double>(&o.stall_at_s)->default_value(2.0)->value_name("S"),
       "with --stall-camera: seconds after the first trigger")(
-      "stall-for", po::value<double>(&o.stall_for_s)->default_value(1.0),
-      "with --stall-camera: how long, seconds (0: until the end)")("summary-json", po::value<std::string>(),
-                                                                   "also write the summary to this JSON file");
+      "stall-for", po::value<double>(&o.stall_for_s)->default_value(1.0)->value_name("S"),
+      "with --stall-camera: how long, seconds (0: until the end)");
+  add_json_option(options, "also write the summary to FILE");
+  add_quiet_option(options, "no progress line every 10 s (the summary only)");
   add_dds_options(options, "acquisition");  // with --publish
   add_realtime_option(options);
+  static constexpr RenamedOption kRenamed[] = {{"summary-json", "json"}};
   const auto parsed = parse_options(
       "acquisition",
-      "--simulate [--duration S] [--rpm R] [--byte-error-rate X] [--drop-rate Y] [--seed N] [--cameras "
-      "projected|images | --from-recording FILE] [--blade B] [--publish [--domain N] [--partition P] [--secure DIR]] "
-      "[--stall-camera left|right [--stall-at S] [--stall-for S]] [--summary-json FILE]",
       "Runs two simulated smart cameras writing real camera-link frames into pseudo-terminals, and the acquisition\n"
       "reading them like RS-422 devices (1/rev pulses from the virtual rotor, N = 7 triggers per revolution).\n"
       "The cameras see the target projected at the blade pose of the trigger's true azimuth, or, with\n"
@@ -514,7 +518,7 @@ int run_acquisition(const std::vector<std::string>& args) {
       "accepted frame is compared with what the camera sent); memory flat (runs of 60 s or more); with --publish,\n"
       "every record published (the summary gains \"published\"). Exit 1 if a check fails. SIGINT/SIGTERM end\n"
       "the run early: what was triggered is drained, then the summary.",
-      options, args);
+      options, args, {}, kRenamed);
   if (parsed.exit_now) return *parsed.exit_now;
   const auto& vm = parsed.values;
   if (!vm["simulate"].as<bool>()) {
@@ -560,7 +564,8 @@ int run_acquisition(const std::vector<std::string>& args) {
   if (!(o.processing_delay_ms >= 0.0 && o.processing_delay_ms <= 1000.0)) {
     return report_usage_error("acquisition", "--processing-delay-ms must be in [0, 1000]");
   }
-  const std::string summary = vm.count("summary-json") != 0 ? vm["summary-json"].as<std::string>() : std::string();
+  o.quiet = given(vm, "quiet");
+  const std::string summary = vm.count("json") != 0 ? vm["json"].as<std::string>() : std::string();
   try {
     SimulatedAcquisitionRun run(o);
     return run.run(summary);

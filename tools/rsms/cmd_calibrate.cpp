@@ -110,26 +110,24 @@ int calibrate_virtual(const std::string& out, const std::string& save_dir, std::
 int run_calibrate(const std::vector<std::string>& args) {
   po::options_description options("Options");
   double square_mm = 0.0;
-  options.add_options()("left", po::value<std::string>(), "glob of the left chessboard images")(
-      "right", po::value<std::string>(), "glob of the right chessboard images (paired in name order)")(
-      "board", po::value<std::string>(), "inner corners COLSxROWS, e.g. 9x6")("square", po::value<double>(&square_mm),
-                                                                              "side of one square, mm")(
+  options.add_options()("left", po::value<std::string>()->value_name("GLOB"), "glob of the left chessboard images")(
+      "right", po::value<std::string>()->value_name("GLOB"),
+      "glob of the right chessboard images (paired in name order)")(
+      "board", po::value<std::string>()->value_name("COLSxROWS"), "inner corners COLSxROWS, e.g. 9x6")(
+      "square", po::value<double>(&square_mm)->value_name("MM"), "side of one square, mm")(
       "virtual", po::bool_switch(), "calibrate the virtual rig from its own rendered chessboard and fixture views")(
-      "save-images", po::value<std::string>(),
+      "save-images", po::value<std::string>()->value_name("DIR"),
       "--virtual: also write every rendered image, target.yaml and\n"
       "fixture.yaml into this folder (to redo the calibration from files)")(
-      "seed", po::value<std::uint64_t>()->default_value(1), "--virtual: seed of the rendered noise")(
-      "out", po::value<std::string>()->required(), "calibration file to write (YAML)")(
-      "fixture", po::value<std::string>(), "fixture file: target views at known poses, for hub_T_left")(
-      "unregistered", po::bool_switch(), "write the file without hub registration (hub_T_left = identity)")(
-      "force", po::bool_switch(), "overwrite --out if it exists")("json", po::value<std::string>(),
-                                                                  "also write the results to this JSON file");
+      "seed", po::value<std::uint64_t>()->default_value(1)->value_name("N"), "--virtual: seed of the rendered noise")(
+      "out", po::value<std::string>()->required()->value_name("FILE"), "calibration file to write (YAML)")(
+      "fixture", po::value<std::string>()->value_name("FILE"),
+      "fixture file: target views at known poses, for hub_T_left")(
+      "unregistered", po::bool_switch(), "write the file without hub registration (hub_T_left = identity)");
+  add_json_option(options, "also write the results to FILE");
+  add_force_option(options, "overwrite --out if it exists");
   const auto parsed = parse_options(
       "calibrate",
-      "--left GLOB --right GLOB --board COLSxROWS --square MM --out FILE (--fixture FILE | --unregistered) "
-      "[--json FILE] [--force]\n       rsms calibrate --virtual --out FILE [--save-images DIR] [--seed N] [--json "
-      "FILE] "
-      "[--force]",
       "Zhang calibration of each camera and of the pair with OpenCV (5-term distortion k1 k2 p1 p2 k3) from\n"
       "chessboard images on disk (PNG, JPEG, ...; quote the globs), then the registration of the pair in the hub\n"
       "frame (hub_T_left) from views of the target at known fixture poses (--fixture; format in\n"
@@ -137,7 +135,9 @@ int run_calibrate(const std::vector<std::string>& args) {
       "each view rejected with the reason, and writes the calibration file of the measurement core. Without a\n"
       "fixture the file can only be written with --unregistered: its hub_T_left is then the identity and its\n"
       "angles are meaningless until registered. --virtual renders 20 chessboard views and 27 fixture views of\n"
-      "the virtual rig, calibrates from them the same way, and also prints the errors against the rig's truth.",
+      "the virtual rig, calibrates from them the same way, and also prints the errors against the rig's truth.\n"
+      "From files: --left, --right, --board, --square and --out, with --fixture or --unregistered. Virtual:\n"
+      "--virtual --out, with --save-images and --seed.",
       options, args);
   if (parsed.exit_now) return *parsed.exit_now;
   const auto& vm = parsed.values;
@@ -146,9 +146,7 @@ int run_calibrate(const std::vector<std::string>& args) {
     for (const char* o : {"left", "right", "board", "square", "fixture"}) {
       if (vm.count(o)) return report_usage_error("calibrate", std::string("--") + o + " does not go with --virtual");
     }
-    if (std::filesystem::exists(out) && !vm["force"].as<bool>()) {
-      return report_usage_error("calibrate", "--out " + out + " exists (use --force to overwrite)");
-    }
+    refuse_to_overwrite("--out", out, given(vm, "force"));
     return calibrate_virtual(out, vm.count("save-images") ? vm["save-images"].as<std::string>() : std::string(),
                              vm["seed"].as<std::uint64_t>(),
                              vm.count("json") ? vm["json"].as<std::string>() : std::string());
@@ -169,9 +167,7 @@ int run_calibrate(const std::vector<std::string>& args) {
           "file without it"};
     }
     if (fixture) require_readable_file("--fixture", *fixture);
-    if (std::filesystem::exists(out) && !vm["force"].as<bool>()) {
-      throw UsageError{"--out " + out + " exists (use --force to overwrite)"};
-    }
+    refuse_to_overwrite("--out", out, given(vm, "force"));
   } catch (const std::invalid_argument& e) {
     return report_usage_error("calibrate", e.what());
   } catch (const UsageError& e) {

@@ -20,6 +20,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 
 #include "components/estimation/estimation_component.hpp"
 #include "health/health_component.hpp"
@@ -37,6 +38,7 @@
 #include "tools/netlab/netns_lab.hpp"
 #include "tools/rsms/command_line.hpp"
 #include "tools/rsms/dds_options.hpp"
+#include "tools/rsms/run_session.hpp"
 #include "tools/run/health_thread.hpp"
 #include "tools/run/process_memory.hpp"
 #include "tools/run/run_config.hpp"
@@ -94,19 +96,33 @@ std::vector<FaultSwitch> switches_of(const campaign::CampaignObserver& judge, co
   return out;
 }
 
-}  // namespace
+struct CampaignOptions {
+  std::string faults_path;
+  std::shared_ptr<const simulation::FaultPlan> plan;
+  double duration_s = 0.0;
+  tools::RunConfig config;  // the rig's, with the plan's faults
+  std::string config_text;  // the file as given, or the defaults as YAML: what the session publishes
+  std::string json_path;    // empty: no JSON report
+  bool quiet = false;
+  bool secure = false;  // --secure given
+  dds::ParticipantOptions dds;
+};
 
-int run_campaign(const std::vector<std::string>& args) {
+std::optional<CampaignOptions> parse(const std::vector<std::string>& args, int& exit_now) {
   po::options_description options("Options");
-  options.add_options()("faults", po::value<std::string>()->default_value(RSMS_DEFAULT_FAULTS),
-                        "fault plan YAML (keys in simulation/docs/faults.md)")(
-      "duration", po::value<double>(), "run for S seconds (default: one period of the plan; longer repeats it)")(
-      "report", po::value<std::string>(), "write the JSON report to FILE")(
-      "config", po::value<std::string>(), "run configuration YAML of the rig (keys in tools/docs/run.md)")(
-      "quiet", "no progress lines (the summary only)");
+  options.add_options()(
+      "faults", po::value<std::string>()->default_value(simulation::default_fault_plan_path())->value_name("FILE"),
+      "fault plan YAML (keys in simulation/docs/faults.md)")(
+      "duration", po::value<double>()->value_name("S"),
+      "run for S seconds (default: one period of the plan; longer repeats it)")(
+      "config", po::value<std::string>()->value_name("FILE"),
+      "run configuration YAML of the rig (keys in tools/docs/run.md)");
+  add_json_option(options, "write the JSON report to FILE");
+  add_quiet_option(options, "no progress lines (the summary only)");
   add_dds_options(options, "campaign");
+  static constexpr RenamedOption kRenamed[] = {{"report", "json"}};
   const auto parsed = parse_options(
-      "campaign", "[--faults FILE] [--duration S] [--report FILE.json] [--config FILE] [--domain N]",
+      "campaign",
       "The fault campaign: the chain of `rsms run` on the virtual rig with the faults of a plan file injected at\n"
       "their times (camera stall, unplug, corruption, drops, sunlight, spurious blobs, missing disks, rpm steps\n"
       "and ramps, lost 1/rev pulses, the estimation process killed, and as root a network partition in a lab of\n"
@@ -114,29 +130,53 @@ int run_campaign(const std::vector<std::string>& args) {
       "says whether it was injected and detected, how fast, and what became of the samples. Exit 0 when nothing\n"
       "wrong was marked usable, the counters add up and every fault was injected (unless `optional: true` in the\n"
       "plan) and detected (unless it damaged nothing); else 1.",
-      options, args);
-  if (parsed.exit_now) return *parsed.exit_now;
+      options, args, {}, kRenamed);
+  if (parsed.exit_now) {
+    exit_now = *parsed.exit_now;
+    return std::nullopt;
+  }
   const auto& vm = parsed.values;
-
-  const std::string faults_path = vm["faults"].as<std::string>();
-  require_readable_file("--faults", faults_path);
-  const auto plan = std::make_shared<const simulation::FaultPlan>(simulation::load_fault_plan(faults_path));
-  const double duration_s = vm.count("duration") != 0 ? vm["duration"].as<double>() : plan->period_s;
-  if (!(duration_s > 0.0 && duration_s <= 86400.0))
-    throw UsageError{"--duration must be in (0, 86400] s (got " + std::to_string(duration_s) + ")"};
-  tools::RunConfig config = tools::default_run_config();
-  std::string config_text;
+  CampaignOptions o;
+  o.faults_path = vm["faults"].as<std::string>();
+  require_readable_file("--faults", o.faults_path);
+  o.plan = std::make_shared<const simulation::FaultPlan>(simulation::load_fault_plan(o.faults_path));
+  o.duration_s = vm.count("duration") != 0 ? vm["duration"].as<double>() : o.plan->period_s;
+  if (!(o.duration_s > 0.0 && o.duration_s <= 86400.0))
+    throw UsageError{"--duration must be in (0, 86400] s (got " + std::to_string(o.duration_s) + ")"};
+  o.config = tools::default_run_config();
   if (vm.count("config") != 0) {
     const std::string path = vm["config"].as<std::string>();
     require_readable_file("--config", path);
-    config = tools::load_run_config(path);
-    config_text = tools::read_text_file(path);
+    o.config = tools::load_run_config(path);
+    o.config_text = tools::read_text_file(path);
   }
-  if (config_text.empty()) config_text = tools::to_yaml(config);
-  const bool quiet = vm.count("quiet") != 0;
-  config.rig.faults = plan;
-  config.rig.fault_horizon_s = duration_s + 10.0;
+  if (o.config_text.empty()) o.config_text = tools::to_yaml(o.config);
+  o.config.rig.faults = o.plan;
+  o.config.rig.fault_horizon_s = o.duration_s + 10.0;
+  if (vm.count("json") != 0) o.json_path = vm["json"].as<std::string>();
+  o.quiet = given(vm, "quiet");
+  o.secure = vm.count("secure") != 0;
+  const bool kills = std::any_of(o.plan->faults.begin(), o.plan->faults.end(),
+                                 [](const simulation::Fault& f) { return f.kind == FaultKind::kEstimationKilled; });
+  if (kills && o.secure)
+    throw UsageError{"--secure with estimation processes (an estimation_killed fault) is not supported"};
+  o.dds = dds_participant_options(vm, "rsms-campaign");
+  return o;
+}
 
+// What the campaign found: the judge's report and the facts of the run it is judged with.
+struct CampaignOutcome {
+  campaign::CampaignReport report;
+  campaign::RunFacts facts;
+};
+
+// Runs the campaign; nullopt when it was stopped before the rig started (nothing was judged).
+std::optional<CampaignOutcome> run(CampaignOptions o) {
+  const std::string& faults_path = o.faults_path;
+  const auto& plan = o.plan;
+  const double duration_s = o.duration_s;
+  tools::RunConfig& config = o.config;
+  const bool quiet = o.quiet;
   campaign::CampaignObserver judge(*plan, duration_s, config.rig.rpm);
   bool backup_needed = false, partition_planned = false;
   Injectable injectable;
@@ -146,15 +186,13 @@ int run_campaign(const std::vector<std::string>& args) {
     injectable.estimation_processes = true;
     backup_needed = backup_needed || f.with_backup;
   }
-  if (injectable.estimation_processes && vm.count("secure") != 0)
-    throw UsageError{"--secure with estimation processes (an estimation_killed fault) is not supported"};
-  dds::ParticipantOptions dds_options = dds_participant_options(vm, "rsms-campaign");
+  dds::ParticipantOptions dds_options = o.dds;
 
   // The partition's lab, before any thread exists: this process moves onto the acquisition computer as a whole.
   std::unique_ptr<netlab::NetnsLab> lab;
   std::string no_lab_reason;
   if (partition_planned) {
-    no_lab_reason = vm.count("secure") != 0 ? "not with --secure" : netlab::NetnsLab::unavailable_reason();
+    no_lab_reason = o.secure ? "not with --secure" : netlab::NetnsLab::unavailable_reason();
     if (no_lab_reason.empty()) {
       lab = std::make_unique<netlab::NetnsLab>("cmp" + std::to_string(getpid()), kPartitionLab);
       lab->enter("acquisition");
@@ -178,7 +216,7 @@ int run_campaign(const std::vector<std::string>& args) {
   dds::DdsParticipant participant(dds_options);
   const auto installation = simulation::default_virtual_installation();
   const auto target = simulation::target_for(installation, config.rig.pattern);
-  const tools::SessionPublisher session(participant, "rsms-campaign", config, config_text, installation, target);
+  const tools::SessionPublisher session(participant, "rsms-campaign", config, o.config_text, installation, target);
 
   std::unique_ptr<tools::SimulatedAcquisition> rig;  // made when discovery has settled: its t0 is the plan's
   auto seconds_since_t0 = [&](std::int64_t host_ns) {
@@ -336,19 +374,12 @@ int run_campaign(const std::vector<std::string>& args) {
     });
   };
 
-  boost::asio::steady_timer settle(runtime.context()), end(runtime.context()), progress(runtime.context()),
-      warm(runtime.context());
-  tools::ProcessMemory memory_warm;
-  bool finishing = false;
-  auto finish = [&] {
-    if (finishing) return;
-    finishing = true;
-    settle.cancel();
+  boost::asio::steady_timer progress(runtime.context()), drain(runtime.context());
+  auto finish = [&](bool started) {
     switch_timer.cancel();
     progress.cancel();
-    warm.cancel();
     health.stop();
-    if (!rig) {
+    if (!started) {
       runtime.stop();
       return;
     }
@@ -358,8 +389,8 @@ int run_campaign(const std::vector<std::string>& args) {
         return;
       }
       // The last BladeStates are still on the bus; then the estimation processes stop (SIGTERM: clean DDS).
-      end.expires_after(kProcessDrain);
-      end.async_wait([&](const boost::system::error_code&) {
+      drain.expires_after(kProcessDrain);
+      drain.async_wait([&](const boost::system::error_code&) {
         processes->stop_all();
         runtime.stop();
       });
@@ -393,9 +424,7 @@ int run_campaign(const std::vector<std::string>& args) {
         judge.on_damaged_frame(seq, camera, trigger_s);
       });
     };
-  settle.expires_after(processes ? kProcessSettle : kDiscoverySettle);
-  settle.async_wait([&](const boost::system::error_code& ec) {
-    if (ec || finishing) return;
+  auto start = [&] {
     rig = std::make_unique<tools::SimulatedAcquisition>(
         runtime.context(), config.rig,
         [&](const StereoCentroids& s) {
@@ -414,37 +443,36 @@ int run_campaign(const std::vector<std::string>& args) {
     health.start();
     arm_switch();
     if (!quiet) arm_progress();
-    warm.expires_after(10s);
-    warm.async_wait([&](const boost::system::error_code& e) {
-      if (!e) memory_warm = tools::read_process_memory();
-    });
-    end.expires_after(std::chrono::milliseconds(static_cast<std::int64_t>(duration_s * 1000)));
-    end.async_wait([&](const boost::system::error_code& e) {
-      if (!e) finish();
-    });
-  });
-  runtime.on_termination_signal([&](int) { finish(); });
-  runtime.run();
+  };
+  RunSession run_session(runtime, processes ? kProcessSettle : kDiscoverySettle, duration_s, {start, finish});
+  run_session.run();
   health_thread.stop();
-  if (!rig) return kExitFailure;  // stopped before the rig started: nothing was judged
+  if (!rig) return std::nullopt;  // stopped before the rig started: nothing was judged
   judge.end_of_run(now_s(), rig_damage());
 
   const tools::ProcessMemory memory_end = tools::read_process_memory();
   const auto& audit = rig->audit().counters();
-  campaign::RunFacts facts;
+  CampaignOutcome outcome;
+  campaign::RunFacts& facts = outcome.facts;
   facts.faults_file = faults_path;
   facts.duration_s = duration_s;
   facts.nominal_rpm = config.rig.rpm;
   facts.corrupted_frames_accepted = audit.camera[0].corrupted_accepted + audit.camera[1].corrupted_accepted;
   facts.unverifiable_frames = audit.camera[0].unverifiable + audit.camera[1].unverifiable;
-  facts.rss_growth_kb = memory_warm.rss_kb > 0 ? memory_end.rss_kb - memory_warm.rss_kb : 0;
+  facts.rss_growth_kb = rss_growth_kb(run_session.memory_after_10s(), memory_end);
   facts.rss_peak_kb = memory_end.peak_kb;
   // The chain's counts, each from its own part: the judge checks them against each other (counters_add_up).
   const acquisition::AcquisitionCounters& acq = rig->final_counters();
-  const campaign::CampaignReport report = judge.report(campaign::ChainCounts{
-      acq.trigger_generator.triggers, acq.samples, acq.missing, audit.next_seq, audit.duplicate_seq});
-  const bool ok = campaign::passed(report, facts);
+  outcome.report = judge.report(campaign::ChainCounts{acq.trigger_generator.triggers, acq.samples, acq.missing,
+                                                      audit.next_seq, audit.duplicate_seq});
+  return outcome;
+}
 
+// The verdict per fault, the summary line and the JSON report; exit 0 only when the campaign passed.
+int report(const CampaignOptions& o, const CampaignOutcome& outcome) {
+  const campaign::CampaignReport& report = outcome.report;
+  const campaign::RunFacts& facts = outcome.facts;
+  const bool ok = campaign::passed(report, facts);
   for (const auto& f : report.faults) {
     std::printf("  %-28s %-18s %-15s %s%s\n", f.name.c_str(), f.kind.c_str(), f.verdict.c_str(),
                 f.optional ? "(optional) " : "", f.outcome.c_str());
@@ -472,16 +500,25 @@ int run_campaign(const std::vector<std::string>& args) {
   for (const auto& m : report.counter_mismatches)
     std::printf("rsms campaign: the counters do not add up: %s\n", m.c_str());
   std::fflush(stdout);
-  if (vm.count("report") != 0) {
-    const std::string path = vm["report"].as<std::string>();
-    std::ofstream out(path);
+  if (!o.json_path.empty()) {
+    std::ofstream out(o.json_path);
     out << campaign::to_json(report, facts);
     if (!out) {
-      std::cerr << "rsms campaign: cannot write " << path << "\n";
+      std::cerr << "rsms campaign: cannot write " << o.json_path << "\n";
       return kExitFailure;
     }
   }
   return ok ? kExitOk : kExitFailure;
+}
+
+}  // namespace
+
+int run_campaign(const std::vector<std::string>& args) {
+  int exit_now = kExitOk;
+  const std::optional<CampaignOptions> options = parse(args, exit_now);
+  if (!options) return exit_now;
+  const std::optional<CampaignOutcome> outcome = run(*options);
+  return outcome ? report(*options, *outcome) : kExitFailure;
 }
 
 }  // namespace rsms::cli

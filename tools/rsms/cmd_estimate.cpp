@@ -60,27 +60,63 @@ json::Json estimate_json(long long frame, const estimation::SampleEstimate& e) {
                     {"reason", e.reason}};
 }
 
+// `--json` was a switch that did nothing (the lines are JSON anyway); now it takes the FILE the lines also go to.
+// The old switch, last or before another option, is dropped with a deprecation line, so scripts keep working.
+std::vector<std::string> without_bare_json(const std::vector<std::string>& args) {
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    if (args[i] == "--json" && (i + 1 == args.size() || args[i + 1].starts_with("--"))) {
+      std::cerr << "rsms estimate: --json without FILE is deprecated (the lines on standard output are JSON), use "
+                   "--json FILE to also write them to FILE\n";
+      continue;
+    }
+    out.push_back(args[i]);
+  }
+  return out;
+}
+
+// Where the JSON lines go: standard output unless --quiet, and FILE with --json FILE.
+class JsonLines {
+ public:
+  JsonLines(bool quiet, const std::string& path) : quiet_(quiet) {
+    if (!path.empty()) file_.open(path);
+    if (!path.empty() && !file_) throw std::runtime_error(path + ": cannot write (--json)");
+  }
+  void emit(const json::Json& line) {
+    const std::string text = json::to_text(line);
+    if (!quiet_) std::cout << text << "\n";
+    if (file_.is_open()) file_ << text << "\n";
+  }
+
+ private:
+  bool quiet_;
+  std::ofstream file_;
+};
+
 }  // namespace
 
 int run_estimate(const std::vector<std::string>& args) {
   po::options_description options("Options");
-  options.add_options()("calib", po::value<std::string>()->required(), "stereo calibration file (YAML)")(
-      "target", po::value<std::string>()->required(), "target file (YAML)")(
-      "centroids", po::value<std::string>(), "CSV: frame,camera,x,y,area (camera L or R)")(
-      "left", po::value<std::string>(), "left image (PNG, JPEG, ...; 8-bit gray), with --right instead of --centroids")(
-      "right", po::value<std::string>(), "right image, taken at the same trigger")(
-      "threshold", po::value<int>()->default_value(smart_camera::BlobExtractorConfig{}.threshold),
-      "images: the smart cameras' binarisation threshold, 1..255")(
-      "json", "one JSON object per frame and line (the default; kept for symmetry with other commands)");
+  options.add_options()("calib", po::value<std::string>()->required()->value_name("FILE"),
+                        "stereo calibration file (YAML)")(
+      "target", po::value<std::string>()->required()->value_name("FILE"), "target file (YAML)")(
+      "centroids", po::value<std::string>()->value_name("FILE.csv"), "CSV: frame,camera,x,y,area (camera L or R)")(
+      "left", po::value<std::string>()->value_name("IMG"),
+      "left image (PNG, JPEG, ...; 8-bit gray), with --right instead of --centroids")(
+      "right", po::value<std::string>()->value_name("IMG"), "right image, taken at the same trigger")(
+      "threshold", po::value<int>()->default_value(smart_camera::BlobExtractorConfig{}.threshold)->value_name("T"),
+      "images: the smart cameras' binarisation threshold, 1..255");
+  add_json_option(options, "also write the JSON lines to FILE");
+  add_quiet_option(options, "no JSON lines on standard output (with --json FILE: the file only)");
   const auto parsed = parse_options(
-      "estimate", "--calib FILE --target FILE (--centroids FILE.csv | --left IMG --right IMG [--threshold T]) [--json]",
+      "estimate",
       "Estimates lag, flap and pitch of each frame of a centroid list: blobs in distorted pixels (origin at the\n"
       "top-left pixel centre, x right, y down), area in pixels, frames in increasing order. Prints one JSON\n"
       "object per frame and line. Malformed rows are reported on stderr with their line number and skipped.\n"
       "With --left and --right, one stereo pair of images instead: each image goes through the smart-camera\n"
       "model (fixed threshold, connected components, area selection, centroids in the camera link's 1/64 px),\n"
       "and one JSON line (frame 0) is printed, with the blobs each camera found.",
-      options, args);
+      options, without_bare_json(args));
   if (parsed.exit_now) return *parsed.exit_now;
   const auto& vm = parsed.values;
   const std::string calib = vm["calib"].as<std::string>(), target_path = vm["target"].as<std::string>();
@@ -104,8 +140,10 @@ int run_estimate(const std::vector<std::string>& args) {
     return report_usage_error("estimate", e.message);
   }
   std::optional<estimation::SampleEstimator> estimator;
+  std::optional<JsonLines> out;
   try {
     estimator.emplace(estimation::load_calibration(calib), estimation::load_target(target_path));
+    out.emplace(given(vm, "quiet"), vm.count("json") != 0 ? vm["json"].as<std::string>() : std::string());
   } catch (const std::exception& e) {
     std::cerr << "rsms estimate: " << e.what() << "\n";
     return kExitFailure;
@@ -131,7 +169,7 @@ int run_estimate(const std::vector<std::string>& args) {
       json::Json line = estimate_json(0, estimator->estimate(seen[0].blobs, seen[1].blobs));
       line["blobs"] = {seen[0].blobs.size(), seen[1].blobs.size()};
       line["frame_flags"] = {int{seen[0].flags}, int{seen[1].flags}};
-      std::cout << json::to_text(line) << "\n";
+      out->emit(line);
       return kExitOk;
     } catch (const std::exception& e) {
       std::cerr << "rsms estimate: " << e.what() << "\n";
@@ -178,7 +216,7 @@ int run_estimate(const std::vector<std::string>& args) {
     (f[1] == "L" ? frames.back().left : frames.back().right).push_back({{x, y}, area});
   }
   for (const Frame& fr : frames) {
-    std::cout << json::to_text(estimate_json(fr.number, estimator->estimate(fr.left, fr.right))) << "\n";
+    out->emit(estimate_json(fr.number, estimator->estimate(fr.left, fr.right)));
   }
   if (bad_rows > 0) std::cerr << "rsms estimate: " << bad_rows << " malformed row(s) skipped\n";
   return kExitOk;

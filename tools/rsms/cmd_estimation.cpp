@@ -19,19 +19,23 @@ namespace rsms::cli {
 
 int run_estimation(const std::vector<std::string>& args) {
   po::options_description options("Options");
-  options.add_options()("role", po::value<std::string>()->default_value("primary"),
-                        "primary or backup (ownership strength)")("calib", po::value<std::string>(),
+  options.add_options()("role", po::value<std::string>()->default_value("primary")->value_name("primary|backup"),
+                        "primary or backup (ownership strength)")("calib", po::value<std::string>()->value_name("FILE"),
                                                                   "calibration file (default: the virtual rig's)")(
-      "target", po::value<std::string>(), "target file (default: the virtual rig's pattern C target)")(
-      "triggers-per-rev", po::value<int>()->default_value(7), "N, triggers per revolution")(
-      "duration", po::value<double>()->default_value(0.0), "stop after S seconds (0: run until Ctrl-C)")(
-      "summary-json", po::value<std::string>(), "write the sample counts to FILE at the end");
+      "target", po::value<std::string>()->value_name("FILE"),
+      "target file (default: the virtual rig's pattern C target)")(
+      "triggers-per-rev", po::value<int>()->default_value(7)->value_name("N"), "N, triggers per revolution")(
+      "duration", po::value<double>()->default_value(0.0)->value_name("S"),
+      "stop after S seconds (0: run until Ctrl-C)");
+  add_json_option(options, "write the sample counts to FILE at the end");
   add_dds_options(options, "estimation");
   add_realtime_option(options);
+  static constexpr RenamedOption kRenamed[] = {{"summary-json", "json"}};
   const auto parsed = parse_options(
-      "estimation", "[--role primary|backup] [--domain N] [--secure DIR] [--calib FILE --target FILE] [--duration S]",
-      "The estimation component in its own process: StereoCentroids in, BladeState and RotorHarmonics out.", options,
-      args);
+      "estimation",
+      "The estimation component in its own process: StereoCentroids in, BladeState and RotorHarmonics out.\n"
+      "--calib and --target go together.",
+      options, args, {}, kRenamed);
   if (parsed.exit_now) return *parsed.exit_now;
   const auto& vm = parsed.values;
   const std::string role_text = vm["role"].as<std::string>();
@@ -79,8 +83,8 @@ int run_estimation(const std::vector<std::string>& args) {
   const auto& c = component.counters();
   std::cout << "rsms estimation: " << c.triggers << " samples (valid " << c.valid << ", recovered " << c.recovered
             << ", degraded " << c.degraded << ", invalid " << c.invalid << ", missing " << c.missing << ")\n";
-  if (vm.count("summary-json") != 0) {
-    std::ofstream out(vm["summary-json"].as<std::string>());
+  if (vm.count("json") != 0) {
+    std::ofstream out(vm["json"].as<std::string>());
     out << "{\"samples\": " << c.triggers << ", \"valid\": " << c.valid << ", \"recovered\": " << c.recovered
         << ", \"degraded\": " << c.degraded << ", \"invalid\": " << c.invalid << ", \"missing\": " << c.missing
         << ", \"harmonics_published\": " << c.harmonics_published << "}\n";

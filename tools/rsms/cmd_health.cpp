@@ -70,25 +70,24 @@ struct StateCounts {
 
 int run_health(const std::vector<std::string>& args) {
   po::options_description options("Options");
-  options.add_options()("window", po::value<double>(),
+  options.add_options()("window", po::value<double>()->value_name("S"),
                         "assessment window, seconds (0.1..60; default: the configuration's window_s)")(
-      "config", po::value<std::string>(),
+      "config", po::value<std::string>()->value_name("FILE"),
       "health configuration (YAML; every key, unit, default and bound: --print-config); an unknown key or a\n"
       "value out of bounds refuses the start")(
       "print-config", "print every configuration key with its unit, value, default, bounds and meaning; exit")(
-      "duration", po::value<double>()->default_value(0.0), "stop after S seconds (0: run until Ctrl-C)")(
-      "summary-json", po::value<std::string>(), "write the summary (records seen, HealthStatus by state) to FILE")(
-      "external-watchdog", po::value<std::string>(),
+      "duration", po::value<double>()->default_value(0.0)->value_name("S"),
+      "stop after S seconds (0: run until Ctrl-C)")(
+      "external-watchdog", po::value<std::string>()->value_name("PATH"),
       "stroke the external watchdog at PATH (a watchdog device, a file or a fifo with a reader): one byte every\n"
-      "external_watchdog_period_s while every ping is answered within its fatal threshold")(
-      "quiet", "no line per window (the summary and the events only)");
+      "external_watchdog_period_s while every ping is answered within its fatal threshold");
+  add_json_option(options, "write the summary (records seen, HealthStatus by state) to FILE");
+  add_quiet_option(options, "no line per window (the summary and the events only)");
   add_dds_options(options, "health");
   add_realtime_option(options);
+  static constexpr RenamedOption kRenamed[] = {{"summary-json", "json"}};
   const auto parsed = parse_options(
       "health",
-      "[--domain N] [--secure DIR] [--partition P] [--config FILE] [--window S] [--duration S] [--summary-json FILE]\n"
-      "       [--external-watchdog PATH]\n"
-      "       rsms health --print-config [--config FILE]",
       "The health component in its own process: subscribes to StereoCentroids (acquisition) and BladeState\n"
       "(estimation) and, once per window, judges each with the window assessment: OK, DEGRADED when more than\n"
       "loss_degraded_fraction (1 %) of the window's records are MISSING (acquisition) or INVALID (estimation),\n"
@@ -99,7 +98,7 @@ int run_health(const std::vector<std::string>& args) {
       "bus's deadline-missed and lost-sample reports on both topics, the writer named; its own loop pinged.\n"
       "Publishes HealthStatus per component and unit (TRANSIENT_LOCAL) on change and once per window, and prints a\n"
       "line per window, the events and a summary. SIGINT/SIGTERM stop it cleanly (exit 0).",
-      options, args);
+      options, args, {}, kRenamed);
   if (parsed.exit_now) return *parsed.exit_now;
   const auto& vm = parsed.values;
   const double duration_s = vm["duration"].as<double>();
@@ -220,8 +219,8 @@ int run_health(const std::vector<std::string>& args) {
             << a.missing << "), estimation " << e.records << " samples (valid " << e.valid << ", recovered "
             << e.recovered << ", degraded " << e.degraded << ", invalid " << e.invalid << ", missing " << e.missing
             << ")\n";
-  if (vm.count("summary-json") != 0) {
-    const std::string path = vm["summary-json"].as<std::string>();
+  if (vm.count("json") != 0) {
+    const std::string path = vm["json"].as<std::string>();
     json::Json units = json::Json::object();
     for (const auto& [source, states] : unit_states) units[source] = states.as_json();
     const json::Json summary{

@@ -28,6 +28,7 @@ namespace {
 struct InfoOptions {
   std::string file;
   std::optional<std::string> json_path;  // "-": standard output
+  bool quiet = false;                    // no report on standard output
 };
 
 // The identity of a YAML text the session carries: its size, a digest that tells two texts apart, and the
@@ -241,12 +242,14 @@ std::string report_json(const RecordingInfo& info) {
 
 InfoOptions parse(const std::vector<std::string>& args, std::optional<int>& exit_now) {
   po::options_description options("Options");
-  options.add_options()("file", po::value<std::string>()->required(), "the recording (SQLite)")(
-      "json", po::value<std::string>(), "also write the report as JSON to FILE ('-': standard output only)");
+  options.add_options()("file", po::value<std::string>()->required()->value_name("FILE.sqlite"),
+                        "the recording (SQLite)");
+  add_json_option(options, "also write the report as JSON to FILE ('-': standard output only)");
+  add_quiet_option(options, "no report on standard output (with --json FILE: the file only)");
   po::positional_options_description positional;
   positional.add("file", 1);
   const auto parsed = parse_options(
-      "info", "FILE.sqlite [--json FILE]",
+      "info",
       "What a recording holds, like `ros2 bag info`: schema version, recorder state, first and last arrival\n"
       "and the duration, rows per topic, and each session's identity (name, software version and revision,\n"
       "triggers per revolution, nominal rpm, calibration and target: their key fields, size and FNV-1a digest).\n"
@@ -257,6 +260,7 @@ InfoOptions parse(const std::vector<std::string>& args, std::optional<int>& exit
   InfoOptions o;
   o.file = parsed.values["file"].as<std::string>();
   if (parsed.values.count("json") != 0) o.json_path = parsed.values["json"].as<std::string>();
+  o.quiet = given(parsed.values, "quiet");
   require_readable_file("FILE", o.file);
   return o;
 }
@@ -272,7 +276,7 @@ int run_info(const std::vector<std::string>& args) {
     std::cout << report_json(info);
     return kExitOk;
   }
-  print_report(std::cout, info);
+  if (!options.quiet) print_report(std::cout, info);
   if (options.json_path) {
     std::ofstream json(*options.json_path);
     json << report_json(info);

@@ -25,11 +25,6 @@ namespace rsms::cli {
 
 namespace {
 
-void print(const pai::PaiModel::Lines& lines) {
-  for (const auto& line : lines) std::cout << line << "\n";
-  if (!lines.empty()) std::cout.flush();
-}
-
 std::string summary_json(const pai::PaiSummary& s) {
   return "{\"revolutions_seen\": " + std::to_string(s.revolutions_seen) +
          ", \"samples_seen\": " + std::to_string(s.samples_seen) +
@@ -45,16 +40,18 @@ std::string summary_json(const pai::PaiSummary& s) {
 
 int run_pai(const std::vector<std::string>& args) {
   po::options_description options("Options");
-  options.add_options()("duration", po::value<double>()->default_value(0.0),
-                        "stop after S seconds (0: run until Ctrl-C)")(
-      "summary-json", po::value<std::string>(), "write the summary (revolutions and samples seen) to FILE");
+  options.add_options()("duration", po::value<double>()->default_value(0.0)->value_name("S"),
+                        "stop after S seconds (0: run until Ctrl-C)");
+  add_json_option(options, "write the summary (revolutions and samples seen) to FILE");
+  add_quiet_option(options, "no line per revolution or event (the summary only)");
   add_dds_options(options, "pai");
+  static constexpr RenamedOption kRenamed[] = {{"summary-json", "json"}};
   const auto parsed = parse_options(
-      "pai", "[--domain N] [--secure DIR] [--duration S] [--summary-json FILE]",
+      "pai",
       "The Pilot Acoustic Indicator stand-in: per revolution flap mean, beta_1c, beta_1s, tip-path-plane tilt,\n"
       "sample quality and health, live, from a running `rsms run` on this machine (no configuration needed).\n"
       "Exit 0 when samples were received, 1 when none arrived.",
-      options, args);
+      options, args, {}, kRenamed);
   if (parsed.exit_now) return *parsed.exit_now;
   const auto& vm = parsed.values;
   const double duration_s = vm["duration"].as<double>();
@@ -63,23 +60,31 @@ int run_pai(const std::vector<std::string>& args) {
   platform::Runtime runtime(1);
   auto strand = runtime.make_strand();
   pai::PaiModel model;
+  const bool quiet = given(vm, "quiet");
+  auto print = [quiet](const pai::PaiModel::Lines& lines) {
+    if (quiet) return;
+    for (const auto& line : lines) std::cout << line << "\n";
+    if (!lines.empty()) std::cout.flush();
+  };
   const dds::ParticipantOptions dds_options = dds_participant_options(vm, "rsms-pai");
   dds::DdsParticipant participant(dds_options);
 
   // DDS threads only post: the model is touched on the strand alone.
   auto on_event = [&](const dds::BusEvent& e) {
-    boost::asio::post(strand, [&model, e] { print(model.on_bus_event(e)); });
+    boost::asio::post(strand, [&model, &print, e] { print(model.on_bus_event(e)); });
   };
   dds::TypedReader<BladeStatePubSubType> states(
       participant, dds::kBladeStateTopic,
-      {[&](BladeState&& s) { boost::asio::post(strand, [&model, s] { print(model.on_blade_state(s)); }); }, on_event});
+      {[&](BladeState&& s) { boost::asio::post(strand, [&model, &print, s] { print(model.on_blade_state(s)); }); },
+       on_event});
   dds::TypedReader<RotorHarmonicsPubSubType> harmonics(
       participant, dds::kRotorHarmonicsTopic,
-      {[&](RotorHarmonics&& h) { boost::asio::post(strand, [&model, h] { print(model.on_harmonics(h)); }); },
+      {[&](RotorHarmonics&& h) { boost::asio::post(strand, [&model, &print, h] { print(model.on_harmonics(h)); }); },
        on_event});
   dds::TypedReader<HealthStatusPubSubType> health(
       participant, dds::kHealthStatusTopic,
-      {[&](HealthStatus&& h) { boost::asio::post(strand, [&model, h] { print(model.on_health(h)); }); }, on_event});
+      {[&](HealthStatus&& h) { boost::asio::post(strand, [&model, &print, h] { print(model.on_health(h)); }); },
+       on_event});
 
   std::cout << "rsms pai: listening on DDS domain " << dds_options.domain_id << security_note(dds_options);
   if (duration_s > 0) {
@@ -111,8 +116,8 @@ int run_pai(const std::vector<std::string>& args) {
             << s.samples.valid << ", recovered " << s.samples.recovered << ", degraded " << s.samples.degraded
             << ", invalid " << s.samples.invalid << ", missing " << s.samples.missing << "), " << s.deadline_misses
             << " deadline misses\n";
-  if (vm.count("summary-json") != 0) {
-    const std::string path = vm["summary-json"].as<std::string>();
+  if (vm.count("json") != 0) {
+    const std::string path = vm["json"].as<std::string>();
     std::ofstream out(path);
     out << summary_json(s);
     if (!out) {

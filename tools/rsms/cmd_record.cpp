@@ -45,32 +45,32 @@ std::uint64_t total(const std::array<std::uint64_t, rec::kTopicCount>& counts) {
 
 int run_record(const std::vector<std::string>& args) {
   po::options_description options("Options");
-  options.add_options()("out", po::value<std::string>()->required(), "the recording to create (SQLite)")(
-      "duration", po::value<double>(), "stop after S seconds (default: until SIGINT or SIGTERM)")(
-      "summary-json", po::value<std::string>(), "also write the summary as JSON to FILE")(
-      "force", "overwrite --out if it exists")("progress-interval", po::value<double>()->default_value(5.0),
-                                               "seconds between progress lines (0: none)");
+  options.add_options()("out", po::value<std::string>()->required()->value_name("FILE.sqlite"),
+                        "the recording to create (SQLite)")("duration", po::value<double>()->value_name("S"),
+                                                            "stop after S seconds (default: until SIGINT or SIGTERM)")(
+      "progress-interval", po::value<double>()->default_value(5.0)->value_name("S"),
+      "seconds between progress lines (0: none)");
+  add_json_option(options, "also write the summary as JSON to FILE");
+  add_force_option(options, "overwrite --out if it exists");
+  add_quiet_option(options, "no progress lines (as --progress-interval 0; the summary only)");
   add_dds_options(options, "recorder");
+  static constexpr RenamedOption kRenamed[] = {{"summary-json", "json"}};
   const auto parsed = parse_options(
       "record",
-      "--out FILE.sqlite [--duration S] [--domain N] [--secure DIR] [--partition P] [--summary-json FILE] [--force]",
       "Records every RSMS topic (StereoCentroids, BladeState, RotorHarmonics, HealthStatus and the\n"
       "SessionConfiguration with the calibration, target and configuration texts) into a SQLite file in WAL\n"
       "mode, committed at least every 0.25 s: killed with SIGKILL it loses at most the last second. Prints a\n"
       "progress line every few seconds and, at the end, the rows written per topic.",
-      options, args);
+      options, args, {}, kRenamed);
   if (parsed.exit_now) return *parsed.exit_now;
   const auto& vm = parsed.values;
   const std::string out = vm["out"].as<std::string>();
-  const bool force = vm.count("force") != 0;
-  std::error_code ec;
-  if (!force && std::filesystem::exists(out, ec)) {
-    throw UsageError{"--out: '" + out + "' exists; use --force to overwrite it"};
-  }
+  const bool force = given(vm, "force");
+  refuse_to_overwrite("--out", out, force);
   if (vm.count("duration") != 0 && !(vm["duration"].as<double>() > 0.0)) {
     throw UsageError{"--duration must be positive"};
   }
-  const double progress_s = vm["progress-interval"].as<double>();
+  const double progress_s = given(vm, "quiet") ? 0.0 : vm["progress-interval"].as<double>();
 
   const dds::ParticipantOptions dds_options = dds_participant_options(vm, "rsms-record");
 
@@ -135,8 +135,8 @@ int run_record(const std::vector<std::string>& args) {
   std::cout << "rsms record: stopped by " << stopped_by << " after " << elapsed << "; " << out << ": rows written "
             << rows_line(stats) << " (total " << total(stats.rows) << ", dropped " << total(stats.dropped) << ", "
             << stats.commits << " commits)" << std::endl;
-  if (vm.count("summary-json") != 0) {
-    const std::string path = vm["summary-json"].as<std::string>();
+  if (vm.count("json") != 0) {
+    const std::string path = vm["json"].as<std::string>();
     std::ofstream json(path);
     json << "{\"file\": " << rec::json_string(out) << ", \"stopped_by\": " << rec::json_string(stopped_by)
          << ", \"duration_s\": " << rec::json_number(duration_s) << ", \"rows\": " << rec::counts_json(stats.rows)

@@ -47,19 +47,25 @@ std::array<double, 3> parse_pose(const std::string& text) {
 
 int run_render(const std::vector<std::string>& args) {
   po::options_description options("Options");
-  options.add_options()("pose", po::value<std::string>()->required(), "blade angles LAG,FLAP,PITCH, degrees")(
-      "out-left", po::value<std::string>()->required(), "PNG file for the left image")(
-      "out-right", po::value<std::string>()->required(), "PNG file for the right image")(
-      "pattern", po::value<std::string>()->default_value("C"), "target pattern A, B or C")(
-      "sun", po::value<std::string>()->default_value("none"), "sunlight: none, upper, middle or lower (paper §5.1.4)")(
-      "seed", po::value<unsigned long long>()->default_value(1), "seed of the noise and the vibration jitter")(
-      "noise", po::value<double>(), "read noise, 1-sigma DN (default: render.yaml; 0: no noise at all)")(
-      "rig", po::value<std::string>(), "virtual rig file (default: simulation/config/virtual_rig.yaml)")(
-      "render-config", po::value<std::string>(), "render file (default: simulation/config/render.yaml)");
+  options.add_options()("pose", po::value<std::string>()->required()->value_name("LAG,FLAP,PITCH"),
+                        "blade angles LAG,FLAP,PITCH, degrees")(
+      "out-left", po::value<std::string>()->required()->value_name("FILE.png"), "PNG file for the left image")(
+      "out-right", po::value<std::string>()->required()->value_name("FILE.png"), "PNG file for the right image")(
+      "pattern", po::value<std::string>()->default_value("C")->value_name("A|B|C"), "target pattern A, B or C")(
+      "sun", po::value<std::string>()->default_value("none")->value_name("none|upper|middle|lower"),
+      "sunlight: none, upper, middle or lower (paper §5.1.4)")(
+      "seed", po::value<unsigned long long>()->default_value(1)->value_name("N"),
+      "seed of the noise and the vibration jitter")(
+      "noise", po::value<double>()->value_name("SIGMA"),
+      "read noise, 1-sigma DN (default: render.yaml; 0: no noise at all)")(
+      "rig", po::value<std::string>()->value_name("FILE"),
+      "virtual rig file (default: simulation/config/virtual_rig.yaml)")(
+      "render-config", po::value<std::string>()->value_name("FILE"),
+      "render file (default: simulation/config/render.yaml)");
+  add_force_option(options, "overwrite --out-left and --out-right if they exist");
+  add_quiet_option(options, "no line naming the images written");
   const auto parsed = parse_options(
       "render",
-      "--pose LAG,FLAP,PITCH --out-left F --out-right F [--pattern A|B|C] [--sun none|upper|middle|lower]"
-      " [--seed N] [--noise SIGMA]",
       "Renders the target at the blade pose through the virtual rig's two cameras (8-bit 640x480 PNG each):\n"
       "perspective-exact anti-aliased disks, the strobe's uneven light, sensor noise, motion blur, vibration\n"
       "jitter of the pair and optionally sunlight. The model: simulation/docs/rendering.md.",
@@ -87,6 +93,8 @@ int run_render(const std::vector<std::string>& args) {
         throw UsageError{"--noise " + std::to_string(sigma) + ": not within [0, 50] DN"};
       }
     }
+    refuse_to_overwrite("--out-left", vm["out-left"].as<std::string>(), given(vm, "force"));
+    refuse_to_overwrite("--out-right", vm["out-right"].as<std::string>(), given(vm, "force"));
     if (vm.count("rig") != 0U) require_readable_file("--rig", vm["rig"].as<std::string>());
     if (vm.count("render-config") != 0U)
       require_readable_file("--render-config", vm["render-config"].as<std::string>());
@@ -124,6 +132,7 @@ int run_render(const std::vector<std::string>& args) {
     std::cerr << "rsms render: " << e.what() << "\n";
     return kExitFailure;
   }
+  if (given(vm, "quiet")) return kExitOk;
   std::cout << "rsms render: pattern " << estimation::pattern_letter(pattern) << " at lag " << pose[0] << " flap "
             << pose[1] << " pitch " << pose[2] << " deg, sun " << simulation::sun_position_name(render_options.sun)
             << ": " << vm["out-left"].as<std::string>() << ", " << vm["out-right"].as<std::string>() << "\n";

@@ -16,7 +16,7 @@ namespace rec = rsms::recording;
 
 namespace rsms::cli {
 
-// cmd_replay_reprocess.cpp: rsms replay FILE --reprocess [--json-out FILE].
+// cmd_replay_reprocess.cpp: rsms replay FILE --reprocess [--json FILE].
 int run_replay_reprocess(const std::string& file, const po::variables_map& vm);
 
 namespace {
@@ -37,33 +37,36 @@ std::string counts_line(const std::array<std::uint64_t, rec::kTopicCount>& count
 
 int run_replay(const std::vector<std::string>& args) {
   po::options_description options("Options");
-  options.add_options()("file", po::value<std::string>()->required(), "the recording (SQLite)")(
-      "rate-factor", po::value<double>()->default_value(1.0), "play F times as fast as recorded (0.5: half speed)")(
+  options.add_options()("file", po::value<std::string>()->required()->value_name("FILE.sqlite"),
+                        "the recording (SQLite)")("rate-factor",
+                                                  po::value<double>()->default_value(1.0)->value_name("F"),
+                                                  "play F times as fast as recorded (0.5: half speed)")(
       "as-fast-as-possible", "ignore the recorded timing; as fast as the readers acknowledge")(
-      "wait-readers", po::value<int>()->default_value(0),
+      "wait-for-readers", po::value<int>()->default_value(0)->value_name("N"),
       "before publishing, wait until each topic's writer has N matched readers")(
-      "wait-timeout", po::value<double>()->default_value(10.0), "bound in seconds on that wait and on the final acks")(
-      "summary-json", po::value<std::string>(), "also write the summary as JSON to FILE")(
-      "reprocess", "do not publish: run the recorded StereoCentroids through estimation again")(
-      "json-out", po::value<std::string>(), "with --reprocess: the reprocessed samples and summary as JSON");
+      "wait-timeout", po::value<double>()->default_value(10.0)->value_name("S"),
+      "bound in seconds on that wait and on the final acks")(
+      "reprocess", "do not publish: run the recorded StereoCentroids through estimation again");
+  add_json_option(options,
+                  "also write the summary as JSON to FILE (with --reprocess: the reprocessed samples and summary)");
+  add_quiet_option(options, "no progress lines (the summary only)");
   po::positional_options_description positional;
   positional.add("file", 1);
   add_dds_options(options, "replay");
+  static constexpr RenamedOption kRenamed[] = {
+      {"summary-json", "json"}, {"json-out", "json"}, {"wait-readers", "wait-for-readers"}};
   const auto parsed = parse_options(
       "replay",
-      "FILE.sqlite [--domain N] [--secure DIR] [--partition P] [--rate-factor F | --as-fast-as-possible]\n"
-      "       rsms replay FILE.sqlite --reprocess [--json-out FILE]",
       "Republishes every recorded sample on its DDS topic in the order the recorder received it, with the\n"
       "recorded intervals divided by --rate-factor. With --reprocess, estimates every recorded StereoCentroids\n"
       "sample again from the calibration and target stored in the recording, deterministically, and compares\n"
       "the angles with the recorded BladeState bit for bit.",
-      options, args, positional);
+      options, args, positional, kRenamed);
   if (parsed.exit_now) return *parsed.exit_now;
   const auto& vm = parsed.values;
   const std::string file = vm["file"].as<std::string>();
   require_readable_file("FILE", file);
   if (vm.count("reprocess") != 0) return run_replay_reprocess(file, vm);
-  if (vm.count("json-out") != 0) throw UsageError{"--json-out goes with --reprocess"};
 
   rec::ReplayOptions replay_options;
   replay_options.rate_factor = vm["rate-factor"].as<double>();
@@ -72,11 +75,13 @@ int run_replay(const std::vector<std::string>& args) {
   if (replay_options.as_fast_as_possible && !vm["rate-factor"].defaulted()) {
     throw UsageError{"--rate-factor and --as-fast-as-possible exclude each other"};
   }
-  replay_options.wait_readers = vm["wait-readers"].as<int>();
+  replay_options.wait_readers = vm["wait-for-readers"].as<int>();
   replay_options.wait_timeout =
       std::chrono::milliseconds(static_cast<std::int64_t>(vm["wait-timeout"].as<double>() * 1000.0));
   replay_options.stop_requested = [] { return g_stop_signal != 0; };
-  replay_options.progress = [](double elapsed_s, const std::array<std::uint64_t, rec::kTopicCount>& published) {
+  const bool quiet = given(vm, "quiet");
+  replay_options.progress = [quiet](double elapsed_s, const std::array<std::uint64_t, rec::kTopicCount>& published) {
+    if (quiet) return;
     char elapsed[32];
     std::snprintf(elapsed, sizeof elapsed, "%.1f s", elapsed_s);
     std::cout << "rsms replay: " << elapsed << ", published " << counts_line(published) << std::endl;
@@ -109,10 +114,10 @@ int run_replay(const std::vector<std::string>& args) {
   for (const auto r : result.refused) refused += r;
   std::cout << "rsms replay: " << file << (result.stopped ? ": stopped" : ": done") << " after " << elapsed
             << "; published " << counts_line(result.published) << "; refused " << refused
-            << (result.readers_matched ? "" : "; the readers asked for by --wait-readers did not all appear")
+            << (result.readers_matched ? "" : "; the readers asked for by --wait-for-readers did not all appear")
             << (result.all_acknowledged ? "" : "; not every sample was acknowledged") << std::endl;
-  if (vm.count("summary-json") != 0) {
-    const std::string path = vm["summary-json"].as<std::string>();
+  if (vm.count("json") != 0) {
+    const std::string path = vm["json"].as<std::string>();
     std::ofstream json(path);
     json << "{\"file\": " << rec::json_string(file) << ", \"duration_s\": " << rec::json_number(result.duration_s)
          << ", \"published\": " << rec::counts_json(result.published)

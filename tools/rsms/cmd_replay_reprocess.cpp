@@ -1,4 +1,4 @@
-// rsms replay FILE --reprocess [--json-out FILE]: the recorded centroids through estimation again
+// rsms replay FILE --reprocess [--json FILE]: the recorded centroids through estimation again
 // (tools/recording/reprocess.hpp). The JSON holds no timing, so two runs on one file give identical files.
 #include <chrono>
 #include <cstdio>
@@ -60,7 +60,7 @@ void write_json(std::ostream& out, const std::string& file, const rec::Reprocess
 int run_replay_reprocess(const std::string& file, const po::variables_map& vm) {
   rec::RecordingReader reader(file);
   const auto start = std::chrono::steady_clock::now();
-  const auto result = rec::reprocess_recording(reader, vm.count("json-out") != 0);
+  const auto result = rec::reprocess_recording(reader, vm.count("json") != 0);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   char rate[64];
   std::snprintf(rate, sizeof rate, "%.3f s, %.0f samples/s", seconds,
@@ -73,8 +73,8 @@ int run_replay_reprocess(const std::string& file, const po::variables_map& vm) {
   std::cout << "; against the recorded BladeState: " << result.compared << " compared, " << result.identical
             << " bit-identical, " << result.differing << " differing; digest " << hex(result.digest) << std::endl;
   for (const auto& d : result.first_differences) std::cout << "  differs: " << d << "\n";
-  if (vm.count("json-out") != 0) {
-    const std::string path = vm["json-out"].as<std::string>();
+  if (vm.count("json") != 0) {
+    const std::string path = vm["json"].as<std::string>();
     std::ofstream out(path);
     write_json(out, file, result);
     if (!out) throw rec::RecordingError(path + ": cannot write the JSON");

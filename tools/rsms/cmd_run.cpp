@@ -2,13 +2,14 @@
 // the 1/rev pulse, the trigger generator, two simulated smart cameras on pseudo-terminals, the acquisition,
 // the estimation with harmonics, and health, all in one process (health on an io_context and thread of its
 // own), publishing everything on DDS (loopback). One line per revolution; a summary at the end.
+// The command is parse (RunOptions) -> run (RunResult) -> report.
 #include <boost/asio/post.hpp>
-#include <boost/asio/steady_timer.hpp>
 
 #include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <optional>
 
 #include "components/estimation/estimation_component.hpp"
 #include "health/health_component.hpp"
@@ -23,6 +24,7 @@
 #include "tools/rsms/command_line.hpp"
 #include "tools/rsms/dds_options.hpp"
 #include "tools/rsms/realtime_option.hpp"
+#include "tools/rsms/run_session.hpp"
 #include "tools/run/health_thread.hpp"
 #include "tools/run/process_memory.hpp"
 #include "tools/run/run_config.hpp"
@@ -40,57 +42,84 @@ using namespace std::chrono_literals;
 // How long `rsms run` lets DDS discovery settle before the first trigger (participant announcements every 1 s).
 constexpr auto kDiscoverySettle = std::chrono::milliseconds(1500);
 
-}  // namespace
+struct RunOptions {
+  double duration_s = 0.0;  // 0: until a signal
+  tools::RunConfig config;
+  std::string config_text;  // the file as given, or the defaults as YAML: what the session publishes
+  std::string json_path;    // empty: no JSON summary
+  bool quiet = false;
+  dds::ParticipantOptions dds;
+};
 
-int run_run(const std::vector<std::string>& args) {
+// What the run counted, from each part of the chain.
+struct RunResult {
+  acquisition::AcquisitionCounters acquisition;
+  estimation::SampleCounters estimation;
+  std::uint64_t centroids_published = 0;
+  std::uint64_t corrupted_accepted = 0;
+  std::uint64_t unverifiable = 0;  // accepted frames the audit could no longer find in the camera's log
+  tools::ProcessMemory memory_after_10s, memory_end;
+};
+
+std::optional<RunOptions> parse(const std::vector<std::string>& args, int& exit_now) {
   po::options_description options("Options");
-  options.add_options()("duration", po::value<double>()->default_value(0.0), "stop after S seconds (0: until Ctrl-C)")(
-      "config", po::value<std::string>(), "run configuration YAML (keys in tools/docs/run.md)")(
-      "blade", po::value<int>(), "blade id 0..4 (overrides the configuration)")(
-      "summary-json", po::value<std::string>(), "write the run summary to FILE")(
-      "quiet", "no line per revolution (the summary only)");
+  options.add_options()("duration", po::value<double>()->default_value(0.0)->value_name("S"),
+                        "stop after S seconds (0: until Ctrl-C)")(
+      "config", po::value<std::string>()->value_name("FILE"), "run configuration YAML (keys in tools/docs/run.md)")(
+      "blade", po::value<int>()->value_name("N"), "blade id 0..4 (overrides the configuration)");
+  add_json_option(options, "write the run summary to FILE");
+  add_quiet_option(options, "no line per revolution (the summary only)");
   add_dds_options(options, "run");
   add_realtime_option(options);
+  static constexpr RenamedOption kRenamed[] = {{"summary-json", "json"}};
   const auto parsed = parse_options(
-      "run", "[--duration S] [--config FILE] [--domain N] [--secure DIR] [--blade N] [--summary-json FILE]",
+      "run",
       "The main job: the whole chain on the built-in virtual rig (rotor, trigger generator, simulated cameras on\n"
       "pseudo-terminals, acquisition, estimation, harmonics, health), publishing every topic on DDS (loopback).\n"
       "Prints one line per revolution and a summary. Watch it with `rsms pai`, record it with `rsms record`.",
-      options, args);
-  if (parsed.exit_now) return *parsed.exit_now;
+      options, args, {}, kRenamed);
+  if (parsed.exit_now) {
+    exit_now = *parsed.exit_now;
+    return std::nullopt;
+  }
   const auto& vm = parsed.values;
-  const double duration_s = vm["duration"].as<double>();
-  if (duration_s < 0) throw UsageError{"--duration must be >= 0"};
-  tools::RunConfig config = tools::default_run_config();
-  std::string config_text;
+  RunOptions o;
+  o.duration_s = vm["duration"].as<double>();
+  if (o.duration_s < 0) throw UsageError{"--duration must be >= 0"};
+  o.config = tools::default_run_config();
   if (vm.count("config") != 0) {
     const std::string path = vm["config"].as<std::string>();
     require_readable_file("--config", path);
-    config = tools::load_run_config(path);  // a bad file stops here, naming file, key, value and bound
-    config_text = tools::read_text_file(path);
+    o.config = tools::load_run_config(path);  // a bad file stops here, naming file, key, value and bound
+    o.config_text = tools::read_text_file(path);
   }
   if (vm.count("blade") != 0) {
     const int blade = vm["blade"].as<int>();
     if (blade < 0 || blade > 4) throw UsageError{"--blade must be 0..4 (got " + std::to_string(blade) + ")"};
-    config.rig.blade_id = static_cast<std::uint16_t>(blade);
+    o.config.rig.blade_id = static_cast<std::uint16_t>(blade);
   }
-  if (config_text.empty()) config_text = tools::to_yaml(config);
-  const bool quiet = vm.count("quiet") != 0;
+  if (o.config_text.empty()) o.config_text = tools::to_yaml(o.config);
+  if (vm.count("json") != 0) o.json_path = vm["json"].as<std::string>();
+  o.quiet = given(vm, "quiet");
+  apply_realtime_option(vm);  // the process's scheduling, before run() makes any participant or thread
+  o.dds = dds_participant_options(vm, "rsms-run");
+  return o;
+}
 
-  apply_realtime_option(vm);  // before any participant or thread exists
+RunResult run(const RunOptions& o) {
+  const tools::RunConfig& config = o.config;
   platform::Runtime runtime(1);
-  const dds::ParticipantOptions dds_options = dds_participant_options(vm, "rsms-run");
-  dds::DdsParticipant participant(dds_options);
+  dds::DdsParticipant participant(o.dds);
 
   // What this run is made of, for recorders and late joiners.
   const auto installation = simulation::default_virtual_installation();
   const auto target = simulation::target_for(installation, config.rig.pattern);
-  const tools::SessionPublisher session(participant, "rsms-run", config, config_text, installation, target);
+  const tools::SessionPublisher session(participant, "rsms-run", config, o.config_text, installation, target);
 
   // Estimation: its own strand; per revolution a line through the PAI's display model.
   pai::PaiModel display;
   auto print = [&](const pai::PaiModel::Lines& lines) {
-    if (quiet) return;
+    if (o.quiet) return;
     for (const auto& l : lines) std::cout << l << "\n";
     if (!lines.empty()) std::cout.flush();
   };
@@ -116,9 +145,9 @@ int run_run(const std::vector<std::string>& args) {
 
   // Acquisition on the virtual rig: every StereoCentroids goes on the bus and straight to estimation.
   dds::TypedWriter<StereoCentroidsPubSubType> centroids_writer(participant, dds::kStereoCentroidsTopic);
-  std::uint64_t centroids_published = 0;
+  RunResult result;
   tools::SimulatedAcquisition rig(runtime.context(), config.rig, [&](const StereoCentroids& s) {
-    if (centroids_writer.write(s)) ++centroids_published;
+    if (centroids_writer.write(s)) ++result.centroids_published;
     estimation.post(s);
     health.post(s);
   });
@@ -129,88 +158,81 @@ int run_run(const std::vector<std::string>& args) {
                 : config.rig.pattern == estimation::Pattern::B ? "B"
                                                                : "C")
             << ", " << config.rig.rpm << " rpm, blade " << config.rig.blade_id << ", cameras on "
-            << rig.device_paths()[0] << " and " << rig.device_paths()[1] << ", DDS domain " << dds_options.domain_id
-            << security_note(dds_options)
-            << (duration_s > 0 ? ", " + std::to_string(static_cast<int>(duration_s)) + " s" : std::string("")) << "\n"
+            << rig.device_paths()[0] << " and " << rig.device_paths()[1] << ", DDS domain " << o.dds.domain_id
+            << security_note(o.dds)
+            << (o.duration_s > 0 ? ", " + std::to_string(static_cast<int>(o.duration_s)) + " s" : std::string(""))
+            << "\n"
             << std::flush;
 
-  // Subscribers already on the bus (a recorder, the PAI) need a moment to match this new participant; samples
-  // written before a VOLATILE reader has matched are lost to it. The rig starts after discovery has settled.
-  boost::asio::steady_timer settle(runtime.context());
-  boost::asio::steady_timer end(runtime.context());
-  bool started = false;
-  bool finishing = false;
-  auto finish = [&] {
-    if (finishing) return;
-    finishing = true;
-    settle.cancel();
-    health.stop();
-    if (!started) {  // stopped while discovery settled: no trigger was issued, nothing to account for
-      runtime.stop();
-      return;
-    }
-    rig.finish([&] { estimation.finish([&] { runtime.stop(); }); });
-  };
-  // Memory: 10 s into the run (warmed up: pools, DDS histories and buffers at their working size) and at the end.
-  boost::asio::steady_timer warm(runtime.context());
-  tools::ProcessMemory memory_warm, memory_end;
-  settle.expires_after(kDiscoverySettle);
-  settle.async_wait([&](const boost::system::error_code& ec) {
-    if (ec || finishing) return;
-    started = true;
-    rig.start();
-    health.start();
-    warm.expires_after(std::chrono::seconds(10));
-    warm.async_wait([&](const boost::system::error_code& e) {
-      if (!e) memory_warm = tools::read_process_memory();
-    });
-    if (duration_s > 0) {
-      end.expires_after(std::chrono::milliseconds(static_cast<std::int64_t>(duration_s * 1000)));
-      end.async_wait([&](const boost::system::error_code& e) {
-        if (!e) finish();
-      });
-    }
-  });
-  runtime.on_termination_signal([&](int) { finish(); });
-  runtime.run();
+  RunSession run_session(runtime, kDiscoverySettle, o.duration_s,
+                         {[&] {
+                            rig.start();
+                            health.start();
+                          },
+                          [&](bool started) {
+                            health.stop();
+                            if (!started) {  // stopped while discovery settled: no trigger, nothing to account for
+                              runtime.stop();
+                              return;
+                            }
+                            rig.finish([&] { estimation.finish([&] { runtime.stop(); }); });
+                          }});
+  run_session.run();
   health_thread.stop();
-  warm.cancel();
-  memory_end = tools::read_process_memory();
-  const long growth_kb = memory_warm.rss_kb > 0 ? memory_end.rss_kb - memory_warm.rss_kb : 0;
+  result.memory_after_10s = run_session.memory_after_10s();
+  result.memory_end = tools::read_process_memory();
 
-  const auto& acq = rig.final_counters();
-  const auto& est = estimation.counters();
+  result.acquisition = rig.final_counters();
+  result.estimation = estimation.counters();
   const auto& audit = rig.audit().counters();
-  const std::uint64_t corrupted = audit.camera[0].corrupted_accepted + audit.camera[1].corrupted_accepted;
-  // Accepted frames the audit could no longer find in the camera's log: not checked, so not known to be intact.
-  const std::uint64_t unverifiable = audit.camera[0].unverifiable + audit.camera[1].unverifiable;
+  result.corrupted_accepted = audit.camera[0].corrupted_accepted + audit.camera[1].corrupted_accepted;
+  result.unverifiable = audit.camera[0].unverifiable + audit.camera[1].unverifiable;
+  return result;
+}
+
+// The summary lines and the JSON; exit 0 only when the counters add up and every accepted frame was intact.
+int report(const RunOptions& o, const RunResult& r) {
+  const auto& acq = r.acquisition;
+  const auto& est = r.estimation;
   const bool adds_up = est.triggers == est.valid + est.recovered + est.degraded + est.invalid + est.missing &&
                        est.triggers == acq.triggers && acq.paired + acq.missing == acq.triggers;
+  const long growth_kb = rss_growth_kb(r.memory_after_10s, r.memory_end);
   std::cout << "rsms run: " << acq.triggers << " triggers, " << est.triggers << " samples (valid " << est.valid
             << ", recovered " << est.recovered << ", degraded " << est.degraded << ", invalid " << est.invalid
             << ", missing " << est.missing << "), " << est.harmonics_published << " revolutions, "
-            << centroids_published << " centroid samples published, corrupted frames accepted " << corrupted
-            << ", unverifiable frames " << unverifiable << ", counters add up: " << (adds_up ? "yes" : "NO") << "\n";
-  std::cout << "rsms run: memory: RSS " << memory_warm.rss_kb << " kB after 10 s, " << memory_end.rss_kb
-            << " kB at the end (growth " << growth_kb << " kB), peak " << memory_end.peak_kb << " kB"
-            << (memory_warm.rss_kb > 0 ? "" : " (run shorter than 10 s: no growth measured)") << "\n";
-  if (vm.count("summary-json") != 0) {
-    const std::string path = vm["summary-json"].as<std::string>();
-    std::ofstream out(path);
+            << r.centroids_published << " centroid samples published, corrupted frames accepted "
+            << r.corrupted_accepted << ", unverifiable frames " << r.unverifiable
+            << ", counters add up: " << (adds_up ? "yes" : "NO") << "\n";
+  std::cout << "rsms run: memory: RSS " << r.memory_after_10s.rss_kb << " kB after 10 s, " << r.memory_end.rss_kb
+            << " kB at the end (growth " << growth_kb << " kB), peak " << r.memory_end.peak_kb << " kB"
+            << (r.memory_after_10s.rss_kb > 0 ? "" : " (run shorter than 10 s: no growth measured)") << "\n";
+  if (!o.json_path.empty()) {
+    std::ofstream out(o.json_path);
     out << "{\"triggers\": " << acq.triggers << ", \"samples\": {\"valid\": " << est.valid
         << ", \"recovered\": " << est.recovered << ", \"degraded\": " << est.degraded
         << ", \"invalid\": " << est.invalid << ", \"missing\": " << est.missing
         << "}, \"samples_published\": " << est.triggers << ", \"revolutions\": " << est.harmonics_published
-        << ", \"centroids_published\": " << centroids_published << ", \"corrupted_frames_accepted\": " << corrupted
-        << ", \"unverifiable_frames\": " << unverifiable << ", \"counters_add_up\": " << (adds_up ? "true" : "false")
-        << ", \"memory_kb\": {\"rss_after_10s\": " << memory_warm.rss_kb << ", \"rss_end\": " << memory_end.rss_kb
-        << ", \"rss_growth_after_10s\": " << growth_kb << ", \"peak\": " << memory_end.peak_kb << "}}\n";
+        << ", \"centroids_published\": " << r.centroids_published
+        << ", \"corrupted_frames_accepted\": " << r.corrupted_accepted
+        << ", \"unverifiable_frames\": " << r.unverifiable << ", \"counters_add_up\": " << (adds_up ? "true" : "false")
+        << ", \"memory_kb\": {\"rss_after_10s\": " << r.memory_after_10s.rss_kb
+        << ", \"rss_end\": " << r.memory_end.rss_kb << ", \"rss_growth_after_10s\": " << growth_kb
+        << ", \"peak\": " << r.memory_end.peak_kb << "}}\n";
     if (!out) {
-      std::cerr << "rsms run: cannot write " << path << "\n";
+      std::cerr << "rsms run: cannot write " << o.json_path << "\n";
       return kExitFailure;
     }
   }
-  return adds_up && corrupted == 0 && unverifiable == 0 && acq.triggers > 0 ? kExitOk : kExitFailure;
+  return adds_up && r.corrupted_accepted == 0 && r.unverifiable == 0 && acq.triggers > 0 ? kExitOk : kExitFailure;
+}
+
+}  // namespace
+
+int run_run(const std::vector<std::string>& args) {
+  int exit_now = kExitOk;
+  const std::optional<RunOptions> options = parse(args, exit_now);
+  if (!options) return exit_now;
+  return report(*options, run(*options));
 }
 
 }  // namespace rsms::cli

@@ -62,6 +62,7 @@ struct TopicOptions {
   std::optional<std::uint64_t> count;          // echo
   Format format = Format::kText;               // echo
   std::size_t window = 1000;                   // hz: periods the statistics cover
+  bool quiet = false;                          // hz: no line a second
   dds::ParticipantOptions dds;
 };
 
@@ -361,7 +362,7 @@ int run_hz(const TopicOptions& o) {
       if (Clock::now() >= next_line) {
         next_line += std::chrono::seconds(1);
         std::int64_t max_ns = 0;
-        if (window.times_ns.size() >= 2) std::cout << window.text(max_ns) << std::endl;
+        if (window.times_ns.size() >= 2 && !o.quiet) std::cout << window.text(max_ns) << std::endl;
       }
     }
   }
@@ -388,20 +389,22 @@ int run_hz(const TopicOptions& o) {
 
 TopicOptions parse(const std::vector<std::string>& args, std::optional<int>& exit_now) {
   po::options_description options("Options");
-  options.add_options()("action", po::value<std::string>()->required(), "list, echo or hz")(
-      "topic", po::value<std::string>(), "the topic of echo and hz: BladeState or rsms/BladeState, ...")(
-      "wait", po::value<double>()->default_value(2.0), "list: seconds of discovery before listing")(
-      "duration", po::value<double>(), "echo: stop after S seconds (default: until Ctrl-C); hz: measure for S s (5)")(
-      "count", po::value<std::uint64_t>(), "echo: stop after N samples")("csv", "echo: CSV, a header line first")(
-      "jsonl", "echo: one JSON object per line")("window", po::value<std::size_t>()->default_value(1000),
-                                                 "hz: the statistics cover the last N periods");
+  options.add_options()("action", po::value<std::string>()->required()->value_name("list|echo|hz"), "list, echo or hz")(
+      "topic", po::value<std::string>()->value_name("TOPIC"),
+      "the topic of echo and hz: BladeState or rsms/BladeState, ...")(
+      "wait", po::value<double>()->default_value(2.0)->value_name("S"), "list: seconds of discovery before listing")(
+      "duration", po::value<double>()->value_name("S"),
+      "echo: stop after S seconds (default: until Ctrl-C); hz: measure for S s (5)")(
+      "count", po::value<std::uint64_t>()->value_name("N"), "echo: stop after N samples")(
+      "csv", "echo: CSV, a header line first")("jsonl", "echo: one JSON object per line")(
+      "window", po::value<std::size_t>()->default_value(1000)->value_name("N"),
+      "hz: the statistics cover the last N periods");
+  add_quiet_option(options, "hz: no line a second (the summary only)");
   add_dds_options(options, "recorder");
   po::positional_options_description positional;
   positional.add("action", 1).add("topic", 1);
   const auto parsed = parse_options(
       "topic",
-      "list|echo|hz [TOPIC] [--domain N] [--partition P] [--secure DIR] [--wait S] [--csv|--jsonl] [--count N] "
-      "[--duration S] [--window N]",
       "The RSMS topics live on DDS, like `ros2 topic`:\n"
       "  rsms topic list [--wait S]      the topics with writers (name, type, writers), after S s (default 2);\n"
       "                                  exit 1 when none has a writer\n"
@@ -445,6 +448,7 @@ TopicOptions parse(const std::vector<std::string>& args, std::optional<int>& exi
   only_for("csv", Action::kEcho, "echo");
   only_for("jsonl", Action::kEcho, "echo");
   only_for("window", Action::kHz, "hz");
+  only_for("quiet", Action::kHz, "hz");
   if (o.action == Action::kList && vm.count("duration") != 0) throw UsageError{"--duration goes with echo and hz"};
   if (vm.count("csv") != 0 && vm.count("jsonl") != 0) throw UsageError{"--csv and --jsonl exclude each other"};
   o.format = vm.count("csv") != 0 ? Format::kCsv : vm.count("jsonl") != 0 ? Format::kJsonl : Format::kText;
@@ -457,6 +461,7 @@ TopicOptions parse(const std::vector<std::string>& args, std::optional<int>& exi
     if (*o.count == 0) throw UsageError{"--count must be positive"};
   }
   o.window = vm["window"].as<std::size_t>();
+  o.quiet = given(vm, "quiet");
   if (o.window < 1) throw UsageError{"--window must be positive"};
   o.dds = dds_participant_options(vm, "rsms-topic-" + action);
   return o;

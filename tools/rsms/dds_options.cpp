@@ -10,12 +10,14 @@ namespace po = boost::program_options;
 namespace rsms::cli {
 
 void add_dds_options(po::options_description& options, const std::string& role) {
-  options.add_options()("domain", po::value<int>()->default_value(0), "DDS domain id (0..232)")(
-      "partition", po::value<std::string>()->default_value(""), "DDS partition (empty: the default partition)")(
-      "secure", po::value<std::string>(),
+  options.add_options()("domain", po::value<int>()->default_value(0)->value_name("N"), "DDS domain id (0..232)")(
+      "partition", po::value<std::string>()->default_value("")->value_name("P"),
+      "DDS partition (empty: the default partition)")(
+      "secure", po::value<std::string>()->value_name("DIR"),
       "DDS Security: authenticate, encrypt and obey the permissions with the files in DIR "
       "(platform/dds/security/make_test_pki.sh makes a test set)")(
-      "secure-role", po::value<std::string>()->default_value(role), "the identity in DIR to use (with --secure)");
+      "secure-role", po::value<std::string>()->default_value(role)->value_name("ROLE"),
+      "the identity in DIR to use (with --secure)");
 }
 
 dds::ParticipantOptions dds_participant_options(const po::variables_map& vm, const std::string& name) {

@@ -11,7 +11,7 @@ namespace po = boost::program_options;
 namespace rsms::cli {
 
 void add_realtime_option(po::options_description& options) {
-  options.add_options()("realtime", po::value<int>()->default_value(0),
+  options.add_options()("realtime", po::value<int>()->default_value(0)->value_name("PRIO"),
                         "run every thread at SCHED_FIFO priority 1..99 (needs root or CAP_SYS_NICE; 0: the normal "
                         "scheduler): on a loaded computer the latency tail is scheduling");
 }

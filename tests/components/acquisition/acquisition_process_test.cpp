@@ -16,7 +16,7 @@ TEST(AcquisitionProcess, SimulatedRunOf20SecondsAccountsForEveryTriggerInItsJson
   const std::string summary = "/tmp/rsms-acquisition-summary-" + std::to_string(getpid()) + ".json";
   const auto r =
       rsms::test::run_process(RSMS_CLI_PATH, {"acquisition", "--simulate", "--duration", "20", "--byte-error-rate",
-                                              "1e-3", "--drop-rate", "0.01", "--summary-json", summary});
+                                              "1e-3", "--drop-rate", "0.01", "--json", summary});
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("t =   10 s: triggers"), std::string::npos) << r.output;  // a progress line
   EXPECT_NE(r.output.find("PASSED"), std::string::npos) << r.output;

@@ -67,7 +67,7 @@ TEST(Failover, KillingThePrimaryHandsTheStreamToTheBackupWithinTheLease) {
   rsms::test::ChildProcess primary(RSMS_CLI_PATH, args("primary"));
   rsms::test::ChildProcess backup(RSMS_CLI_PATH, args("backup"));
   const std::string health_json = testing::TempDir() + "failover-health-" + std::to_string(getpid()) + ".json";
-  auto health_args = std::vector<std::string>{"health", "--window", "0.5", "--quiet", "--summary-json", health_json};
+  auto health_args = std::vector<std::string>{"health", "--window", "0.5", "--quiet", "--json", health_json};
   health_args.insert(health_args.end(), common.begin(), common.end());
   rsms::test::ChildProcess health(RSMS_CLI_PATH, health_args);
 

@@ -54,12 +54,12 @@ Flow run_flow(const NetnsLab& lab, const std::vector<std::string>& env) {
   const auto acq_before = lab.switch_port_bytes("acquisition");
   const auto pai_before = lab.switch_port_bytes("pai");
   auto estimation =
-      on("estimation", {"estimation", "--role", "primary", "--duration", "60", "--summary-json", est_json});
-  auto pai = on("pai", {"pai", "--duration", "60", "--summary-json", pai_json});
+      on("estimation", {"estimation", "--role", "primary", "--duration", "60", "--json", est_json});
+  auto pai = on("pai", {"pai", "--duration", "60", "--json", pai_json});
   EXPECT_TRUE(estimation->wait_for_output("rsms estimation: primary on DDS domain", 10)) << estimation->output_so_far();
   EXPECT_TRUE(pai->wait_for_output("rsms pai: listening", 10)) << pai->output_so_far();
   auto acquisition = on("acquisition", {"acquisition", "--simulate", "--publish", "--wait-for-readers", "1",
-                                        "--duration", "6", "--summary-json", acq_json});
+                                        "--duration", "6", "--json", acq_json});
   const auto acq = acquisition->wait(50);
   std::this_thread::sleep_for(1s);  // the last BladeState on its way to the PAI
   estimation->signal(SIGTERM);

@@ -123,15 +123,15 @@ TEST(SecureProcesses, EveryComponentRunsInItsOwnSecuredProcessWithItsOwnIdentity
   const std::string pai_json = "/tmp/rsms-sec-pai-" + id + ".json";
   const std::string health_json = "/tmp/rsms-sec-health-" + id + ".json";
   const auto secured = with({"--secure", pki.dir()}, bus("components"));
-  ChildProcess estimation(RSMS_CLI_PATH, with({"estimation", "--duration", "40", "--summary-json", est_json}, secured));
-  ChildProcess health(RSMS_CLI_PATH, with({"health", "--duration", "40", "--summary-json", health_json}, secured));
-  ChildProcess pai(RSMS_CLI_PATH, with({"pai", "--duration", "40", "--summary-json", pai_json}, secured));
+  ChildProcess estimation(RSMS_CLI_PATH, with({"estimation", "--duration", "40", "--json", est_json}, secured));
+  ChildProcess health(RSMS_CLI_PATH, with({"health", "--duration", "40", "--json", health_json}, secured));
+  ChildProcess pai(RSMS_CLI_PATH, with({"pai", "--duration", "40", "--json", pai_json}, secured));
   ASSERT_TRUE(estimation.wait_for_output("(secured as estimation)", 10)) << estimation.output_so_far();
   ASSERT_TRUE(health.wait_for_output("(secured as health)", 10)) << health.output_so_far();
   ASSERT_TRUE(pai.wait_for_output("(secured as pai)", 10)) << pai.output_so_far();
   ChildProcess acquisition(
       RSMS_CLI_PATH,
-      with({"acquisition", "--simulate", "--publish", "--duration", "40", "--summary-json", acq_json}, secured));
+      with({"acquisition", "--simulate", "--publish", "--duration", "40", "--json", acq_json}, secured));
   ASSERT_TRUE(acquisition.wait_for_output("rsms acquisition: simulated cameras on", 10)) << acquisition.output_so_far();
   std::this_thread::sleep_for(4s);
   acquisition.signal(SIGTERM);
@@ -164,7 +164,7 @@ TEST(SecureProcesses, AParticipantWithoutCertificateDiscoversNoTopicAndReceivesN
   const TestPki pki;
   // The control, in a process of its own: an authenticated reader with read permission hears the run.
   const std::string pai_json = "/tmp/rsms-sec-nocert-" + std::to_string(getpid()) + ".json";
-  ChildProcess pai(RSMS_CLI_PATH, with({"pai", "--secure", pki.dir(), "--duration", "25", "--summary-json", pai_json},
+  ChildProcess pai(RSMS_CLI_PATH, with({"pai", "--secure", pki.dir(), "--duration", "25", "--json", pai_json},
                                        bus("no-certificate")));
   ASSERT_TRUE(pai.wait_for_output("rsms pai: listening", 10)) << pai.output_so_far();
   DiscoveryCounter discovered;  // outlives the participant it listens to
@@ -226,7 +226,7 @@ TEST(SecureProcesses, AValidIdentityWithoutWritePermissionGetsNoBladeStateAccept
   TestPki::replace(rogue, "governance.p7s", pki.fixture("forged_governance.p7s"));
   TestPki::replace(rogue, "pai.permissions.p7s", pki.fixture("forged_pai.permissions.p7s"));
   const std::string pai_json = "/tmp/rsms-sec-nowrite-" + std::to_string(getpid()) + ".json";
-  ChildProcess pai(RSMS_CLI_PATH, with({"pai", "--secure", pki.dir(), "--duration", "25", "--summary-json", pai_json},
+  ChildProcess pai(RSMS_CLI_PATH, with({"pai", "--secure", pki.dir(), "--duration", "25", "--json", pai_json},
                                        bus("no-write")));
   ASSERT_TRUE(pai.wait_for_output("rsms pai: listening", 10)) << pai.output_so_far();
   constexpr int kSamples = 100;
@@ -445,7 +445,7 @@ TEST(SecureProcesses, TheRecorderRecordsASecuredRunAndTheReplayRepublishesItInto
   const std::string live_json = live + ".json", replayed_json = replayed + ".json";
   const auto record = [&](const std::string& out, const std::string& json, const std::string& partition_name) {
     return std::vector<std::string>{"record",      "--secure",    pki.dir(),        "--out",
-                                    out,           "--force",     "--summary-json", json,
+                                    out,           "--force",     "--json", json,
                                     "--duration",  "25",          "--domain",       std::to_string(test_domain()),
                                     "--partition", partition_name};
   };
@@ -466,7 +466,7 @@ TEST(SecureProcesses, TheRecorderRecordsASecuredRunAndTheReplayRepublishesItInto
     ChildProcess recorder(RSMS_CLI_PATH, record(replayed, replayed_json, "replay-" + partition("replay")));
     ASSERT_TRUE(recorder.wait_for_output("(secured as recorder)", 10)) << recorder.output_so_far();
     const auto replay = run_process(
-        RSMS_CLI_PATH, {"replay", live, "--secure", pki.dir(), "--as-fast-as-possible", "--wait-readers", "1",
+        RSMS_CLI_PATH, {"replay", live, "--secure", pki.dir(), "--as-fast-as-possible", "--wait-for-readers", "1",
                         "--domain", std::to_string(test_domain()), "--partition", "replay-" + partition("replay")});
     EXPECT_EQ(replay.exit_code, 0) << replay.output;
     std::this_thread::sleep_for(1s);

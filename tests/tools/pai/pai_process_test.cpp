@@ -23,7 +23,7 @@ TEST(PaiProcess, ShowsEveryRevolutionAndSaysWhenDataStop) {
   const int domain = 60 + static_cast<int>(getpid() % 150);
   const std::string summary = "/tmp/rsms-pai-summary-" + std::to_string(getpid()) + ".json";
   rsms::test::ChildProcess pai(
-      RSMS_CLI_PATH, {"pai", "--domain", std::to_string(domain), "--duration", "6", "--summary-json", summary});
+      RSMS_CLI_PATH, {"pai", "--domain", std::to_string(domain), "--duration", "6", "--json", summary});
 
   rsms::dds::ParticipantOptions options;
   options.domain_id = domain;

@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <condition_variable>
+#include <filesystem>
 #include <fstream>
 #include <mutex>
 #include <sstream>
@@ -163,7 +164,7 @@ TEST(RecordProcess, RecordsEverySamplePublishedAndSummarisesRowsPerTopic) {
   TempDir dir;
   Publishers pub;
   ASSERT_TRUE(pub.session.write(rsms::test::session_sample()));  // before the recorder: TRANSIENT_LOCAL
-  auto recorder = start_recorder(dir, pub, {"--summary-json", dir.file("summary.json")});
+  auto recorder = start_recorder(dir, pub, {"--json", dir.file("summary.json")});
   for (std::uint64_t i = 0; i < 60; ++i) {
     ASSERT_TRUE(pub.centroids.write(rsms::test::centroids_sample(i)));
     ASSERT_TRUE(pub.blade_state.write(rsms::test::blade_state_sample(i)));
@@ -292,8 +293,8 @@ TEST(ReplayProcess, RepublishesWhatWasRecordedInOrder) {
   }
   {
     Subscribers sub;
-    std::vector<std::string> args{"replay", dir.file("r.sqlite"), "--as-fast-as-possible", "--wait-readers",
-                                  "1",      "--summary-json",     dir.file("replay.json")};
+    std::vector<std::string> args{"replay", dir.file("r.sqlite"),   "--as-fast-as-possible", "--wait-for-readers", "1",
+                                  "--json", dir.file("replay.json")};
     for (auto& a : bus_args()) args.push_back(a);
     const auto r = rsms::test::run_process(RSMS_CLI_PATH, args);
     ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -336,7 +337,7 @@ TEST(ReplayProcess, KeepsTheRecordedTimingScaledByTheRateFactor) {
                                                                received_ns.push_back(rec::steady_now_ns());
                                                              },
                                                              {}});
-  std::vector<std::string> args{"replay", dir.file("t.sqlite"), "--rate-factor", "0.5", "--wait-readers", "2"};
+  std::vector<std::string> args{"replay", dir.file("t.sqlite"), "--rate-factor", "0.5", "--wait-for-readers", "2"};
   for (auto& a : bus_args()) args.push_back(a);
   const auto r = rsms::test::run_process(RSMS_CLI_PATH, args);
   ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -374,6 +375,31 @@ TEST(ExportProcess, WritesOneCsvPerTopic) {
       rsms::test::run_process(RSMS_CLI_PATH, {"export", dir.file("nope.sqlite"), "--csv", dir.file("x")});
   EXPECT_EQ(missing.exit_code, 2);
   EXPECT_NE(missing.output.find(dir.file("nope.sqlite")), std::string::npos) << missing.output;
+}
+
+TEST(ExportProcess, RefusesToOverwriteTheCsvFilesWithoutForce) {
+  RSMS_VERIFIES("LLR-CLI-063");
+  TempDir dir;
+  {
+    rec::RecordingWriter writer(dir.file("f.sqlite"), {});
+    writer.append({1, rsms::test::blade_state_sample(1)}, 0);
+    writer.close();
+  }
+  std::filesystem::create_directories(dir.file("csv"));
+  const std::string kept = dir.file("csv/BladeState.csv");
+  std::ofstream(kept) << "an analyst's edits\n";
+  const auto refused =
+      rsms::test::run_process(RSMS_CLI_PATH, {"export", dir.file("f.sqlite"), "--csv", dir.file("csv")});
+  EXPECT_EQ(refused.exit_code, 2) << refused.output;
+  EXPECT_NE(refused.output.find("--csv: '" + kept + "' exists (use --force to overwrite)"), std::string::npos)
+      << refused.output;
+  EXPECT_EQ(read_file(kept), "an analyst's edits\n");
+  EXPECT_FALSE(std::filesystem::exists(dir.file("csv/StereoCentroids.csv")));  // nothing written when refused
+  const auto forced = rsms::test::run_process(
+      RSMS_CLI_PATH, {"export", dir.file("f.sqlite"), "--csv", dir.file("csv"), "--force", "--quiet"});
+  ASSERT_EQ(forced.exit_code, 0) << forced.output;
+  EXPECT_EQ(read_file(kept).rfind("rec_seq,recv_time_ns,", 0), 0u);
+  EXPECT_EQ(forced.output.find("rows"), std::string::npos) << forced.output;  // --quiet: no line per file
 }
 
 namespace {
@@ -456,9 +482,9 @@ TEST(ReplayProcess, ReprocessIsBitIdenticalRunToRunAndMatchesTheRecordedAngles) 
   TempDir dir;
   write_estimation_recording(dir, dir.file("est.sqlite"), 40);
   const auto first = rsms::test::run_process(
-      RSMS_CLI_PATH, {"replay", dir.file("est.sqlite"), "--reprocess", "--json-out", dir.file("first.json")});
+      RSMS_CLI_PATH, {"replay", dir.file("est.sqlite"), "--reprocess", "--json", dir.file("first.json")});
   const auto second = rsms::test::run_process(
-      RSMS_CLI_PATH, {"replay", dir.file("est.sqlite"), "--reprocess", "--json-out", dir.file("second.json")});
+      RSMS_CLI_PATH, {"replay", dir.file("est.sqlite"), "--reprocess", "--json", dir.file("second.json")});
   ASSERT_EQ(first.exit_code, 0) << first.output;
   ASSERT_EQ(second.exit_code, 0) << second.output;
   const std::string a = read_file(dir.file("first.json"));

@@ -25,9 +25,9 @@ TEST(RunProcess, TheWholeChainRunsAndThePaiSeesItsRevolutions) {
   const std::string run_json = "/tmp/rsms-run-" + id + ".json";
   const std::string pai_json = "/tmp/rsms-run-pai-" + id + ".json";
   rsms::test::ChildProcess pai(RSMS_CLI_PATH, {"pai", "--domain", domain, "--partition", partition, "--duration", "9",
-                                               "--summary-json", pai_json});
+                                               "--json", pai_json});
   const auto run = rsms::test::run_process(RSMS_CLI_PATH, {"run", "--duration", "6", "--domain", domain, "--partition",
-                                                           partition, "--summary-json", run_json});
+                                                           partition, "--json", run_json});
   const auto pai_result = pai.wait(20);
   ASSERT_EQ(run.exit_code, 0) << run.output;
   EXPECT_NE(run.output.find("rev "), std::string::npos) << run.output;
