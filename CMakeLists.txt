@@ -49,6 +49,7 @@ add_subdirectory(health)
 add_subdirectory(simulation)
 add_subdirectory(tools)
 add_subdirectory(certification)
+add_subdirectory(packaging)  # install: man pages, docs, systemd units; cpack -G DEB
 
 if(RSMS_BUILD_TESTS)
   enable_testing()

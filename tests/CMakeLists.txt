@@ -2,7 +2,7 @@
 # Every TEST names its requirements with RSMS_VERIFIES (tests/support/requirement_tag.hpp).
 include(GoogleTest)
 
-add_library(rsms_test_support STATIC support/requirement_tag.cpp support/subprocess.cpp)
+add_library(rsms_test_support STATIC support/requirement_tag.cpp support/subprocess.cpp support/notify_socket.cpp)
 target_include_directories(rsms_test_support PUBLIC ${PROJECT_SOURCE_DIR})
 # nlohmann-json: tests read the JSON they check as values (support/json_files.hpp).
 target_link_libraries(rsms_test_support PUBLIC GTest::gtest nlohmann_json::nlohmann_json PRIVATE rsms_project_options)
@@ -62,6 +62,7 @@ add_subdirectory(platform/links)
 add_subdirectory(platform/config)
 add_subdirectory(platform/deployment)
 add_subdirectory(platform/runtime)
+add_subdirectory(packaging)
 add_subdirectory(components/rotor_state)
 add_subdirectory(tools/recording)
 add_subdirectory(tools/calibration)

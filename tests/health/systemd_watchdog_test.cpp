@@ -5,8 +5,6 @@
 #include "health/systemd_watchdog.hpp"
 
 #include <gtest/gtest.h>
-#include <sys/socket.h>
-#include <sys/un.h>
 #include <unistd.h>
 
 #include <boost/asio/post.hpp>
@@ -21,58 +19,14 @@
 #include <vector>
 
 #include "health/health_component.hpp"
+#include "tests/support/notify_socket.hpp"
 #include "tests/support/requirement_tag.hpp"
 
 using namespace std::chrono_literals;
 using Clock = std::chrono::steady_clock;
+using rsms::test::NotifySocket;
 
 namespace {
-
-// A unix datagram socket bound at a path of its own; NOTIFY_SOCKET points at it while it lives.
-class NotifySocket {
- public:
-  NotifySocket() : path_(testing::TempDir() + "rsms-notify-" + std::to_string(getpid()) + ".sock") {
-    ::unlink(path_.c_str());
-    fd_ = ::socket(AF_UNIX, SOCK_DGRAM | SOCK_CLOEXEC, 0);
-    sockaddr_un addr{};
-    addr.sun_family = AF_UNIX;
-    path_.copy(addr.sun_path, sizeof(addr.sun_path) - 1);
-    if (fd_ < 0 || ::bind(fd_, reinterpret_cast<const sockaddr*>(&addr), sizeof(addr)) != 0) {
-      throw std::runtime_error("cannot bind " + path_);
-    }
-    ::setenv("NOTIFY_SOCKET", path_.c_str(), 1);
-  }
-  ~NotifySocket() {
-    ::unsetenv("NOTIFY_SOCKET");
-    ::close(fd_);
-    ::unlink(path_.c_str());
-  }
-  NotifySocket(const NotifySocket&) = delete;
-  NotifySocket& operator=(const NotifySocket&) = delete;
-
-  // Every datagram that arrives within `within`, each with its arrival time.
-  struct Message {
-    Clock::time_point at;
-    std::string text;
-  };
-  std::vector<Message> receive_for(std::chrono::milliseconds within) const {
-    std::vector<Message> out;
-    const auto end = Clock::now() + within;
-    for (auto now = Clock::now(); now < end; now = Clock::now()) {
-      const auto left = std::chrono::duration_cast<std::chrono::microseconds>(end - now);
-      timeval tv{static_cast<time_t>(left.count() / 1000000), static_cast<suseconds_t>(left.count() % 1000000)};
-      ::setsockopt(fd_, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof(tv));
-      char buffer[256];
-      const ssize_t n = ::recv(fd_, buffer, sizeof(buffer), 0);
-      if (n > 0) out.push_back({Clock::now(), std::string(buffer, static_cast<std::size_t>(n))});
-    }
-    return out;
-  }
-
- private:
-  std::string path_;
-  int fd_ = -1;
-};
 
 // systemd's watchdog variables for this process while it lives.
 struct UnitWatchdog {
