@@ -6,3 +6,6 @@ rsms_add_library(rsms_acquisition SOURCES crc16.cpp frame_codec.cpp trigger_gene
 # rsms_acquisition_component: the Asio shell (links, decoders, trigger timer, assembler, StereoCentroids out).
 rsms_add_library(rsms_acquisition_component SOURCES acquisition_component.cpp
   DEPS rsms_acquisition rsms_platform_links rsms_idl)
+
+# rsms_trigger_input: the trigger-unit link as a TriggerInput (serial or UDP through platform/links; issue 17 item 2).
+rsms_add_library(rsms_trigger_input SOURCES link_trigger_input.cpp DEPS rsms_acquisition rsms_platform_links)

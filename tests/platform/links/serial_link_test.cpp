@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "tests/support/requirement_tag.hpp"
+#include "tests/support/run_io_until.hpp"
 
 namespace {
 
@@ -60,15 +61,7 @@ struct TempDir {
   ~TempDir() { std::filesystem::remove_all(path); }
 };
 
-// Runs the io_context until `done` or 10 s; returns done().
-bool run_until(boost::asio::io_context& io, const std::function<bool()>& done) {
-  const auto deadline = std::chrono::steady_clock::now() + 10s;
-  while (!done() && std::chrono::steady_clock::now() < deadline) {
-    io.restart();
-    io.run_for(5ms);
-  }
-  return done();
-}
+using rsms::test::run_io_until;
 
 std::vector<std::byte> pattern(std::size_t n, unsigned seed) {
   std::vector<std::byte> v(n);
@@ -86,7 +79,7 @@ TEST(SerialLink, DeliversEveryByteInOrderInRaw8N1AtTheConfiguredBaudRate) {
       io, {pty.slave_path, 57600}, [&](std::span<const std::byte> b) { got.insert(got.end(), b.begin(), b.end()); },
       [&](LinkState s, const std::string&) { states.push_back(s); });
   link.start();
-  ASSERT_TRUE(run_until(io, [&] { return link.state() == LinkState::kOpen; }));
+  ASSERT_TRUE(run_io_until(io, [&] { return link.state() == LinkState::kOpen; }));
   termios t{};
   ASSERT_EQ(tcgetattr(pty.slave, &t), 0);
   EXPECT_EQ(t.c_cflag & CSIZE, static_cast<tcflag_t>(CS8));
@@ -98,7 +91,7 @@ TEST(SerialLink, DeliversEveryByteInOrderInRaw8N1AtTheConfiguredBaudRate) {
 
   const auto sent = pattern(20000, 3);
   std::size_t written = 0;
-  ASSERT_TRUE(run_until(io, [&] {
+  ASSERT_TRUE(run_io_until(io, [&] {
     written += pty.write_some(sent, written);  // the link drains the pty while the io_context runs
     return got.size() >= sent.size();
   }));
@@ -106,7 +99,7 @@ TEST(SerialLink, DeliversEveryByteInOrderInRaw8N1AtTheConfiguredBaudRate) {
   EXPECT_EQ(link.counters().bytes, sent.size());
   EXPECT_GE(link.counters().reads, 5u);  // bounded buffer: 20 kB cannot come in one 4 kB read
   link.stop();
-  run_until(io, [&] { return link.state() == LinkState::kClosed; });
+  run_io_until(io, [&] { return link.state() == LinkState::kClosed; });
   EXPECT_EQ(states, (std::vector<LinkState>{LinkState::kOpen, LinkState::kClosed}));
 }
 
@@ -124,10 +117,10 @@ TEST(SerialLink, ReconnectsWhenTheDeviceDisappearsAndComesBack) {
       io, cfg, [&](std::span<const std::byte> b) { got.insert(got.end(), b.begin(), b.end()); },
       [&](LinkState s, const std::string& why) { events.push_back(std::string(to_string(s)) + " " + why); });
   link.start();
-  ASSERT_TRUE(run_until(io, [&] { return link.state() == LinkState::kOpen; }));
+  ASSERT_TRUE(run_io_until(io, [&] { return link.state() == LinkState::kOpen; }));
   const auto first = pattern(1000, 1);
   std::size_t written = 0;
-  ASSERT_TRUE(run_until(io, [&] {
+  ASSERT_TRUE(run_io_until(io, [&] {
     written += pty->write_some(first, written);
     return got.size() >= first.size();
   }));
@@ -135,19 +128,19 @@ TEST(SerialLink, ReconnectsWhenTheDeviceDisappearsAndComesBack) {
   // Unplug: the far end closes and the device node goes away.
   pty->close_all();
   std::filesystem::remove(dev);
-  ASSERT_TRUE(run_until(io, [&] { return link.state() == LinkState::kDown; }));
-  ASSERT_TRUE(run_until(io, [&] { return link.counters().open_failures >= 3; }));  // retrying on its timer
+  ASSERT_TRUE(run_io_until(io, [&] { return link.state() == LinkState::kDown; }));
+  ASSERT_TRUE(run_io_until(io, [&] { return link.counters().open_failures >= 3; }));  // retrying on its timer
   EXPECT_EQ(link.counters().losses, 1u);
   EXPECT_LT(link.counters().open_failures, 1000u);  // a timer, not a busy loop
 
   // Plug back in: a new pty behind the same path.
   auto again = std::make_unique<Pty>();
   std::filesystem::create_symlink(again->slave_path, dev);
-  ASSERT_TRUE(run_until(io, [&] { return link.state() == LinkState::kOpen; }));
+  ASSERT_TRUE(run_io_until(io, [&] { return link.state() == LinkState::kOpen; }));
   EXPECT_EQ(link.counters().opens, 2u);
   const auto second = pattern(3000, 2);
   written = 0;
-  ASSERT_TRUE(run_until(io, [&] {
+  ASSERT_TRUE(run_io_until(io, [&] {
     written += again->write_some(second, written);
     return got.size() >= first.size() + second.size();
   }));
@@ -157,7 +150,7 @@ TEST(SerialLink, ReconnectsWhenTheDeviceDisappearsAndComesBack) {
   ASSERT_GE(events.size(), 3u);
   EXPECT_NE(events[1].find("DOWN " + dev.string() + ": lost"), std::string::npos) << events[1];
   link.stop();
-  run_until(io, [&] { return link.state() == LinkState::kClosed; });
+  run_io_until(io, [&] { return link.state() == LinkState::kClosed; });
 }
 
 TEST(SerialLink, AMissingDeviceIsRetriedAndReportedWithItsPath) {
@@ -167,11 +160,11 @@ TEST(SerialLink, AMissingDeviceIsRetriedAndReportedWithItsPath) {
   SerialLink link(io, {"/nonexistent/rsms-tty", 115200, 10ms}, {},
                   [&](LinkState, const std::string& why) { last = why; });
   link.start();
-  ASSERT_TRUE(run_until(io, [&] { return link.counters().open_failures >= 2; }));
+  ASSERT_TRUE(run_io_until(io, [&] { return link.counters().open_failures >= 2; }));
   EXPECT_EQ(link.state(), LinkState::kDown);
   EXPECT_NE(last.find("/nonexistent/rsms-tty"), std::string::npos);
   link.stop();
-  run_until(io, [&] { return link.state() == LinkState::kClosed; });
+  run_io_until(io, [&] { return link.state() == LinkState::kClosed; });
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "tests/support/requirement_tag.hpp"
+#include "tests/support/run_io_until.hpp"
 
 namespace {
 
@@ -16,14 +17,7 @@ using boost::asio::ip::udp;
 using rsms::platform::LinkState;
 using rsms::platform::UdpLink;
 
-bool run_until(boost::asio::io_context& io, const std::function<bool()>& done) {
-  const auto deadline = std::chrono::steady_clock::now() + 10s;
-  while (!done() && std::chrono::steady_clock::now() < deadline) {
-    io.restart();
-    io.run_for(5ms);
-  }
-  return done();
-}
+using rsms::test::run_io_until;
 
 void send(udp::socket& s, unsigned short port, std::size_t size, unsigned char fill) {
   std::vector<unsigned char> d(size, fill);
@@ -40,13 +34,13 @@ TEST(UdpLink, DeliversWholeDatagramsWithTheirSenderAndCountsOversizeOnes) {
     from = e;
   });
   link.start();
-  ASSERT_TRUE(run_until(io, [&] { return link.state() == LinkState::kOpen; }));
+  ASSERT_TRUE(run_io_until(io, [&] { return link.state() == LinkState::kOpen; }));
   ASSERT_NE(link.local_port(), 0);
   udp::socket tx(io, udp::endpoint(boost::asio::ip::make_address("127.0.0.1"), 0));
   send(tx, link.local_port(), 61, 0xA1);
   send(tx, link.local_port(), 300, 0xB2);  // larger than 256: dropped, counted
   send(tx, link.local_port(), 256, 0xC3);
-  ASSERT_TRUE(run_until(io, [&] { return got.size() == 2 && link.counters().oversize == 1; }));
+  ASSERT_TRUE(run_io_until(io, [&] { return got.size() == 2 && link.counters().oversize == 1; }));
   EXPECT_EQ(got[0].size(), 61u);
   EXPECT_EQ(got[0][0], std::byte{0xA1});
   EXPECT_EQ(got[1].size(), 256u);
@@ -54,7 +48,7 @@ TEST(UdpLink, DeliversWholeDatagramsWithTheirSenderAndCountsOversizeOnes) {
   EXPECT_EQ(from.port(), tx.local_endpoint().port());
   EXPECT_EQ(link.counters().bytes, 61u + 256u);
   link.stop();
-  run_until(io, [&] { return link.state() == LinkState::kClosed; });
+  run_io_until(io, [&] { return link.state() == LinkState::kClosed; });
 }
 
 TEST(UdpLink, RebindsWhenItsPortIsTakenAndThenFreed) {
@@ -65,16 +59,16 @@ TEST(UdpLink, RebindsWhenItsPortIsTakenAndThenFreed) {
   std::size_t got = 0;
   UdpLink link(io, {"127.0.0.1", port, 2048, 10ms}, [&](std::span<const std::byte>, const udp::endpoint&) { ++got; });
   link.start();
-  ASSERT_TRUE(run_until(io, [&] { return link.counters().open_failures >= 2; }));
+  ASSERT_TRUE(run_io_until(io, [&] { return link.counters().open_failures >= 2; }));
   EXPECT_EQ(link.state(), LinkState::kDown);
   squatter.reset();  // the port comes free
-  ASSERT_TRUE(run_until(io, [&] { return link.state() == LinkState::kOpen; }));
+  ASSERT_TRUE(run_io_until(io, [&] { return link.state() == LinkState::kOpen; }));
   EXPECT_EQ(link.local_port(), port);
   udp::socket tx(io, udp::endpoint(boost::asio::ip::make_address("127.0.0.1"), 0));
   send(tx, port, 61, 0x5A);
-  ASSERT_TRUE(run_until(io, [&] { return got == 1; }));
+  ASSERT_TRUE(run_io_until(io, [&] { return got == 1; }));
   link.stop();
-  run_until(io, [&] { return link.state() == LinkState::kClosed; });
+  run_io_until(io, [&] { return link.state() == LinkState::kClosed; });
 }
 
 }  // namespace
