@@ -23,3 +23,7 @@ target_link_libraries(rsms_blob_extraction_bench PRIVATE rsms_smart_camera openc
 add_executable(rsms_e2e_latency e2e_latency.cpp)
 target_link_libraries(rsms_e2e_latency PRIVATE rsms_acquisition_component rsms_estimation_component rsms_estimation_stage
   rsms_simulated_cameras rsms_platform_dds util rsms_json rsms_project_options)
+# rsms_rotor_state_bench: the blade filter's update vs a plain Eigen implementation of the same equations, and the
+# single-blade estimate (issue 18, LLR-ROT-031).
+add_executable(rsms_rotor_state_bench rotor_state_bench.cpp)
+target_link_libraries(rsms_rotor_state_bench PRIVATE rsms_rotor_state benchmark::benchmark rsms_project_options)

@@ -2,19 +2,27 @@
 # (build/generated/rsms_idl/) and is never committed. Users include "rsms_idl/BladeState.h" and so on.
 find_program(FASTDDSGEN fastddsgen REQUIRED)
 
-set(RSMS_IDL_FILES BladeState StereoCentroids RotorHarmonics HealthStatus SessionConfiguration)
+set(RSMS_IDL_FILES BladeState StereoCentroids RotorHarmonics HealthStatus SessionConfiguration RotorState)
+# The IDL files each one includes (its generation depends on them too).
+set(RSMS_IDL_INCLUDES_RotorState BladeState)
 set(generated_root ${CMAKE_BINARY_DIR}/generated)
 set(generated_dir ${generated_root}/rsms_idl)
 set(generated_sources)
 foreach(type ${RSMS_IDL_FILES})
   set(idl ${CMAKE_CURRENT_SOURCE_DIR}/${type}.idl)
+  set(included)
+  set(script ${PROJECT_SOURCE_DIR}/cmake/RunFastddsgen.cmake)
+  foreach(other ${RSMS_IDL_INCLUDES_${type}})
+    list(APPEND included ${CMAKE_CURRENT_SOURCE_DIR}/${other}.idl)
+    set(script ${PROJECT_SOURCE_DIR}/cmake/RunFastddsgenIncluding.cmake)
+  endforeach()
   set(outputs ${generated_dir}/${type}.h ${generated_dir}/${type}.cxx
               ${generated_dir}/${type}PubSubTypes.h ${generated_dir}/${type}PubSubTypes.cxx)
   add_custom_command(
     OUTPUT ${outputs}
     COMMAND ${CMAKE_COMMAND} -DFASTDDSGEN=${FASTDDSGEN} -DIDL=${idl} -DOUT_DIR=${generated_dir}
-            -DTYPE=${type} -P ${PROJECT_SOURCE_DIR}/cmake/RunFastddsgen.cmake
-    DEPENDS ${idl} ${PROJECT_SOURCE_DIR}/cmake/RunFastddsgen.cmake
+            -DTYPE=${type} -P ${script}
+    DEPENDS ${idl} ${included} ${script} ${PROJECT_SOURCE_DIR}/cmake/RunFastddsgen.cmake
     COMMENT "fastddsgen ${type}.idl"
     VERBATIM)
   list(APPEND generated_sources ${outputs})

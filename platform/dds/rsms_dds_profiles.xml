@@ -130,6 +130,35 @@
       <topic><historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos></topic>
     </data_reader>
 
+    <!-- RotorState: one per trigger instant for the whole rotor (35/s at 7/rev, up to 263/s), read by RSF control
+         computers at their loop rate. RELIABLE and VOLATILE as BladeState: a late joiner wants the next state, not
+         an old one; deadline 57 ms (2 trigger periods at 7/rev, 293 rpm: a stream that stopped); liveliness
+         MANUAL_BY_TOPIC (every write asserts it) so a control computer sees a dead writer within 150 ms. -->
+    <data_writer profile_name="rsms.RotorState.writer">
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <deadline><period><sec>0</sec><nanosec>57000000</nanosec></period></deadline>
+        <liveliness>
+          <kind>MANUAL_BY_TOPIC</kind>
+          <lease_duration><sec>0</sec><nanosec>100000000</nanosec></lease_duration>
+        </liveliness>
+      </qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>8</depth></historyQos></topic>
+    </data_writer>
+    <data_reader profile_name="rsms.RotorState.reader">
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <deadline><period><sec>0</sec><nanosec>57000000</nanosec></period></deadline>
+        <liveliness>
+          <kind>MANUAL_BY_TOPIC</kind>
+          <lease_duration><sec>0</sec><nanosec>150000000</nanosec></lease_duration>
+        </liveliness>
+      </qos>
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>32</depth></historyQos></topic>
+    </data_reader>
+
     <!-- HealthStatus: on change and periodically, per component and unit; the current state for late joiners. -->
     <data_writer profile_name="rsms.HealthStatus.writer">
       <qos>

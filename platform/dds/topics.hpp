@@ -14,6 +14,7 @@ inline constexpr TopicSpec kStereoCentroidsTopic{"rsms/StereoCentroids", "rsms.S
 inline constexpr TopicSpec kBladeStateTopic{"rsms/BladeState", "rsms.BladeState.writer", "rsms.BladeState.reader"};
 inline constexpr TopicSpec kRotorHarmonicsTopic{"rsms/RotorHarmonics", "rsms.RotorHarmonics.writer",
                                                 "rsms.RotorHarmonics.reader"};
+inline constexpr TopicSpec kRotorStateTopic{"rsms/RotorState", "rsms.RotorState.writer", "rsms.RotorState.reader"};
 inline constexpr TopicSpec kSessionConfigurationTopic{"rsms/SessionConfiguration", "rsms.SessionConfiguration.writer",
                                                       "rsms.SessionConfiguration.reader"};
 inline constexpr TopicSpec kHealthStatusTopic{"rsms/HealthStatus", "rsms.HealthStatus.writer",

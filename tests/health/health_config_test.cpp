@@ -11,6 +11,7 @@
 #include <string>
 
 #include "platform/config/config_error.hpp"
+#include "tests/support/config_files.hpp"
 #include "tests/support/requirement_tag.hpp"
 #include "tests/support/subprocess.hpp"
 #include "tests/support/text_files.hpp"
@@ -18,22 +19,13 @@
 namespace {
 
 std::string write_yaml(const std::string& name, const std::string& body) {
-  const std::string path = testing::TempDir() + "health-config-" + std::to_string(getpid()) + "-" + name + ".yaml";
-  std::ofstream(path) << "%YAML:1.0\n---\n" << body;
-  return path;
+  return rsms::test::write_config_yaml("health-config", name, body);
 }
 
 // The ConfigError message of loading `body`, or "" when it loads.
 std::string load_error(const std::string& name, const std::string& body) {
-  const std::string path = write_yaml(name, body);
-  try {
-    rsms::health::load_health_config(path);
-  } catch (const rsms::config::ConfigError& e) {
-    std::filesystem::remove(path);
-    return e.what();
-  }
-  std::filesystem::remove(path);
-  return {};
+  return rsms::test::config_load_error("health-config", name, body,
+                                       [](const std::string& path) { rsms::health::load_health_config(path); });
 }
 
 }  // namespace

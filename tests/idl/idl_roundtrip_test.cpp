@@ -2,12 +2,15 @@
 // gets back field for field; keyed types produce a key that depends on the key fields only.
 #include <gtest/gtest.h>
 
+#include <cstdint>
+
 #include <fastdds/rtps/common/InstanceHandle.h>
 #include <fastdds/rtps/common/SerializedPayload.h>
 
 #include "rsms_idl/BladeStatePubSubTypes.h"
 #include "rsms_idl/HealthStatusPubSubTypes.h"
 #include "rsms_idl/RotorHarmonicsPubSubTypes.h"
+#include "rsms_idl/RotorStatePubSubTypes.h"
 #include "rsms_idl/SessionConfigurationPubSubTypes.h"
 #include "rsms_idl/StereoCentroidsPubSubTypes.h"
 #include "tests/support/requirement_tag.hpp"
@@ -58,7 +61,84 @@ rsms::BladeState make_blade_state() {
   return s;
 }
 
+rsms::Coordinate coordinate(double value, double rate, double sigma, double rate_sigma) {
+  rsms::Coordinate c;
+  c.value_deg(value);
+  c.rate_deg_s(rate);
+  c.sigma_deg(sigma);
+  c.rate_sigma_deg_s(rate_sigma);
+  return c;
+}
+
+// A four-blade state (two cyclics would need B >= 5; four blades have x_1c, x_1s and x_d).
+rsms::RotorState make_rotor_state() {
+  rsms::RotorState s;
+  s.rotor_id(0);
+  s.seq_no(98765432101ULL);
+  s.revolution(321);
+  s.k(60);
+  s.azimuth_deg(354.1);
+  s.rpm(258.0);
+  s.trigger_time_ns(7'000'000'123LL);
+  s.trigger_utc_ns(1'797'000'000'000'000'001LL);
+  s.clock_synchronised(true);
+  s.estimate(rsms::rotor_estimate::MULTI_BLADE_TRANSFORM);
+  s.blade_count(4);
+  for (std::uint16_t b = 0; b < 4; ++b) {
+    rsms::BladeContribution c;
+    c.blade_id(b);
+    c.blade_status(b == 2 ? rsms::sample_status::MISSING : rsms::sample_status::VALID);
+    c.updated(b != 2);
+    c.gated(false);
+    c.coast_time_s(b == 2 ? 0.0116 : 0.0);
+    s.blades().push_back(c);
+  }
+  s.status(rsms::sample_status::DEGRADED);
+  s.reason("blade 2 coasting 11.6 ms (MISSING)");
+  s.gated_samples(3);
+  s.flap().collective(coordinate(4.0, 0.01, 0.02, 0.5));
+  s.flap().cyclic_cos().push_back(coordinate(-1.5, -0.2, 0.03, 0.7));
+  s.flap().cyclic_sin().push_back(coordinate(0.8, 0.1, 0.03, 0.7));
+  s.flap().has_differential(true);
+  s.flap().differential(coordinate(0.05, 0.0, 0.04, 0.9));
+  s.pitch().collective(coordinate(10.0, 0.0, 0.05, 1.0));
+  s.host_latency_ns(42'000);
+  return s;
+}
+
 }  // namespace
+
+TEST(IdlRoundTrip, RotorStateSurvivesSerialisation) {
+  RSMS_VERIFIES("LLR-IDL-001", "LLR-ROT-001");
+  const rsms::RotorState sent = make_rotor_state();
+  const rsms::RotorState received = round_trip<rsms::RotorStatePubSubType>(sent);
+  EXPECT_TRUE(received == sent);
+  EXPECT_EQ(received.estimate(), rsms::rotor_estimate::MULTI_BLADE_TRANSFORM);
+  ASSERT_EQ(received.blades().size(), 4u);
+  EXPECT_EQ(received.blades()[2].blade_status(), rsms::sample_status::MISSING);
+  EXPECT_DOUBLE_EQ(received.blades()[2].coast_time_s(), 0.0116);
+  ASSERT_EQ(received.flap().cyclic_cos().size(), 1u);
+  EXPECT_DOUBLE_EQ(received.flap().cyclic_cos()[0].value_deg(), -1.5);
+  EXPECT_DOUBLE_EQ(received.flap().differential().rate_sigma_deg_s(), 0.9);
+  EXPECT_EQ(received.trigger_utc_ns(), sent.trigger_utc_ns());
+  // The type's bounds carry the largest rotor of issue 18 (B = 7: three cyclics, seven blades).
+  rsms::RotorState largest = sent;
+  largest.blades().resize(7);
+  largest.flap().cyclic_cos().resize(3);
+  largest.flap().cyclic_sin().resize(3);
+  EXPECT_TRUE(round_trip<rsms::RotorStatePubSubType>(largest) == largest);
+}
+
+TEST(IdlKeys, RotorStateKeyIsTheRotorIdOnly) {
+  RSMS_VERIFIES("LLR-ROT-001");
+  rsms::RotorState a = make_rotor_state();
+  rsms::RotorState b = make_rotor_state();
+  b.seq_no(1);
+  b.flap().collective().value_deg(-2.0);
+  EXPECT_EQ(key_of<rsms::RotorStatePubSubType>(a), key_of<rsms::RotorStatePubSubType>(b));
+  b.rotor_id(1);
+  EXPECT_NE(key_of<rsms::RotorStatePubSubType>(a), key_of<rsms::RotorStatePubSubType>(b));
+}
 
 TEST(IdlRoundTrip, BladeStateSurvivesSerialisation) {
   RSMS_VERIFIES("LLR-IDL-001");
