@@ -4,3 +4,9 @@
 # health table (the `health:` section), not their shells.
 rsms_add_library(rsms_deployment SOURCES link_budget.cpp device_access.cpp deployment_config.cpp
   DEPS rsms_platform_config rsms_acquisition rsms_health_config rsms_platform_dds)
+
+# rsms-flight: the flight executable, airborne libraries only (the ground tool is tools/rsms). In an airborne folder,
+# so the configure-time layering check (cmake/RsmsLayering.cmake) refuses a ground target in its link closure.
+add_executable(rsms-flight rsms_flight_main.cpp)
+target_link_libraries(rsms-flight PRIVATE rsms_deployment rsms_project_options)
+set_target_properties(rsms-flight PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
