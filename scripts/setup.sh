@@ -31,8 +31,8 @@ packages=(
   libssl-dev openssl
   # fuzzing (fuzz/, -DRSMS_FUZZ=ON): clang with the libFuzzer runtime
   clang libclang-rt-14-dev
-  # MC/DC of the core (RSMS_MCDC=ON, certification package): clang 19's -fcoverage-mcdc, llvm-cov-19, llvm-profdata-19
-  clang-19 llvm-19
+  # MC/DC of the core (RSMS_MCDC=ON, certification package): clang 19's -fcoverage-mcdc, llvm-cov-19, llvm-profdata-19; the profile runtime it links (libclang_rt.profile)
+  clang-19 llvm-19 libclang-rt-19-dev
   # rsms view (ground): the charting library it serves itself, and headless Chromium for its browser tests
   libjs-dygraphs chromium
   # flight computer: sd_notify to systemd's watchdog; man pages from --help; the package test's clean Debian 12 root

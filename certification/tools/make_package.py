@@ -19,6 +19,10 @@ Exit status: the trace tool's (1 on any gap), or the failing step's.
 Usage: make_package.py --source DIR --build DIR --rsms FILE [--coverage-build DIR] [--mcdc-build DIR] [--out DIR]
                        [--jobs N]
                        [--reuse-test-run]
+       make_package.py --source DIR --mcdc-only --mcdc-build DIR [--jobs N] [--reuse-test-run]
+  --mcdc-only: step 2's MC/DC alone (measure_mcdc, then the verdict the trace tool gives it: mcdc_verdict), for
+  working on the core's MC/DC without the rest of the package; with --reuse-test-run it judges the export already
+  in --mcdc-build without building or running anything (after a change of justifications.csv).
 """
 
 import argparse
@@ -183,11 +187,41 @@ def measure_mcdc(log, src, mcdc, jobs, env):
     return None
 
 
+def mcdc_verdict(src, mcdc):
+    """The verdict the package gives the MC/DC export in the build folder mcdc (mcdc.json, mcdc-unsupported.json):
+    (exit code, lines to print). 0 only when the core's MC/DC is at least the trace tool's target and every
+    decision with a condition not shown independent (or not instrumented) has an `MC/DC` justification; the
+    same judgement as trace_matrix.py's, so that a pass here is a pass of the package's MC/DC."""
+    import trace_matrix  # noqa: E402 (here: the package itself does not need it in this process)
+
+    export = mcdc / "mcdc.json"
+    if not export.is_file():
+        return 1, [f"certification: MC/DC: no export {export} (run without --reuse-test-run first)"]
+    _, core_files = coverage_summary.load_scope(src)
+    report = coverage_summary.check_requirements.Report()
+    justifications = coverage_summary.load_justifications(src, report)
+    m = coverage_summary.mcdc_summary(src, export, core_files, justifications, mcdc / "mcdc-unsupported.json")
+    target = trace_matrix.CORE_MCDC_TARGET
+    unjustified = [r for r in m["regions"] if not r["justification"]]
+    lines = [f"certification: core MC/DC {m['mcdc_coverage_pct']} % ({m['conditions_covered']}/{m['conditions']} "
+             f"conditions of {m['decisions']} decisions shown independent; target {target} %), "
+             f"{len(m['regions'])} region(s), {len(unjustified)} unjustified"]
+    for f, d in m["per_file"].items():
+        lines.append(f"  {f}: {d['conditions_covered']}/{d['conditions']} conditions, {d['decisions']} decisions")
+    for r in m["regions"]:
+        mark = "justified" if r["justification"] else "UNJUSTIFIED"
+        lines.append(f"  {mark}: {r['file']}:{r['lines']}: {r['condition']}: {r['code']}")
+    ok = (m["mcdc_coverage_pct"] or 0) >= target and not unjustified and not report.errors
+    lines += [f"certification: {e}" for e in report.errors]
+    lines.append("certification: MC/DC " + ("met" if ok else "NOT met"))
+    return (0 if ok else 1), lines
+
+
 def main(argv):
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--source", type=pathlib.Path, required=True)
-    parser.add_argument("--build", type=pathlib.Path, required=True, help="the configured build (its rsms)")
-    parser.add_argument("--rsms", type=pathlib.Path, required=True)
+    parser.add_argument("--build", type=pathlib.Path, help="the configured build (its rsms)")
+    parser.add_argument("--rsms", type=pathlib.Path)
     parser.add_argument("--coverage-build", type=pathlib.Path)
     parser.add_argument("--mcdc-build", type=pathlib.Path, help="the clang 19 MC/DC build (default build/mcdc)")
     parser.add_argument("--out", type=pathlib.Path)
@@ -195,7 +229,25 @@ def main(argv):
     parser.add_argument("--reuse-test-run", action="store_true",
                         help="skip steps 1-2: keep the coverage build's counters and XML of its last run (to redo "
                              "the report after a change of records or justifications)")
+    parser.add_argument("--mcdc-only", action="store_true",
+                        help="only the MC/DC of the core, into --mcdc-build, and its verdict (exit 1 when not met)")
     args = parser.parse_args(argv)
+    if args.mcdc_only:
+        if not args.mcdc_build:
+            parser.error("--mcdc-only needs --mcdc-build")
+        src, mcdc = args.source.resolve(), args.mcdc_build.resolve()
+        if not args.reuse_test_run:
+            log = []
+            env = dict(os.environ, CCACHE_BASEDIR=str(src), CCACHE_NOHASHDIR="true")
+            why = measure_mcdc(log, src, mcdc, args.jobs, env)
+            if why:
+                print(f"certification: MC/DC not measured: {why}")
+                return 1
+        code, lines = mcdc_verdict(src, mcdc)
+        print("\n".join(lines))
+        return code
+    if not args.build or not args.rsms:
+        parser.error("--build and --rsms are required (except with --mcdc-only)")
     src, build, rsms = args.source.resolve(), args.build.resolve(), args.rsms.resolve()
     cov = (args.coverage_build or build / "coverage").resolve()
     mcdc = (args.mcdc_build or build / "mcdc").resolve()

@@ -18,9 +18,14 @@ namespace {
 
 constexpr std::size_t kN = kDiskCount;
 
+// Whether an assignment uses disk i: a blob for it in both images. Every assignment recovery builds drops a disk
+// from both images together, so the right image's half decides nothing alone; it is kept as the definition (a
+// disk without a pair is not a point) and asked here only, once for every reader.
+bool uses(const DiskAssignment& a, std::size_t i) { return a.left[i] >= 0 && a.right[i] >= 0; }
+
 int count_used(const DiskAssignment& a) {
   int n = 0;
-  for (std::size_t i = 0; i < kN; ++i) n += (a.left[i] >= 0 && a.right[i] >= 0) ? 1 : 0;
+  for (std::size_t i = 0; i < kN; ++i) n += uses(a, i) ? 1 : 0;
   return n;
 }
 
@@ -82,9 +87,8 @@ SolvedAssignment gather_points(const TargetModel& target, const DiskAssignment& 
   SolvedAssignment s;
   s.assignment = assignment;
   for (std::size_t i = 0; i < kN; ++i) {
-    const int l = assignment.left[i], r = assignment.right[i];
-    if (l < 0 || r < 0) continue;
-    const TriangulatedPoint& tp = point_of(l, r);
+    if (!uses(assignment, i)) continue;
+    const TriangulatedPoint& tp = point_of(assignment.left[i], assignment.right[i]);
     if (!tp.valid) continue;
     const auto k = static_cast<std::size_t>(s.count++);
     s.points[k] = tp;
@@ -118,6 +122,13 @@ struct Hypothesis {
   AttitudeFit fit;  // meaningful when fitted
 };
 
+// Whether a hypothesis takes part in the decision: fitted, with a valid fit of at least min_disks points. Only
+// hypotheses of min_disks points are fitted and the SVD fit of so many target disks is valid, so the last two
+// are guards of the definition; asked here only, for every pass of decide and decide_fitted.
+bool competes(const Hypothesis& h, const RecoveryParameters& p) {
+  return h.fitted && h.fit.valid && h.count >= p.min_disks;
+}
+
 // Distances between the target's disks, mm: rigid motions keep them, which bounds the residual of any fit.
 using DiskDistances = std::array<std::array<double, kN>, kN>;
 
@@ -140,9 +151,8 @@ template <typename PointOf>
 HypothesisPoints points_of(const TargetModel& target, const DiskAssignment& assignment, PointOf&& point_of) {
   HypothesisPoints h;
   for (std::size_t i = 0; i < kN; ++i) {
-    const int l = assignment.left[i], r = assignment.right[i];
-    if (l < 0 || r < 0) continue;
-    const TriangulatedPoint& tp = point_of(l, r);
+    if (!uses(assignment, i)) continue;
+    const TriangulatedPoint& tp = point_of(assignment.left[i], assignment.right[i]);
     if (!tp.valid) continue;
     h.p_hub[h.n] = tp.p_hub;
     h.p_f0[h.n] = target.p_f0_hub[i];
@@ -333,7 +343,7 @@ Decision decide_fitted(const std::vector<Hypothesis>& hyps, const RecoveryParame
   int w = -1;
   for (std::size_t i = 0; i < hyps.size(); ++i) {
     const auto& h = hyps[i];
-    if (!h.fitted || !h.fit.valid || h.count < p.min_disks) continue;
+    if (!competes(h, p)) continue;
     if (w < 0 || h.fit.rms_residual_mm < hyps[static_cast<std::size_t>(w)].fit.rms_residual_mm) w = static_cast<int>(i);
   }
   if (w < 0) {
@@ -354,7 +364,7 @@ Decision decide_fitted(const std::vector<Hypothesis>& hyps, const RecoveryParame
   int chosen = w;
   for (std::size_t i = 0; i < hyps.size(); ++i) {
     const auto& h = hyps[i];
-    if (!h.fitted || !h.fit.valid || h.count < p.min_disks) continue;
+    if (!competes(h, p)) continue;
     if (angles_agree(h.fit.angles, W.fit.angles, p.pose_agreement_deg)) {
       const auto& c = hyps[static_cast<std::size_t>(chosen)];
       if (h.fit.rms_residual_mm <= p.max_residual_mm && h.count > c.count) chosen = static_cast<int>(i);
@@ -391,7 +401,7 @@ Decision decide(std::vector<Hypothesis>& hyps, const RecoveryParameters& p, bool
   double r_min = 0.0;
   bool any = false;
   for (const auto& h : hyps) {
-    if (!h.fitted || !h.fit.valid || !usable(h)) continue;
+    if (!competes(h, p)) continue;
     if (!any || h.fit.rms_residual_mm < r_min) r_min = h.fit.rms_residual_mm;
     any = true;
   }
@@ -477,7 +487,7 @@ RecoveryResult recover_sample(const StereoModel& model, const TargetModel& targe
     result.solution.fit = winner.fit;
     const auto& a = result.solution.assignment;
     for (std::size_t i = 0; i < kN; ++i) {
-      if (a.left[i] < 0 || a.right[i] < 0) result.dropped = kDiskLetters[i];
+      if (!uses(a, i)) result.dropped = kDiskLetters[i];
     }
     const int n_used = result.solution.count;
     result.reason = result.dropped != '\0'
