@@ -170,6 +170,64 @@ struct CampaignOutcome {
   campaign::RunFacts facts;
 };
 
+// Where the campaign's estimation runs, decided before any thread exists: in this process; in processes of its
+// own when the plan kills it; and those on a computer of a network lab when the plan partitions the network
+// (root, no --secure), this process moving onto the acquisition computer as a whole.
+struct CampaignLayout {
+  Injectable injectable;
+  bool backup_needed = false;
+  std::unique_ptr<netlab::NetnsLab> lab;
+  std::string no_lab_reason;  // why there is no lab for a planned partition ("" when there is, or none planned)
+  dds::ParticipantOptions dds;
+};
+
+CampaignLayout lay_out(const CampaignOptions& o) {
+  CampaignLayout l;
+  l.dds = o.dds;
+  bool partition_planned = false;
+  for (const auto& f : o.plan->faults) {
+    partition_planned = partition_planned || f.kind == FaultKind::kNetworkPartition;
+    if (f.kind != FaultKind::kEstimationKilled) continue;
+    l.injectable.estimation_processes = true;
+    l.backup_needed = l.backup_needed || f.with_backup;
+  }
+  if (!partition_planned) return l;
+  l.no_lab_reason = o.secure ? "not with --secure" : netlab::NetnsLab::unavailable_reason();
+  if (!l.no_lab_reason.empty()) return l;
+  l.lab = std::make_unique<netlab::NetnsLab>("cmp" + std::to_string(getpid()), kPartitionLab);
+  l.lab->enter("acquisition");
+  l.dds.profile = "deployment";
+  l.dds.interfaces = {l.lab->address("acquisition")};
+  l.injectable.estimation_processes = l.injectable.network_lab = true;
+  return l;
+}
+
+// The lines that say what this campaign is made of, before it starts.
+void print_start(const CampaignOptions& o, const CampaignLayout& layout, const campaign::EstimationProcesses* processes,
+                 const std::vector<std::string>& not_injected) {
+  std::cout << "rsms campaign: " << o.faults_path << ": " << o.plan->faults.size() << " faults, period "
+            << o.plan->period_s << " s, " << o.duration_s << " s on the virtual rig at " << o.config.rig.rpm
+            << " rpm, DDS domain " << layout.dds.domain_id << security_note(layout.dds) << "\n";
+  if (processes) {
+    std::cout << "rsms campaign: estimation in processes of its own ("
+              << (layout.backup_needed ? "primary and backup" : "primary") << "), their output in "
+              << processes->log_dir() << "\n";
+  }
+  if (layout.lab) {
+    std::cout << "rsms campaign: a network lab on this machine: the estimation on its own computer ("
+              << layout.lab->address("estimation") << "), the rig, acquisition, health and judge on "
+              << layout.lab->address("acquisition") << " (UDP, deployment profile); a partition takes the "
+              << "estimation's link down\n";
+  }
+  if (!not_injected.empty()) {
+    std::cout << "rsms campaign: not injected by this campaign (process-level faults"
+              << (layout.no_lab_reason.empty() ? "" : "; the network partition: " + layout.no_lab_reason) << "):";
+    for (const auto& n : not_injected) std::cout << " '" << n << "'";
+    std::cout << "\n";
+  }
+  std::cout << std::flush;
+}
+
 // Runs the campaign; nullopt when it was stopped before the rig started (nothing was judged).
 std::optional<CampaignOutcome> run(CampaignOptions o) {
   const std::string& faults_path = o.faults_path;
@@ -178,29 +236,12 @@ std::optional<CampaignOutcome> run(CampaignOptions o) {
   tools::RunConfig& config = o.config;
   const bool quiet = o.quiet;
   campaign::CampaignObserver judge(*plan, duration_s, config.rig.rpm);
-  bool backup_needed = false, partition_planned = false;
-  Injectable injectable;
-  for (const auto& f : plan->faults) {
-    partition_planned = partition_planned || f.kind == FaultKind::kNetworkPartition;
-    if (f.kind != FaultKind::kEstimationKilled) continue;
-    injectable.estimation_processes = true;
-    backup_needed = backup_needed || f.with_backup;
-  }
-  dds::ParticipantOptions dds_options = o.dds;
-
-  // The partition's lab, before any thread exists: this process moves onto the acquisition computer as a whole.
-  std::unique_ptr<netlab::NetnsLab> lab;
-  std::string no_lab_reason;
-  if (partition_planned) {
-    no_lab_reason = o.secure ? "not with --secure" : netlab::NetnsLab::unavailable_reason();
-    if (no_lab_reason.empty()) {
-      lab = std::make_unique<netlab::NetnsLab>("cmp" + std::to_string(getpid()), kPartitionLab);
-      lab->enter("acquisition");
-      dds_options.profile = "deployment";
-      dds_options.interfaces = {lab->address("acquisition")};
-      injectable.estimation_processes = injectable.network_lab = true;
-    }
-  }
+  CampaignLayout layout = lay_out(o);
+  const Injectable& injectable = layout.injectable;
+  const bool backup_needed = layout.backup_needed;
+  const std::unique_ptr<netlab::NetnsLab>& lab = layout.lab;
+  const std::string& no_lab_reason = layout.no_lab_reason;
+  const dds::ParticipantOptions& dds_options = layout.dds;
   const bool estimation_processes = injectable.estimation_processes;
   std::vector<std::string> not_injected;
   for (std::size_t i = 0; i < plan->faults.size(); ++i) {
@@ -290,27 +331,7 @@ std::optional<CampaignOutcome> run(CampaignOptions o) {
   }
   dds::TypedWriter<StereoCentroidsPubSubType> centroids_writer(participant, dds::kStereoCentroidsTopic);
 
-  std::cout << "rsms campaign: " << faults_path << ": " << plan->faults.size() << " faults, period " << plan->period_s
-            << " s, " << duration_s << " s on the virtual rig at " << config.rig.rpm << " rpm, DDS domain "
-            << dds_options.domain_id << security_note(dds_options) << "\n";
-  if (processes) {
-    std::cout << "rsms campaign: estimation in processes of its own ("
-              << (backup_needed ? "primary and backup" : "primary") << "), their output in " << processes->log_dir()
-              << "\n";
-  }
-  if (lab) {
-    std::cout << "rsms campaign: a network lab on this machine: the estimation on its own computer ("
-              << lab->address("estimation") << "), the rig, acquisition, health and judge on "
-              << lab->address("acquisition") << " (UDP, deployment profile); a partition takes the estimation's link "
-              << "down\n";
-  }
-  if (!not_injected.empty()) {
-    std::cout << "rsms campaign: not injected by this campaign (process-level faults"
-              << (no_lab_reason.empty() ? "" : "; the network partition: " + no_lab_reason) << "):";
-    for (const auto& n : not_injected) std::cout << " '" << n << "'";
-    std::cout << "\n";
-  }
-  std::cout << std::flush;
+  print_start(o, layout, processes.get(), not_injected);
 
   // The fault switches, one timer walking the sorted list.
   const std::vector<FaultSwitch> switches = switches_of(judge, *plan, injectable);

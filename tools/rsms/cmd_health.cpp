@@ -14,6 +14,7 @@
 #include <iostream>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -66,9 +67,24 @@ struct StateCounts {
   }
 };
 
-}  // namespace
+struct HealthOptions {
+  health::HealthConfig config;
+  double duration_s = 0.0;        // 0: until a signal
+  std::string json_path;          // empty: no JSON summary
+  std::string external_watchdog;  // empty: none
+  bool quiet = false;
+  bool print_config = false;    // print the configuration's table and exit
+  dds::ParticipantOptions dds;  // not with print_config
+};
 
-int run_health(const std::vector<std::string>& args) {
+// What the run saw besides the component's own counts: HealthStatus by state, bus changes, events.
+struct HealthSeen {
+  StateCounts acquisition_states, estimation_states;
+  std::map<std::string, StateCounts> unit_states;  // "acquisition/camera-L", "health", ...
+  std::vector<std::string> bus_changes, events;
+};
+
+std::optional<HealthOptions> parse(const std::vector<std::string>& args, int& exit_now) {
   po::options_description options("Options");
   options.add_options()("window", po::value<double>()->value_name("S"),
                         "assessment window, seconds (0.1..60; default: the configuration's window_s)")(
@@ -99,37 +115,92 @@ int run_health(const std::vector<std::string>& args) {
       "Publishes HealthStatus per component and unit (TRANSIENT_LOCAL) on change and once per window, and prints a\n"
       "line per window, the events and a summary. SIGINT/SIGTERM stop it cleanly (exit 0).",
       options, args, {}, kRenamed);
-  if (parsed.exit_now) return *parsed.exit_now;
+  if (parsed.exit_now) {
+    exit_now = *parsed.exit_now;
+    return std::nullopt;
+  }
   const auto& vm = parsed.values;
-  const double duration_s = vm["duration"].as<double>();
-  if (duration_s < 0) throw UsageError{"--duration must be >= 0"};
-  health::HealthConfig config;
+  HealthOptions o;
+  o.duration_s = vm["duration"].as<double>();
+  if (o.duration_s < 0) throw UsageError{"--duration must be >= 0"};
   if (vm.count("config") != 0) {
     const std::string path = vm["config"].as<std::string>();
     require_readable_file("--config", path);
-    config = health::load_health_config(path);
+    o.config = health::load_health_config(path);
   }
   if (vm.count("window") != 0) {
     const double window = vm["window"].as<double>();
     if (!(window >= 0.1 && window <= 60.0)) throw UsageError{"--window must be in [0.1, 60] s"};
-    config.set("window_s", window, "--window");
+    o.config.set("window_s", window, "--window");
   }
-  health::check_ordered(config, vm.count("config") != 0 ? vm["config"].as<std::string>() : "the defaults");
-  if (vm.count("print-config") != 0) {
-    std::cout << health::describe_health_parameters(config);
-    return kExitOk;
-  }
-  const double window_s = config.get("window_s");
-  const bool quiet = vm.count("quiet") != 0;
+  health::check_ordered(o.config, vm.count("config") != 0 ? vm["config"].as<std::string>() : "the defaults");
+  o.print_config = vm.count("print-config") != 0;
+  if (o.print_config) return o;
+  o.quiet = given(vm, "quiet");
+  if (vm.count("json") != 0) o.json_path = vm["json"].as<std::string>();
+  if (vm.count("external-watchdog") != 0) o.external_watchdog = vm["external-watchdog"].as<std::string>();
+  apply_realtime_option(vm);  // the process's scheduling, before run() makes any participant or thread
+  o.dds = dds_participant_options(vm, "rsms-health");
+  return o;
+}
 
-  apply_realtime_option(vm);  // before any participant or thread exists
+// The summary line and the JSON summary; exit 1 only when the JSON cannot be written.
+int report(const HealthOptions& o, const health::HealthComponent& component, const HealthSeen& seen) {
+  const auto& a = component.acquisition();
+  const auto& e = component.estimation();
+  std::cout << "rsms health: " << component.windows() << " windows, " << component.published()
+            << " HealthStatus published; acquisition " << a.records << " records (paired " << a.paired << ", missing "
+            << a.missing << "), estimation " << e.records << " samples (valid " << e.valid << ", recovered "
+            << e.recovered << ", degraded " << e.degraded << ", invalid " << e.invalid << ", missing " << e.missing
+            << ")\n";
+  if (!o.json_path.empty()) {
+    const std::string& path = o.json_path;
+    json::Json units = json::Json::object();
+    for (const auto& [source, states] : seen.unit_states) units[source] = states.as_json();
+    const json::Json summary{
+        {"windows", component.windows()},
+        {"health_published", component.published()},
+        {"acquisition", json::Json{{"records", a.records},
+                                   {"paired", a.paired},
+                                   {"missing", a.missing},
+                                   {"states", seen.acquisition_states.as_json()}}},
+        {"estimation", json::Json{{"records", e.records},
+                                  {"valid", e.valid},
+                                  {"recovered", e.recovered},
+                                  {"degraded", e.degraded},
+                                  {"invalid", e.invalid},
+                                  {"missing", e.missing},
+                                  {"states", seen.estimation_states.as_json()}}},
+        {"blade_state_writers", json::Json{{"alive", component.blade_state_writers().alive_count()},
+                                           {"expected", component.blade_state_writers().expected_count()},
+                                           {"losses", component.blade_state_writers().losses()},
+                                           {"changes", seen.bus_changes}}},
+        {"units", std::move(units)},
+        {"bus", json::Json{{"blade_state_deadlines_missed", component.blade_state_bus().deadlines_missed()},
+                           {"blade_state_samples_lost", component.blade_state_bus().samples_lost()},
+                           {"centroids_deadlines_missed", component.centroids_bus().deadlines_missed()},
+                           {"centroids_samples_lost", component.centroids_bus().samples_lost()}}},
+        {"external_watchdog_strokes", component.strokes()},
+        {"events", seen.events}};
+    std::ofstream out(path);
+    out << json::to_text(summary, 1) << "\n";
+    if (!out) {
+      std::cerr << "rsms health: cannot write " << path << "\n";
+      return kExitFailure;
+    }
+  }
+  return kExitOk;
+}
+
+// Runs the health component on the bus until the duration or a signal, then reports.
+int run(const HealthOptions& o) {
+  const double window_s = o.config.get("window_s");
+  const double duration_s = o.duration_s;
   platform::Runtime runtime(1);
-  const dds::ParticipantOptions dds_options = dds_participant_options(vm, "rsms-health");
-  dds::DdsParticipant participant(dds_options);
+  dds::DdsParticipant participant(o.dds);
 
-  const health::HealthComponentOptions health_options = config.component_options();
-  StateCounts acquisition_states, estimation_states;
-  std::map<std::string, StateCounts> unit_states;  // "acquisition/camera-L", "health", ...
+  const health::HealthComponentOptions health_options = o.config.component_options();
+  HealthSeen seen;
   std::map<std::string, rsms::HealthStatus> latest;
   const auto started = std::chrono::steady_clock::now();
   auto elapsed = [&] {
@@ -150,12 +221,16 @@ int run_health(const std::vector<std::string>& args) {
     const std::string source =
         h.component_name().to_string() + (h.unit_name().to_string().empty() ? "" : "/" + h.unit_name().to_string());
     latest[source] = h;
-    if (h.unit_name().to_string().empty() && h.component_name() == "acquisition") acquisition_states.add(h.state());
-    if (h.unit_name().to_string().empty() && h.component_name() == "estimation") estimation_states.add(h.state());
-    if (source != "acquisition" && source != "estimation") unit_states[source].add(h.state());
+    if (h.unit_name().to_string().empty() && h.component_name() == "acquisition") {
+      seen.acquisition_states.add(h.state());
+    }
+    if (h.unit_name().to_string().empty() && h.component_name() == "estimation") {
+      seen.estimation_states.add(h.state());
+    }
+    if (source != "acquisition" && source != "estimation") seen.unit_states[source].add(h.state());
     if (running == nullptr || running->windows() == printed_windows || source != "acquisition/trigger") return;
     printed_windows = running->windows();
-    if (quiet) return;
+    if (o.quiet) return;
     const rsms::HealthStatus& a = latest["acquisition"];
     const rsms::HealthStatus& e = latest["estimation"];
     char part[400];
@@ -176,27 +251,24 @@ int run_health(const std::vector<std::string>& args) {
     }
     std::cout << elapsed() << part << "\n" << std::string(13, ' ') << units << "\n" << std::flush;
   };
-  std::vector<std::string> bus_changes;
   auto on_bus_change = [&](const std::string& change) {  // on the health strand
-    bus_changes.push_back(elapsed() + change);
+    seen.bus_changes.push_back(elapsed() + change);
     std::cout << elapsed() << "bus: " << change << "\n" << std::flush;  // printed even when --quiet: an event
   };
-  std::vector<std::string> events;
   auto on_event = [&](const std::string& line) {  // on the health strand; printed even when --quiet
-    if (events.size() < 1000) events.push_back(elapsed() + line);
+    if (seen.events.size() < 1000) seen.events.push_back(elapsed() + line);
     std::cout << elapsed() << "health: " << line << "\n" << std::flush;
   };
   health::HealthComponent component(runtime.make_strand(), participant, health_options, on_status);
   running = &component;
   component.subscribe(participant, on_bus_change);
   component.set_event_log(on_event);
-  if (vm.count("external-watchdog") != 0) {
-    component.set_external_watchdog(
-        std::make_unique<health::DeviceWatchdog>(vm["external-watchdog"].as<std::string>()));
+  if (!o.external_watchdog.empty()) {
+    component.set_external_watchdog(std::make_unique<health::DeviceWatchdog>(o.external_watchdog));
   }
-  std::cout << "rsms health: on DDS domain " << dds_options.domain_id << security_note(dds_options) << ", window "
-            << window_s << " s"
-            << (duration_s > 0 ? ", " + std::to_string(duration_s) + " s" : std::string(" (Ctrl-C to stop)")) << "\n"
+  std::cout << "rsms health: on DDS domain " << o.dds.domain_id << security_note(o.dds) << ", window " << window_s
+            << " s" << (duration_s > 0 ? ", " + std::to_string(duration_s) + " s" : std::string(" (Ctrl-C to stop)"))
+            << "\n"
             << std::flush;
   component.start();
 
@@ -212,50 +284,20 @@ int run_health(const std::vector<std::string>& args) {
   runtime.run();
   end.cancel();
 
-  const auto& a = component.acquisition();
-  const auto& e = component.estimation();
-  std::cout << "rsms health: " << component.windows() << " windows, " << component.published()
-            << " HealthStatus published; acquisition " << a.records << " records (paired " << a.paired << ", missing "
-            << a.missing << "), estimation " << e.records << " samples (valid " << e.valid << ", recovered "
-            << e.recovered << ", degraded " << e.degraded << ", invalid " << e.invalid << ", missing " << e.missing
-            << ")\n";
-  if (vm.count("json") != 0) {
-    const std::string path = vm["json"].as<std::string>();
-    json::Json units = json::Json::object();
-    for (const auto& [source, states] : unit_states) units[source] = states.as_json();
-    const json::Json summary{
-        {"windows", component.windows()},
-        {"health_published", component.published()},
-        {"acquisition", json::Json{{"records", a.records},
-                                   {"paired", a.paired},
-                                   {"missing", a.missing},
-                                   {"states", acquisition_states.as_json()}}},
-        {"estimation", json::Json{{"records", e.records},
-                                  {"valid", e.valid},
-                                  {"recovered", e.recovered},
-                                  {"degraded", e.degraded},
-                                  {"invalid", e.invalid},
-                                  {"missing", e.missing},
-                                  {"states", estimation_states.as_json()}}},
-        {"blade_state_writers", json::Json{{"alive", component.blade_state_writers().alive_count()},
-                                           {"expected", component.blade_state_writers().expected_count()},
-                                           {"losses", component.blade_state_writers().losses()},
-                                           {"changes", bus_changes}}},
-        {"units", std::move(units)},
-        {"bus", json::Json{{"blade_state_deadlines_missed", component.blade_state_bus().deadlines_missed()},
-                           {"blade_state_samples_lost", component.blade_state_bus().samples_lost()},
-                           {"centroids_deadlines_missed", component.centroids_bus().deadlines_missed()},
-                           {"centroids_samples_lost", component.centroids_bus().samples_lost()}}},
-        {"external_watchdog_strokes", component.strokes()},
-        {"events", events}};
-    std::ofstream out(path);
-    out << json::to_text(summary, 1) << "\n";
-    if (!out) {
-      std::cerr << "rsms health: cannot write " << path << "\n";
-      return kExitFailure;
-    }
+  return report(o, component, seen);
+}
+
+}  // namespace
+
+int run_health(const std::vector<std::string>& args) {
+  int exit_now = kExitOk;
+  const std::optional<HealthOptions> options = parse(args, exit_now);
+  if (!options) return exit_now;
+  if (options->print_config) {
+    std::cout << health::describe_health_parameters(options->config);
+    return kExitOk;
   }
-  return kExitOk;
+  return run(*options);
 }
 
 }  // namespace rsms::cli
