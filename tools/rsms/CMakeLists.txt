@@ -32,3 +32,5 @@ target_link_libraries(rsms PRIVATE rsms_campaign)
 # cmd_campaign.cpp, being restructured, names default_fault_plan_path() itself (its working copy does).
 target_compile_definitions(rsms PRIVATE "RSMS_DEFAULT_FAULTS=rsms::simulation::default_fault_plan_path()")
 install(TARGETS rsms RUNTIME DESTINATION bin)  # the data it reads: share/rsms/ (platform/runtime/data_paths.hpp)
+target_sources(rsms PRIVATE cmd_view.cpp)  # view: the live view in a browser (tools/view)
+target_link_libraries(rsms PRIVATE rsms_view)

@@ -18,6 +18,7 @@ int run_health(const std::vector<std::string>& args);       // cmd_health.cpp
 int run_campaign(const std::vector<std::string>& args);     // cmd_campaign.cpp
 int run_info(const std::vector<std::string>& args);         // cmd_info.cpp
 int run_topic(const std::vector<std::string>& args);        // cmd_topic.cpp
+int run_view(const std::vector<std::string>& args);         // cmd_view.cpp
 
 std::span<const Subcommand> subcommands() {
   static const Subcommand table[] = {
@@ -40,6 +41,7 @@ std::span<const Subcommand> subcommands() {
       {"export", "export a recording as one CSV file per topic: rsms export FILE --csv DIR", run_export},
       {"info", "what a recording holds: duration, rows per topic, schema version, session identity", run_info},
       {"topic", "the RSMS topics live on DDS: rsms topic list | echo TOPIC | hz TOPIC", run_topic},
+      {"view", "the live view: a page of strip charts, revolutions, harmonics and health over HTTP", run_view},
   };
   return table;
 }
