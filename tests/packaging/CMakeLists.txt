@@ -20,3 +20,13 @@ endif()
 # Only this source names paths of the machine (an absolute path would miss ccache for every file of the test).
 set_source_files_properties(install_test.cpp PROPERTIES COMPILE_DEFINITIONS
   "RSMS_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\";RSMS_BUILD_DIR=\"${CMAKE_BINARY_DIR}\";RSMS_CMAKE=\"${CMAKE_COMMAND}\";RSMS_CPACK=\"${CMAKE_CPACK_COMMAND}\";RSMS_VERSION=\"${PROJECT_VERSION}\";RSMS_SYSTEMD_ANALYZE=\"${analyze}\";RSMS_UNSHARE=\"${RSMS_UNSHARE_PROGRAM}\";RSMS_DPKG_DEB=\"${RSMS_DPKG_DEB_PROGRAM}\";RSMS_ENV=\"${RSMS_ENV_PROGRAM}\";RSMS_SH=\"${RSMS_SH_PROGRAM}\";RSMS_INSTRUMENTED_BUILD=${instrumented}")
+# The package on a clean Debian 12 root (debootstrap, cached in /var/cache/rsms/clean-root; skipped unless root).
+rsms_add_test(rsms_clean_root_tests SOURCES clean_root_test.cpp DEPS)
+add_dependencies(rsms_clean_root_tests rsms rsms_man_pages)
+find_program(RSMS_DEBOOTSTRAP_PROGRAM debootstrap PATHS /usr/sbin /sbin)
+set(debootstrap "${RSMS_DEBOOTSTRAP_PROGRAM}")
+if(NOT RSMS_DEBOOTSTRAP_PROGRAM)
+  set(debootstrap "/nonexistent/debootstrap")
+endif()
+set_source_files_properties(clean_root_test.cpp PROPERTIES COMPILE_DEFINITIONS
+  "RSMS_BUILD_DIR=\"${CMAKE_BINARY_DIR}\";RSMS_CPACK=\"${CMAKE_CPACK_COMMAND}\";RSMS_VERSION=\"${PROJECT_VERSION}\";RSMS_DEBOOTSTRAP=\"${debootstrap}\";RSMS_CLEAN_ROOT_SCRIPT=\"${CMAKE_CURRENT_SOURCE_DIR}/clean_root.sh\"")
