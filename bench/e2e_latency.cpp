@@ -447,7 +447,12 @@ struct PathResult {
   std::vector<std::int64_t> link_ns, after_read_ns;
   long long valid = -1;                  // BladeState paths: measured samples received with status VALID; -1 otherwise
   std::array<long long, 5> by_status{};  // BladeState paths: received by status (VALID .. MISSING)
-  std::string error;                     // set if the path could not run
+  // BladeState path, per camera (left, right), from the acquisition's assembler over the whole run (warm-up
+  // included): samples closed without that camera's frame, and frames that came after their sample's deadline.
+  // Every frame is written, so each frame that missed its sample must have come late; one that never came was lost
+  // by the chain itself, which a MISSING record must not hide.
+  std::array<std::uint64_t, 2> frames_never_arrived{}, frames_late{};
+  std::string error;  // set if the path could not run
 };
 
 // A pseudo-terminal in raw mode; the acquisition opens the slave by name like an RS-422 device.
@@ -640,6 +645,9 @@ PathResult run_rsms_path(const Options& o, bool estimate) {
     receiver->collect(total, 0ms);
   }
 
+  // A frame that missed its deadline is still on its way when the last record is out: time to read it, so that
+  // it is counted late rather than lost.
+  if (estimate && ready) std::this_thread::sleep_for(200ms);
   std::atomic<bool> stopped{false};
   acq->stop_triggers();
   acq->stop([&] { stopped.store(true); });
@@ -648,6 +656,13 @@ PathResult run_rsms_path(const Options& o, bool estimate) {
   guard.reset();
   io.stop();
   acquisition_thread.join();
+  if (estimate) {  // the io_context has stopped: the component's counters are read from no other thread now
+    const auto counters = acq->counters();
+    for (std::size_t cam = 0; cam < 2; ++cam) {
+      r.frames_never_arrived[cam] = counters.camera[cam].assembler.never_arrived;
+      r.frames_late[cam] = counters.camera[cam].assembler.late;
+    }
+  }
   acq.reset();
   estimation.reset();
   receiver.reset();
@@ -791,6 +806,8 @@ rsms::json::Json path_json(const PathResult& r, const Stats& s) {
   if (r.valid >= 0) {
     o["valid"] = r.valid;
     o["missing"] = r.by_status[4];
+    o["frames_never_arrived"] = {r.frames_never_arrived[0], r.frames_never_arrived[1]};
+    o["frames_late"] = {r.frames_late[0], r.frames_late[1]};
   }
   o["error"] = r.error;
   return o;
@@ -988,6 +1005,16 @@ int main(int argc, char** argv) {
     // On the virtual rig every estimate is VALID, or MISSING when a frame came too late on a loaded host (flagged
     // as such, never a wrong number); anything else is a fault of the chain.
     ok = ok && blade_path.valid + blade_path.by_status[4] == static_cast<long long>(blade_path.measured);
+    // A MISSING record is "too late" only when its frames did come, after the deadline: a frame that never came was
+    // lost by the chain.
+    for (std::size_t cam = 0; cam < 2; ++cam) {
+      if (blade_path.frames_late[cam] != blade_path.frames_never_arrived[cam]) {
+        std::fprintf(stderr, "rsms_e2e_latency: %s camera: %llu samples closed without its frame, %llu frames late\n",
+                     cam == 0 ? "left" : "right", static_cast<unsigned long long>(blade_path.frames_never_arrived[cam]),
+                     static_cast<unsigned long long>(blade_path.frames_late[cam]));
+        ok = false;
+      }
+    }
     return ok ? 0 : 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "rsms_e2e_latency: %s\n", e.what());

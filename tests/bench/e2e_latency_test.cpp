@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "tests/support/json_files.hpp"
 #include "tests/support/requirement_tag.hpp"
@@ -50,9 +51,20 @@ void check_report(const std::string& mode) {
   // reader).
   const nlohmann::json& blade = paths.at("rsms_blade_state");
   // MISSING only when a frame came too late (a loaded host: late frames are flagged, never estimated); the
-  // chain itself makes every other estimate VALID.
-  EXPECT_EQ(blade.at("valid").get<long long>() + blade.at("missing").get<long long>(), 300) << blade;
-  EXPECT_GE(blade.at("valid").get<long long>(), 150) << blade;
+  // chain itself makes every other estimate VALID. "Too late" is shown, not assumed: each camera's frames that
+  // missed their sample (every MISSING record has both) must each have come after the deadline; a frame the chain
+  // lost (never came) makes a MISSING record that a count of VALID + MISSING alone would accept.
+  const long long valid = blade.at("valid").get<long long>(), missing = blade.at("missing").get<long long>();
+  EXPECT_EQ(valid + missing, 300) << blade;
+  const auto never_arrived = blade.at("frames_never_arrived").get<std::vector<long long>>();
+  const auto late = blade.at("frames_late").get<std::vector<long long>>();
+  ASSERT_EQ(never_arrived.size(), 2u) << blade;
+  ASSERT_EQ(late.size(), 2u) << blade;
+  for (std::size_t cam = 0; cam < 2; ++cam) {
+    EXPECT_GE(never_arrived[cam], missing) << "camera " << cam << ": " << blade;
+    EXPECT_EQ(late[cam], never_arrived[cam]) << "camera " << cam << ": a frame was lost, not late: " << blade;
+  }
+  EXPECT_GE(valid, 150) << blade;
   EXPECT_GT(blade.at("read_to_reader_p50_ns").get<long long>(), 0) << blade;
   EXPECT_LE(blade.at("read_to_reader_p50_ns").get<long long>(), blade.at("read_to_reader_p99_ns").get<long long>())
       << blade;

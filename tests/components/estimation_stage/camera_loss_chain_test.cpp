@@ -11,6 +11,7 @@
 #include <boost/asio/steady_timer.hpp>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <memory>
 #include <numbers>
@@ -140,14 +141,22 @@ void run_camera_loss(int lost, bool stall) {
   EXPECT_EQ(n.invalid, 0u);
 
   // Each DEGRADED sample says which camera and why, is flagged with its larger sigma, and is right to 0.5 deg
-  // against the rotor's truth at the trigger's azimuth (as the VALID ones are).
+  // against the rotor's truth at the trigger's azimuth (LLR-EST-086, HLR-REC-002). The VALID ones are stereo
+  // samples of pattern C at 0.05 px, whose bound is 0.1 deg (LLR-EST-061; HLR-ACC-002): 0.5 deg would let a stereo
+  // regression five times the accuracy budget pass.
   double sigma_valid = 0.0, sigma_degraded = 0.0;
+  std::map<ss::SampleStatus, double> max_error;
   for (const auto& s : states) {
     if (s.status() != ss::VALID && s.status() != ss::DEGRADED) continue;
     const auto truth = rsms::simulation::blade_pose_at(o.motion, s.azimuth_deg() * std::numbers::pi / 180.0);
-    EXPECT_NEAR(s.lag_deg(), truth.lag_deg, 0.5) << s.seq_no();
-    EXPECT_NEAR(s.flap_deg(), truth.flap_deg, 0.5) << s.seq_no();
-    EXPECT_NEAR(s.pitch_deg(), truth.pitch_deg, 0.5) << s.seq_no();
+    const double bound = s.status() == ss::VALID ? 0.1 : 0.5;
+    const char* status = s.status() == ss::VALID ? "VALID " : "DEGRADED ";
+    EXPECT_NEAR(s.lag_deg(), truth.lag_deg, bound) << status << s.seq_no();
+    EXPECT_NEAR(s.flap_deg(), truth.flap_deg, bound) << status << s.seq_no();
+    EXPECT_NEAR(s.pitch_deg(), truth.pitch_deg, bound) << status << s.seq_no();
+    max_error[s.status()] =
+        std::max({max_error[s.status()], std::abs(s.lag_deg() - truth.lag_deg), std::abs(s.flap_deg() - truth.flap_deg),
+                  std::abs(s.pitch_deg() - truth.pitch_deg)});
     if (s.status() == ss::DEGRADED) {
       if (s.seq_no() >= states[first_off].seq_no() && s.seq_no() <= states[last_off].seq_no()) {
         EXPECT_EQ(
@@ -160,6 +169,8 @@ void run_camera_loss(int lost, bool stall) {
     }
   }
   EXPECT_GT(sigma_degraded, sigma_valid);
+  std::printf("max |error| over the angles: VALID %.3f deg, DEGRADED %.3f deg\n", max_error[ss::VALID],
+              max_error[ss::DEGRADED]);
 
   // One RotorHarmonics per revolution, the outage's included (a late record does not reopen its revolution).
   for (const auto& [revolution, count] : harmonics_per_revolution) EXPECT_EQ(count, 1) << "revolution " << revolution;

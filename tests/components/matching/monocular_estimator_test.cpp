@@ -140,7 +140,10 @@ TEST(MonocularEstimator, AgreesWithOpenCvSolvePnPOnTheSamePixels) {
 
 // The measurement of docs/monocular-mode.md: max |error| per angle and camera over Table 3 and trimmed flight at
 // the rig's 0.05 px, and the ratio of the monocular sigma to the stereo one. Whatever comes out DEGRADED is
-// within 0.5 deg on every angle (HLR-REC-002); what could not be is INVALID.
+// within 0.5 deg on every angle (HLR-REC-002); what could not be is INVALID. At 0.05 px every one of these poses
+// reaches 0.5 deg monocularly with a wide margin (docs/monocular-mode.md), so every sample must come out DEGRADED:
+// an INVALID one is a sample of the lost camera's outage thrown away (HLR-FLT-001), and a check of the DEGRADED
+// samples alone would pass when the estimator made them all INVALID.
 TEST(MonocularEstimator, FiveHundredthsOfAPixelNoDegradedSampleIsOffByMoreThanHalfADegree) {
   RSMS_VERIFIES("LLR-EST-081", "LLR-EST-082", "HLR-ACC-001", "HLR-REC-002");
   Rig rig;
@@ -179,6 +182,7 @@ TEST(MonocularEstimator, FiveHundredthsOfAPixelNoDegradedSampleIsOffByMoreThanHa
           }
         }
       }
+      EXPECT_EQ(degraded, total) << to_string(side) << (set == 0 ? ", Table 3" : ", trimmed flight");
       std::printf(
           "%s camera, %s: %d/%d DEGRADED, %d INVALID; max |error| lag %.3f flap %.3f pitch %.3f deg; "
           "sigma mono/stereo lag %.1f..%.1f flap %.1f..%.1f pitch %.1f..%.1f\n",
@@ -218,7 +222,9 @@ TEST(MonocularEstimator, SigmaMatchesMonteCarloScatter) {
 }
 
 // Noisier images than the assumed 0.05 px: the sigma follows the noise the fit shows, the sigma gate and the
-// reprojection gate take over, and no DEGRADED sample is ever off by more than 0.5 deg.
+// reprojection gate take over, and no DEGRADED sample is ever off by more than 0.5 deg. The bound must be shown on
+// samples that exist: up to 0.2 px some of them stay DEGRADED (docs/monocular-mode.md: 340, 103 and 21 of 400 at
+// 0.10, 0.15 and 0.20 px), so none there would be the gates throwing away what they should pass.
 TEST(MonocularEstimator, NoisierImagesAreGatedNeverWrong) {
   RSMS_VERIFIES("LLR-EST-083", "HLR-REC-002");
   Rig rig;
@@ -247,6 +253,9 @@ TEST(MonocularEstimator, NoisierImagesAreGatedNeverWrong) {
       }
     }
     std::printf("noise %.2f px: %d/%d DEGRADED, worst |error| %.3f deg\n", noise, degraded, total, worst);
+    if (noise <= 0.2) {
+      EXPECT_GT(degraded, 0) << noise << " px";
+    }
   }
 }
 
@@ -286,6 +295,8 @@ TEST(MonocularEstimator, WrongBlobsAreInvalidOrHarmless) {
   }
   std::printf("displaced blob: %d INVALID, %d DEGRADED (worst |error| %.3f deg)\n", invalid, degraded, worst);
   EXPECT_GT(invalid, 0);
+  EXPECT_GT(degraded, 0) << "a displaced blob of 0.1 px must not make every sample INVALID: the bound above then "
+                            "holds on nothing";
   for (auto fault : {sim::BlobFault::kSpurious, sim::BlobFault::kMissing}) {
     int fault_invalid = 0;
     for (const auto& p : sim::table3_poses()) {
