@@ -341,7 +341,7 @@ def main(argv):
         f = camp / "fault-campaign.json"
         # A failing campaign fails the package: through HLR-FLT-001's evidence when it wrote its report (the
         # report says which fault and why), and as a step of its own when it did not.
-        campaign_code = step(log, "fault campaign", [rsms, "campaign", "--report", f], check=False)
+        campaign_code = step(log, "fault campaign", [rsms, "campaign", "--json", f], check=False)
         if f.is_file():
             fault_args = ["--fault-campaign", f]
 

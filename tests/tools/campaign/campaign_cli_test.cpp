@@ -48,7 +48,7 @@ CampaignRun run_campaign(const std::string& tag, const std::string& plan_yaml, c
   const std::string plan = "/tmp/rsms-campaign-" + tag + "-" + id + ".yaml";
   const std::string report_path = "/tmp/rsms-campaign-" + tag + "-" + id + ".json";
   rsms::test::write_text_file(plan, plan_yaml);
-  std::vector<std::string> args{"campaign", "--faults", plan, "--duration", duration_s, "--report", report_path};
+  std::vector<std::string> args{"campaign", "--faults", plan, "--duration", duration_s, "--json", report_path};
   args.insert(args.end(), extra.begin(), extra.end());
   CampaignRun r{rsms::test::run_process(RSMS_CLI_PATH, args), "", nullptr};
   std::remove(plan.c_str());
@@ -259,7 +259,7 @@ faults:
                                           (optional ? "true" : "false") + "}\n");
     std::remove(report_path.c_str());
     std::vector<std::string> args = as_user;
-    args.insert(args.end(), {RSMS_CLI_PATH, "campaign", "--faults", plan, "--duration", "4.5", "--report", report_path,
+    args.insert(args.end(), {RSMS_CLI_PATH, "campaign", "--faults", plan, "--duration", "4.5", "--json", report_path,
                              "--quiet", "--domain", std::to_string(60 + (getpid() + (optional ? 23 : 37)) % 150),
                              "--partition", "rsms-campaign-" + tag + "-" + id});
     const std::string program = args.front();
