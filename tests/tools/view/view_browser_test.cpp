@@ -109,7 +109,11 @@ TEST(ViewBrowser, ThePageDrawsLiveDataWithoutErrorsAndShowsTheBannerWhenThePubli
   ASSERT_TRUE(std::filesystem::exists(RSMS_CHROMIUM)) << RSMS_CHROMIUM << " is not installed (scripts/setup.sh)";
   auto view = rsms::test::start_view({"--duration", "90"});
   ASSERT_NE(view.port, 0);
-  auto run = rsms::test::start_run({"--duration", "14"});
+  // Cameras that drop 5 % of their frames: DEGRADED samples (one camera) and the odd MISSING one (both), so that
+  // the page has marks and gaps to draw.
+  const std::string config = "/tmp/rsms-view-browser-" + rsms::test::view_test_partition() + ".yaml";
+  std::ofstream(config) << "%YAML:1.0\n---\ndrop_rate: 0.05\n";
+  auto run = rsms::test::start_run({"--duration", "14", "--config", config});
   const std::string profile = "/tmp/rsms-view-chromium-" + rsms::test::view_test_partition();
   // Loopback only: the DevTools endpoint is on 127.0.0.1, the page is rsms view's on 127.0.0.1.
   rsms::test::ChildProcess chromium(RSMS_CHROMIUM, {"--headless", "--no-sandbox", "--disable-gpu", "--no-first-run",
@@ -146,7 +150,8 @@ TEST(ViewBrowser, ThePageDrawsLiveDataWithoutErrorsAndShowsTheBannerWhenThePubli
   ASSERT_FALSE(state.is_null());
   EXPECT_TRUE(state.at("connected").get<bool>()) << state.dump();
   EXPECT_GT(state.at("points").get<int>(), 140) << state.dump();
-  EXPECT_GT(state.at("byStatus").at("VALID").get<int>(), 100) << state.dump();  // a few may be MISSING or DEGRADED
+  EXPECT_GT(state.at("byStatus").at("VALID").get<int>(), 100) << state.dump();   // a few may be MISSING or DEGRADED
+  EXPECT_GT(state.at("byStatus").at("DEGRADED").get<int>(), 0) << state.dump();  // marked on the strip chart
   EXPECT_GE(state.at("harmonics").get<int>(), 5) << state.dump();
   EXPECT_GT(state.at("strip").get<int>(), 0) << state.dump();
   EXPECT_GT(state.at("azimuth").get<int>(), 0) << state.dump();
@@ -179,4 +184,5 @@ TEST(ViewBrowser, ThePageDrawsLiveDataWithoutErrorsAndShowsTheBannerWhenThePubli
   devtools.call("Browser.close");
   chromium.wait(20);
   std::filesystem::remove_all(profile);
+  std::filesystem::remove(config);
 }
