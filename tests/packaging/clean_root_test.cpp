@@ -33,6 +33,8 @@ double stamp(const std::string& text, const std::string& key) {
 TEST(Package, InstallsWithAptOnACleanDebian12RootAndRunsFromTheInstalledFiles) {
   RSMS_VERIFIES("LLR-PKG-008", "HLR-DEP-004");
   if (geteuid() != 0) GTEST_SKIP() << "debootstrap, mount and chroot need root";
+  // The delivered build is packaged, not a sanitizer or coverage build (whose package would pull in their runtimes).
+  if (RSMS_INSTRUMENTED_BUILD) GTEST_SKIP() << "an instrumented build is not packaged for a clean root";
   if (!fs::exists(RSMS_DEBOOTSTRAP)) GTEST_SKIP() << "debootstrap is not installed";
   const char* env = std::getenv("RSMS_CLEAN_ROOT_CACHE");
   const std::string cache = env != nullptr && *env != '\0' ? env : "/var/cache/rsms/clean-root";

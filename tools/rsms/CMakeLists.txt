@@ -28,9 +28,6 @@ target_sources(rsms PRIVATE dds_options.cpp)  # --domain, --partition, --secure 
 target_sources(rsms PRIVATE realtime_option.cpp)  # --realtime of the airborne commands
 target_sources(rsms PRIVATE cmd_campaign.cpp)  # campaign: the fault campaign on the virtual rig
 target_link_libraries(rsms PRIVATE rsms_campaign)
-# The default plan is looked up beside the executable (no source path compiled in). Kept as a macro until
-# cmd_campaign.cpp, being restructured, names default_fault_plan_path() itself (its working copy does).
-target_compile_definitions(rsms PRIVATE "RSMS_DEFAULT_FAULTS=rsms::simulation::default_fault_plan_path()")
 install(TARGETS rsms RUNTIME DESTINATION bin)  # the data it reads: share/rsms/ (platform/runtime/data_paths.hpp)
 target_sources(rsms PRIVATE cmd_view.cpp)  # view: the live view in a browser (tools/view)
 target_link_libraries(rsms PRIVATE rsms_view)
