@@ -28,6 +28,11 @@ set(checker ${PROJECT_SOURCE_DIR}/certification/tools/check_requirements.py)
 add_test(NAME requirements.results_cleared COMMAND ${CMAKE_COMMAND} -E rm -rf ${RSMS_TEST_RESULTS_DIR})
 set_tests_properties(requirements.results_cleared PROPERTIES FIXTURES_SETUP rsms_results)
 add_test(NAME requirements.sources_and_data COMMAND ${Python3_EXECUTABLE} ${checker} --root ${PROJECT_SOURCE_DIR})
+# A tag claims no more than its test asserts: a test of a looser angle bound than its requirement's fails the run
+# (LLR-CERT-015; the candidates it lists for review: certification/tools/check_tag_claims.py without --quiet).
+add_test(NAME requirements.tag_claims
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/certification/tools/check_tag_claims.py
+                 --root ${PROJECT_SOURCE_DIR} --quiet)
 add_test(NAME requirements.recorded_in_results
          COMMAND ${Python3_EXECUTABLE} ${checker} --root ${PROJECT_SOURCE_DIR} --results ${RSMS_TEST_RESULTS_DIR} --quiet)
 set_tests_properties(requirements.recorded_in_results PROPERTIES FIXTURES_CLEANUP rsms_results)

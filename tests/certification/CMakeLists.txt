@@ -3,13 +3,14 @@ add_executable(rsms_tag_probe tag_probe.cpp)
 target_link_libraries(rsms_tag_probe PRIVATE rsms_test_support GTest::gtest_main rsms_project_options)
 
 rsms_add_test(rsms_certification_tests SOURCES requirement_tag_test.cpp requirement_checker_test.cpp
-              trace_tool_test.cpp mcdc_only_test.cpp DEPS)
+              trace_tool_test.cpp mcdc_only_test.cpp tag_claims_test.cpp DEPS)
 add_dependencies(rsms_certification_tests rsms_tag_probe)
 target_compile_definitions(rsms_certification_tests PRIVATE
   RSMS_TAG_PROBE_PATH="$<TARGET_FILE:rsms_tag_probe>"
   RSMS_CHECKER_PATH="${PROJECT_SOURCE_DIR}/certification/tools/check_requirements.py"
   RSMS_TRACE_TOOL_PATH="${PROJECT_SOURCE_DIR}/certification/tools/trace_matrix.py"
   RSMS_MAKE_PACKAGE_PATH="${PROJECT_SOURCE_DIR}/certification/tools/make_package.py"
+  RSMS_TAG_CLAIMS_PATH="${PROJECT_SOURCE_DIR}/certification/tools/check_tag_claims.py"
   RSMS_PYTHON="${Python3_EXECUTABLE}")
 
 # The figure checker (check_figures.py): on small trees, each a git repository, and on the real tree.
