@@ -157,6 +157,29 @@ void check_budget(const DeploymentConfig& c, const LinkSettings& link, const Lin
   throw ConfigError(c.path, link.name + ".baud", "cannot carry the link budget", std::to_string(link.baud), bound);
 }
 
+// What the acquisition component can carry (deployment_links.hpp): one kind of link and one baud rate for a blade's
+// two cameras, and no sender filter on a camera's UDP link (its UdpLink takes any sender), so a peer there would be
+// a key that is silently not enforced.
+void check_camera_pair(const DeploymentConfig& c, const BladeSettings& b) {
+  if (b.right.kind != b.left.kind) {
+    throw ConfigError(c.path, b.right.name + ".link", "differs from " + b.left.name + ".link",
+                      b.right.kind == LinkKind::serial ? "serial" : "udp",
+                      std::string(b.left.kind == LinkKind::serial ? "serial" : "udp") +
+                          ": the acquisition reads a blade's two cameras on one kind of link");
+  }
+  if (b.left.kind == LinkKind::serial && b.right.baud != b.left.baud) {
+    throw ConfigError(c.path, b.right.name + ".baud", "differs from " + b.left.name + ".baud",
+                      std::to_string(b.right.baud),
+                      std::to_string(b.left.baud) + ": the acquisition reads a blade's two cameras at one baud rate");
+  }
+  for (const LinkSettings* l : {&b.left, &b.right}) {
+    if (!l->peer.empty()) {
+      throw ConfigError(c.path, l->name + ".peer", "is not enforced on a camera link yet", l->peer,
+                        "empty (only the trigger link filters its sender)");
+    }
+  }
+}
+
 void check_unique(const DeploymentConfig& c) {
   std::map<std::string, std::string> used;  // device or "address:port" -> the link that has it
   std::vector<const LinkSettings*> links{&c.trigger};
@@ -263,6 +286,7 @@ DeploymentConfig load_deployment(const std::string& path, DeploymentChecks check
   }
   c.health = health::load_health_config(file, config::section(file, file.root(), "health", false));
 
+  for (const auto& b : c.blades) check_camera_pair(c, b);
   check_unique(c);
   check_budget(c, c.trigger, trigger_link_load(c.max_trigger_rate_hz(), c.trigger.baud));
   for (const auto& b : c.blades) {

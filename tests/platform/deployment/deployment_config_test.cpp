@@ -174,7 +174,7 @@ TEST(DeploymentConfig, DefaultsComeFromTheTablesAndTheDevicesOpen) {
 }
 
 TEST(DeploymentConfig, EveryMistakeIsRefusedNamingTheFileKeyValueAndBound) {
-  RSMS_VERIFIES("LLR-DEP-004", "HLR-DEP-001", "HLR-CFG-001");
+  RSMS_VERIFIES("LLR-DEP-004", "LLR-DEP-008", "HLR-DEP-001", "HLR-CFG-001");
   Installation inst;
   const auto error = [&](const std::string& text) { return inst.error(text, {.files = false, .devices = false}); };
   EXPECT_EQ(error(Installation::body("rol: all\n")),
@@ -204,6 +204,12 @@ TEST(DeploymentConfig, EveryMistakeIsRefusedNamingTheFileKeyValueAndBound) {
   EXPECT_EQ(error(Installation::body("", "  link: serial\n      device: ttyRIGHT\n")),
             "blades[0].right.device is used by two links (" + (inst.dir / "ttyRIGHT").string() +
                 ", expected not the same as blades[0].left)");
+  EXPECT_EQ(error(Installation::body("", "  link: udp\n      port: 5000\n")),
+            "blades[0].right.link differs from blades[0].left.link (serial, expected udp: the acquisition reads a "
+            "blade's two cameras on one kind of link)");
+  EXPECT_EQ(error(Installation::body("", "  link: serial\n      device: ttyLEFT\n      baud: 230400\n")),
+            "blades[0].right.baud differs from blades[0].left.baud (115200, expected 230400: the acquisition reads a "
+            "blade's two cameras at one baud rate)");
   EXPECT_EQ(error(Installation::body("", "  linc: serial\n")),
             "blades[0].left.linc is not a link key (expected one of link, device, baud, bind_address, port, peer)");
   EXPECT_EQ(error("%YAML:1.0\ntrigger:\n  device: ttyTRIGGER\n"),
