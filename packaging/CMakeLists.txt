@@ -49,5 +49,8 @@ set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_DESCRIPTION "The rsms command (ground tools and the airborne roles), its QoS profiles, \
 configurations and fault plans (/usr/share/rsms), man pages, documentation and the systemd units of the flight \
 computer (rsms.target).")
+# Maintainer scripts: systemd reloads its units on install and removal (nothing is enabled or started).
+set(CPACK_DEBIAN_PACKAGE_CONTROL_EXTRA ${CMAKE_CURRENT_SOURCE_DIR}/debian/postinst ${CMAKE_CURRENT_SOURCE_DIR}/debian/postrm)
+set(CPACK_DEBIAN_PACKAGE_CONTROL_STRICT_PERMISSION ON)  # the scripts 0755 in the package whatever the checkout's modes
 set(CPACK_DEBIAN_PACKAGE_SUGGESTS "openssl")  # share/rsms/dds/security/make_test_pki.sh makes a test PKI with it
 include(CPack)

@@ -258,6 +258,9 @@ TEST(Package, TheDebIsNamedForItsVersionWithItsDependenciesAndEveryInstalledFile
   const auto info = run_process(RSMS_DPKG_DEB, {"-I", deb.string()});
   EXPECT_EQ(info.exit_code, 0) << info.output;
   EXPECT_TRUE(contains(info.output, "Installed-Size:")) << info.output;
+  // The maintainer scripts that make systemd read the units (nothing enabled or started).
+  EXPECT_TRUE(std::regex_search(info.output, std::regex(" postinst +#!/bin/sh"))) << info.output;
+  EXPECT_TRUE(std::regex_search(info.output, std::regex(" postrm +#!/bin/sh"))) << info.output;
 
   // Every file `cmake --install` puts in a prefix is in the package under /usr.
   const auto listing = run_process(RSMS_DPKG_DEB, {"-c", deb.string()});
