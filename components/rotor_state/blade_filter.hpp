@@ -22,7 +22,8 @@
 
 namespace rsms::rotor_state {
 
-// The sample-status scheme of BladeState (idl/BladeState.idl), in the core's own words.
+// The sample-status scheme of BladeState (idl/BladeState.idl), in the core's own words and in its order (the
+// rotor-state stage casts one to the other).
 enum class SampleStatus { kValid, kRecovered, kDegraded, kInvalid, kMissing };
 
 // VALID, RECOVERED and DEGRADED carry angles that may be used.

@@ -38,6 +38,11 @@ constexpr std::array kParameters{
               true},
     Parameter{"reacquire_sigma", "deg", 2.0, 0.01, 30.0,
               "1-sigma added to every coefficient when the filter reacquires"},
+    Parameter{"max_usable_sigma", "deg", 0.125, 0.001, 10.0,
+              "a RotorState whose x_0, x_1c or x_1s of any angle has a larger 1-sigma is INVALID (0.125: 4 sigma "
+              "within the 0.5 deg accuracy requirement)"},
+    Parameter{"max_coast", "s", 1.0, 0.001, 60.0,
+              "a RotorState whose filter has taken no sample for longer is INVALID, whatever its sigma"},
 };
 
 }  // namespace
@@ -45,6 +50,15 @@ constexpr std::array kParameters{
 std::span<const Parameter> rotor_state_parameters() { return kParameters; }
 
 RotorStateConfig::RotorStateConfig() : values_(kParameters, config::ParameterWording{"is not a rotor-state parameter"}) {}
+
+RotorStateStageOptions RotorStateConfig::stage_options(int blade_count, std::uint16_t blade_id) const {
+  RotorStateStageOptions o;
+  o.blade_count = blade_count;
+  o.blade_id = blade_id;
+  o.max_usable_sigma_deg = get("max_usable_sigma");
+  o.max_coast_s = get("max_coast");
+  return o;
+}
 
 BladeFilterParameters RotorStateConfig::filter_parameters() const {
   BladeFilterParameters p;

@@ -4,11 +4,13 @@
 // (a test keeps the docs equal to the table). A file names only the keys it changes; an unknown key or a value out
 // of bounds refuses the start with the file, key, value and bound (HLR-CFG-001). The defaults are the table's: the
 // initialisers of BladeFilterParameters are not.
+#include <cstdint>
 #include <span>
 #include <string>
 #include <string_view>
 
 #include "components/rotor_state/blade_filter.hpp"
+#include "components/rotor_state/rotor_state_stage.hpp"
 #include "platform/config/parameter_table.hpp"
 
 namespace rsms::rotor_state {
@@ -23,6 +25,8 @@ class RotorStateConfig {
   const config::ParameterValues& values() const noexcept { return values_; }
   // The blade filter's parameters these values select.
   BladeFilterParameters filter_parameters() const;
+  // The stage's options: the status thresholds from the table, the rotor's blade count and the measured blade.
+  RotorStateStageOptions stage_options(int blade_count, std::uint16_t blade_id) const;
 
  private:
   friend RotorStateConfig load_rotor_state_config(const std::string& path);

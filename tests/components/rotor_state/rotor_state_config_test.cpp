@@ -48,12 +48,18 @@ TEST(RotorStateConfig, DefaultsAndAFileOnTopOfThemSelectTheFilterParameters) {
   EXPECT_EQ(p.process_noise_deg2_s3[rsms::rotor_state::kFlap], 0.01);  // not in the file: the default
   EXPECT_EQ(p.model_sigma_deg[rsms::rotor_state::kFlap], 0.02);
   EXPECT_EQ(p.reacquire_samples, 4);
+  const auto stage = config.stage_options(4, 3);
+  EXPECT_EQ(stage.blade_count, 4);
+  EXPECT_EQ(stage.blade_id, 3);
+  EXPECT_EQ(stage.max_usable_sigma_deg, 0.125);
+  EXPECT_EQ(stage.max_coast_s, 1.0);
   // What the table allows the filter takes (the table's bounds are inside the filter's own checks).
   for (const auto& q : rsms::rotor_state::rotor_state_parameters()) {
     for (const double v : {q.min, q.max}) {
       rsms::rotor_state::RotorStateConfig c;
       c.set(q.key, v, "test");
-      EXPECT_NO_THROW(rsms::rotor_state::BladeFilter{c.filter_parameters()}) << q.key << " = " << v;
+      EXPECT_NO_THROW(rsms::rotor_state::RotorStateStage(c.filter_parameters(), c.stage_options(5, 0)))
+          << q.key << " = " << v;
     }
   }
 }
