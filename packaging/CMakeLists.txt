@@ -6,7 +6,9 @@
 find_program(RSMS_HELP2MAN help2man REQUIRED)  # scripts/setup.sh installs it
 set(RSMS_MAN_DIR ${CMAKE_BINARY_DIR}/man/man1)
 add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/man/man_pages.stamp
-  COMMAND ${CMAKE_COMMAND} -DRSMS=$<TARGET_FILE:rsms> -DHELP2MAN=${RSMS_HELP2MAN} -DOUT=${RSMS_MAN_DIR}
+  # detect_leaks=0: in the sanitizer build a leak report at the exit of `rsms CMD --help` is not a man page's concern.
+  COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0
+          ${CMAKE_COMMAND} -DRSMS=$<TARGET_FILE:rsms> -DHELP2MAN=${RSMS_HELP2MAN} -DOUT=${RSMS_MAN_DIR}
           -DSTAMP=${CMAKE_BINARY_DIR}/man/man_pages.stamp -P ${CMAKE_CURRENT_SOURCE_DIR}/man_pages.cmake
   DEPENDS rsms ${CMAKE_CURRENT_SOURCE_DIR}/man_pages.cmake
   COMMENT "Man pages of rsms from its --help (help2man)" VERBATIM)
