@@ -33,6 +33,7 @@ struct ViewSample {
   double azimuth_deg = 0;
   double lag_deg = 0, flap_deg = 0, pitch_deg = 0;
   SampleStatus status = rsms::sample_status::VALID;
+  std::int64_t received_wall_ns = 0;  // when the view received it (UTC, ns; 0: unknown): the page's delay figure
 };
 
 // One point of a strip chart: a sample passed through, a bucket's minimum or maximum, or a gap (angles NaN).

@@ -58,7 +58,8 @@ Json point_json(const ViewPoint& p) {
               {"flap", angle_or_null(s.flap_deg)},
               {"pitch", angle_or_null(s.pitch_deg)},
               {"status", rsms::dds::to_string(s.status)},
-              {"n", p.represents}};
+              {"n", p.represents},
+              {"rx_ms", static_cast<double>(s.received_wall_ns) * 1e-6}};
 }
 
 // An angle's harmonics: null coefficients when the revolution is not determined (never unusable numbers).
@@ -73,7 +74,7 @@ Json angle_json(const rsms::AngleHarmonics& a, bool determined) {
 
 ViewModel::ViewModel(ViewModelOptions options) : options_(options) {}
 
-void ViewModel::on_blade_state(const rsms::BladeState& s) {
+void ViewModel::on_blade_state(const rsms::BladeState& s, std::int64_t received_wall_ns) {
   counts_.add(s.status());
   BladeEntry& blade = blades_[s.blade_id()];
   blade.counts.add(s.status());
@@ -85,7 +86,7 @@ void ViewModel::on_blade_state(const rsms::BladeState& s) {
     return;
   }
   pending_[s.blade_id()].push_back(ViewSample{s.blade_id(), s.trigger_time_ns(), s.revolution(), s.azimuth_deg(),
-                                              s.lag_deg(), s.flap_deg(), s.pitch_deg(), s.status()});
+                                              s.lag_deg(), s.flap_deg(), s.pitch_deg(), s.status(), received_wall_ns});
   ++pending_size_;
 }
 

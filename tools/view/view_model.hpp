@@ -43,7 +43,9 @@ class ViewModel {
  public:
   explicit ViewModel(ViewModelOptions options = {});
 
-  void on_blade_state(const rsms::BladeState& state);
+  // `received_wall_ns`: UTC when the DDS reader received it (0: unknown), sent with its point so that the page
+  // measures the delay from reception to its point on the page.
+  void on_blade_state(const rsms::BladeState& state, std::int64_t received_wall_ns = 0);
   void on_harmonics(const rsms::RotorHarmonics& harmonics);
   // `now_wall_ns`: UTC now, ns since 1970: the time a level or reason changed, as the page shows it.
   void on_health(const rsms::HealthStatus& health, std::int64_t now_wall_ns);

@@ -32,8 +32,13 @@ ViewService::ViewService(platform::Runtime& runtime, dds::DdsParticipant& partic
   auto on_event = [this](const dds::BusEvent& e) { on_strand([this, e] { model_.on_bus_event(e); }); };
   states_ = std::make_unique<dds::TypedReader<BladeStatePubSubType>>(
       participant, dds::kBladeStateTopic,
-      dds::TypedReader<BladeStatePubSubType>::Handlers{
-          [this](BladeState&& s) { on_strand([this, s = std::move(s)] { model_.on_blade_state(s); }); }, on_event});
+      dds::TypedReader<BladeStatePubSubType>::Handlers{[this](BladeState&& s) {
+                                                         const std::int64_t received = wall_now_ns();
+                                                         on_strand([this, s = std::move(s), received] {
+                                                           model_.on_blade_state(s, received);
+                                                         });
+                                                       },
+                                                       on_event});
   harmonics_ = std::make_unique<dds::TypedReader<RotorHarmonicsPubSubType>>(
       participant, dds::kRotorHarmonicsTopic,
       dds::TypedReader<RotorHarmonicsPubSubType>::Handlers{

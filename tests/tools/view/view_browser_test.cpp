@@ -161,6 +161,12 @@ TEST(ViewBrowser, ThePageDrawsLiveDataWithoutErrorsAndShowsTheBannerWhenThePubli
   EXPECT_EQ(state.at("bus"), "live") << state.dump();
   EXPECT_FALSE(state.at("bannerShown").get<bool>()) << state.dump();
   screenshot(devtools, "view-live.png");
+  // The page's own measure of the delay from the view's reception of a sample to its point on the page (printed
+  // for the record: a figure of this machine, not a bound; the budget is measured, not asserted here).
+  const json latency = devtools.evaluate("JSON.stringify(rsmsView.latencySummary())");
+  ASSERT_FALSE(latency.is_null());
+  EXPECT_GT(latency.at("drawn").at("n").get<int>(), 100) << latency.dump();
+  std::cout << "delay reception -> page (ms): " << latency.dump() << std::endl;
 
   // The publisher stops: the banner says so.
   const auto run_result = run->wait(30);

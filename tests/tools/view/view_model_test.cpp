@@ -105,7 +105,7 @@ TEST(ViewModel, TheSessionPanelHasIdentityRpmTriggerRateAndCountsByStatus) {
   // Blade 0 at 35 Hz (every 28.57 ms... here 28 ms), three statuses; blade 1 one sample.
   for (int i = 0; i < 10; ++i)
     model.on_blade_state(state(0, i * 28, i == 3 ? ss::MISSING : (i == 5 ? ss::RECOVERED : ss::VALID)));
-  model.on_blade_state(state(1, 5, ss::DEGRADED));
+  model.on_blade_state(state(1, 5, ss::DEGRADED), kWall);  // received at kWall: the page's delay is from there
   rsms::RotorHarmonics h;
   h.blade_id(0);
   h.revolution(7);
@@ -145,6 +145,8 @@ TEST(ViewModel, TheSessionPanelHasIdentityRpmTriggerRateAndCountsByStatus) {
   EXPECT_TRUE(points[3].at("flap").is_null());
   EXPECT_EQ(points[5].at("status"), "RECOVERED");
   EXPECT_EQ(points[5].at("flap"), 4.0);
+  EXPECT_EQ(points[10].at("blade"), 1);
+  EXPECT_DOUBLE_EQ(points[10].at("rx_ms").get<double>(), static_cast<double>(kWall) * 1e-6);
   // Taken once: the next update has no points and no harmonics, the panels remain.
   const auto next = model.take_update(2s, kWall);
   EXPECT_TRUE(next.at("points").empty());

@@ -8,7 +8,7 @@
   const STATUSES = ['VALID', 'RECOVERED', 'DEGRADED', 'INVALID', 'MISSING'];
   const MAX_POINTS_PER_BLADE = 50000;  // bounded memory whatever the window and rate
   const MAX_HARMONICS_PER_BLADE = 600;
-  const REDRAW_MS = 250;               // charts are redrawn at most 4 times a second
+  const REDRAW_MS = 200;               // charts are redrawn at most 5 times a second
   const STALE_MS = 2000;               // no message for this long: the page says so
 
   const state = {
@@ -34,11 +34,28 @@
     windowSeconds: 30,
     azimuthAngle: 'flap',
     revolutionsOverlaid: 5,
+    // Delay from the view's reception of a sample (rx_ms, its UTC clock; the same clock as Date.now() on one
+    // machine) to its message here and to the redraw that put its point on the page, ms (the last 10000 each).
+    latency: {receivedMs: [], drawnMs: []},
+    latencySummary: () => ({received: summary(state.latency.receivedMs), drawn: summary(state.latency.drawnMs)}),
   };
   window.rsmsView = state;
   window.addEventListener('error', (e) => state.errors.push(String(e.message)));
 
   const charts = {};  // blade id -> {strip, azimuth, harmonics, statuses}
+  const MAX_LATENCIES = 10000;
+  let undrawn = [];  // rx_ms of the points received since the last redraw
+
+  function keep(list, value) {
+    list.push(value);
+    if (list.length > MAX_LATENCIES) list.splice(0, list.length - MAX_LATENCIES);
+  }
+  function summary(list) {
+    if (list.length === 0) return {n: 0, p50: null, p99: null, max: null};
+    const sorted = [...list].sort((a, b) => a - b);
+    const at = (q) => sorted[Math.min(sorted.length - 1, Math.floor(q * sorted.length))];
+    return {n: sorted.length, p50: at(0.5), p99: at(0.99), max: sorted[sorted.length - 1]};
+  }
 
   function blade(id) {
     if (!state.blades[id]) state.blades[id] = {points: [], harmonics: []};
@@ -60,7 +77,12 @@
       state.server = m.server;
       state.decimation = {bucket_ms: m.server.bucket_ms, push_period_ms: m.server.push_period_ms};
     }
+    const now = Date.now();
     for (const p of m.points) {
+      if (p.rx_ms > 0) {
+        keep(state.latency.receivedMs, now - p.rx_ms);
+        undrawn.push(p.rx_ms);
+      }
       blade(p.blade).points.push(p);
       state.pointsReceived += 1;
       state.pointsByStatus[p.status] = (state.pointsByStatus[p.status] || 0) + 1;
@@ -88,13 +110,17 @@
     }
   }
 
+  // A message is drawn at once unless the last redraw was less than REDRAW_MS ago: then with the next one, so
+  // that a busy machine draws less often rather than falling behind.
   let redrawTimer = null;
+  let lastRedraw = 0;
   function scheduleRedraw() {
     if (redrawTimer !== null) return;
     redrawTimer = setTimeout(() => {
       redrawTimer = null;
+      lastRedraw = Date.now();
       redraw();
-    }, REDRAW_MS);
+    }, Math.max(0, lastRedraw + REDRAW_MS - Date.now()));
   }
 
   function text(node, value) {
@@ -257,6 +283,9 @@
     drawPanels();
     for (const [id, b] of Object.entries(state.blades)) drawBlade(id, b);
     state.redraws += 1;
+    const drawn = Date.now();  // dygraphs draws synchronously: the points are on the canvas now
+    for (const rx of undrawn) keep(state.latency.drawnMs, drawn - rx);
+    undrawn = [];
   }
 
   function connect() {
