@@ -300,7 +300,7 @@ DeploymentConfig load_deployment(const std::string& path, DeploymentChecks check
 }
 
 std::string describe(const DeploymentConfig& c) {
-  char line[320];
+  char line[4096];  // two paths of at most kMaxParameterTextBytes each, and the numbers
   std::string out;
   std::snprintf(line, sizeof line, "%s: role %s, %d/rev up to %g rpm (%.4g Hz), frames of up to %d blobs\n",
                 c.path.c_str(), std::string(to_string(c.role)).c_str(), c.triggers_per_rev, c.max_rpm,
@@ -308,8 +308,9 @@ std::string describe(const DeploymentConfig& c) {
   out += line;
   const auto link_line = [&](const LinkSettings& l, const LinkLoad& load) {
     if (l.kind == LinkKind::serial) {
-      std::snprintf(line, sizeof line, "  %-16s serial %s %u baud 8N1: %s, %.1f %% of the line\n", l.name.c_str(),
-                    l.device.c_str(), l.baud, describe(load).c_str(), 100.0 * load.load_fraction());
+      std::snprintf(line, sizeof line, "  %-16s serial %s %u baud 8N1: %s, %.1f %% of the line (full at %.1f Hz)\n",
+                    l.name.c_str(), l.device.c_str(), l.baud, describe(load).c_str(), 100.0 * load.load_fraction(),
+                    saturation_rate_hz(load.frame_bytes, l.baud));
     } else {
       std::snprintf(line, sizeof line, "  %-16s udp %s:%u from %s\n", l.name.c_str(), l.bind_address.c_str(),
                     static_cast<unsigned>(l.port), l.peer.empty() ? "any sender" : l.peer.c_str());

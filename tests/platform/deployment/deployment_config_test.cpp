@@ -170,7 +170,9 @@ TEST(DeploymentConfig, DefaultsComeFromTheTablesAndTheDevicesOpen) {
                       "25-byte frames x 10 bits x 35 Hz = 8750 bit/s, 7.6 % of the line"),
             std::string::npos)
       << text;
-  EXPECT_NE(text.find("61-byte frames x 10 bits x 35 Hz = 21350 bit/s, 18.5 % of the line"), std::string::npos) << text;
+  EXPECT_NE(text.find("61-byte frames x 10 bits x 35 Hz = 21350 bit/s, 18.5 % of the line (full at 188.9 Hz)"),
+            std::string::npos)
+      << text;
 }
 
 TEST(DeploymentConfig, EveryMistakeIsRefusedNamingTheFileKeyValueAndBound) {
