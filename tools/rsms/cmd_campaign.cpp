@@ -228,6 +228,51 @@ void print_start(const CampaignOptions& o, const CampaignLayout& layout, const c
   std::cout << std::flush;
 }
 
+// Where a fault acts: the rig's cameras and 1/rev pulses, the estimation processes, the lab's links.
+struct FaultTargets {
+  tools::SimulatedAcquisition& rig;
+  campaign::EstimationProcesses* processes;               // with estimation processes, else null
+  netlab::NetnsLab* lab;                                  // with the network lab, else null
+  const tools::SimulatedAcquisitionOptions& rig_options;  // the rates a lifted fault returns to
+  bool backup_needed;                                     // a backup estimation is restarted with the primary
+};
+
+// Switches `f` on or off where it acts. Blob-level and speed faults follow the plan by time inside the rig.
+void switch_fault(const simulation::Fault& f, bool on, const FaultTargets& t) {
+  auto& cam = t.rig.camera(f.camera);
+  switch (f.kind) {
+    case FaultKind::kCameraStall:
+      cam.stall(on);
+      break;
+    case FaultKind::kCameraUnplug:
+      if (on) cam.unplug(std::chrono::nanoseconds(static_cast<std::int64_t>(f.duration_s * 1e9)));
+      break;
+    case FaultKind::kByteCorruption:
+      cam.set_fault_rates(on ? f.rate : t.rig_options.byte_error_rate, t.rig_options.drop_rate);
+      break;
+    case FaultKind::kFrameDrops:
+      cam.set_fault_rates(t.rig_options.byte_error_rate, on ? f.rate : t.rig_options.drop_rate);
+      break;
+    case FaultKind::kLostPulses:
+      t.rig.pulses().lose_pulses(on);
+      break;
+    case FaultKind::kEstimationKilled:  // the primary; without a backup every estimation process
+      if (on) {
+        t.processes->kill(f.with_backup ? std::vector<std::string>{"primary"}
+                                        : std::vector<std::string>{"primary", "backup"});
+      } else {
+        t.processes->start("primary");
+        if (t.backup_needed) t.processes->start("backup");
+      }
+      break;
+    case FaultKind::kNetworkPartition:  // the estimation computer's cable, at the switch
+      t.lab->set_link("estimation", !on);
+      break;
+    default:
+      break;
+  }
+}
+
 // Runs the campaign; nullopt when it was stopped before the rig started (nothing was judged).
 std::optional<CampaignOutcome> run(CampaignOptions o) {
   const std::string& faults_path = o.faults_path;
@@ -344,38 +389,7 @@ std::optional<CampaignOutcome> run(CampaignOptions o) {
     const double switched_s = now_s();
     const auto& occ = judge.occurrences()[sw.occurrence];
     const simulation::Fault& f = plan->faults[occ.index];
-    auto& cam = rig->camera(f.camera);
-    switch (f.kind) {
-      case FaultKind::kCameraStall:
-        cam.stall(sw.on);
-        break;
-      case FaultKind::kCameraUnplug:
-        if (sw.on) cam.unplug(std::chrono::nanoseconds(static_cast<std::int64_t>(f.duration_s * 1e9)));
-        break;
-      case FaultKind::kByteCorruption:
-        cam.set_fault_rates(sw.on ? f.rate : config.rig.byte_error_rate, config.rig.drop_rate);
-        break;
-      case FaultKind::kFrameDrops:
-        cam.set_fault_rates(config.rig.byte_error_rate, sw.on ? f.rate : config.rig.drop_rate);
-        break;
-      case FaultKind::kLostPulses:
-        rig->pulses().lose_pulses(sw.on);
-        break;
-      case FaultKind::kEstimationKilled:  // the primary; without a backup every estimation process
-        if (sw.on) {
-          processes->kill(f.with_backup ? std::vector<std::string>{"primary"}
-                                        : std::vector<std::string>{"primary", "backup"});
-        } else {
-          processes->start("primary");
-          if (backup_needed) processes->start("backup");
-        }
-        break;
-      case FaultKind::kNetworkPartition:  // the estimation computer's cable, at the switch
-        lab->set_link("estimation", !sw.on);
-        break;
-      default:  // blob-level and speed faults follow the plan by time inside the rig
-        break;
-    }
+    switch_fault(f, sw.on, {*rig, processes.get(), lab.get(), config.rig, backup_needed});
     const campaign::RigDamage damaged = rig_damage();
     if (sw.on) {
       judge.injected(sw.occurrence, switched_s, damaged);
