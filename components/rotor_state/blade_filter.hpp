@@ -38,8 +38,8 @@ struct BladeFilterParameters {
   std::array<double, kAngleCount> model_sigma_deg{0.01, 0.01, 0.01};
   double initial_sigma_deg = 20.0;
   double initial_rate_sigma_deg_s = 10.0;
-  double gate_chi2 = 25.0;        // > 0: d^2 above this gates the sample out
-  int reacquire_samples = 3;      // 2..8: this many gated among the last 2 n - 1 usable samples: a real change
+  double gate_chi2 = 25.0;           // > 0: d^2 above this gates the sample out
+  int reacquire_samples = 3;         // 2..8: this many gated among the last 2 n - 1 usable samples: a real change
   double reacquire_sigma_deg = 2.0;  // > 0
 };
 
@@ -53,11 +53,11 @@ struct BladeSample {
 };
 
 enum class SampleOutcome {
-  kUpdated,      // usable and taken
-  kGated,        // usable, failed the gate: counted, state unchanged
-  kReacquired,   // gated, and the reacquire_samples-th of its window: taken with the window's gated ones
-  kCoasted,      // MISSING or INVALID (or a usable sample with a non-finite angle or sigma): time update only
-  kOutOfOrder,   // older than the filter's time: ignored
+  kUpdated,     // usable and taken
+  kGated,       // usable, failed the gate: counted, state unchanged
+  kReacquired,  // gated, and the reacquire_samples-th of its window: taken with the window's gated ones
+  kCoasted,     // MISSING or INVALID (or a usable sample with a non-finite angle or sigma): time update only
+  kOutOfOrder,  // older than the filter's time: ignored
 };
 
 // The blade at one instant: each angle with its rate and covariance, and how long the filter has coasted.
@@ -97,7 +97,7 @@ class BladeFilter {
 
   BladeFilterParameters parameters_;
   std::array<HarmonicFilter, kAngleCount> filters_;
-  std::optional<std::chrono::nanoseconds> last_time_;       // the filters' time: the last sample's trigger
+  std::optional<std::chrono::nanoseconds> last_time_;  // the filters' time: the last sample's trigger
   double last_azimuth_rad_ = 0.0;
   double omega_rad_s_ = 0.0;
   std::optional<std::chrono::nanoseconds> last_taken_time_;  // the last sample taken (coast time)

@@ -22,11 +22,11 @@ using FilterMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kM
 using BasisVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxCoefficients, 1>;
 
 struct HarmonicFilterParameters {
-  int harmonics = 2;                        // H, 1..kMaxHarmonics
-  double process_noise_deg2_s3 = 1.0;       // q, > 0
-  double model_sigma_deg = 0.01;            // >= 0
-  double initial_sigma_deg = 20.0;          // prior 1-sigma of each coefficient, > 0
-  double initial_rate_sigma_deg_s = 10.0;   // prior 1-sigma of each coefficient's rate, > 0
+  int harmonics = 2;                       // H, 1..kMaxHarmonics
+  double process_noise_deg2_s3 = 1.0;      // q, > 0
+  double model_sigma_deg = 0.01;           // >= 0
+  double initial_sigma_deg = 20.0;         // prior 1-sigma of each coefficient, > 0
+  double initial_rate_sigma_deg_s = 10.0;  // prior 1-sigma of each coefficient's rate, > 0
 };
 
 // h(psi), m entries.
@@ -70,7 +70,7 @@ class HarmonicFilter {
   // xdot = h^T cdot + Omega (dh/dpsi)^T c.
   AngleEstimate evaluate(double psi_rad, double omega_rad_s) const;
 
-  const FilterVector& state() const noexcept { return state_; }          // (c, cdot)
+  const FilterVector& state() const noexcept { return state_; }  // (c, cdot)
   const FilterMatrix& covariance() const noexcept { return covariance_; }
 
  private:

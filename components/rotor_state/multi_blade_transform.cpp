@@ -26,9 +26,7 @@ MultiBladeCoordinates unpack(int blades, const BladeVector& z, const BladeVector
                              const BladeVector& rate_sigma) {
   MultiBladeCoordinates out;
   out.blades = blades;
-  const auto at = [&](Eigen::Index row) {
-    return CoordinateEstimate{z(row), zdot(row), sigma(row), rate_sigma(row)};
-  };
+  const auto at = [&](Eigen::Index row) { return CoordinateEstimate{z(row), zdot(row), sigma(row), rate_sigma(row)}; };
   out.collective = at(0);
   for (int n = 1; n <= cyclic_count(blades); ++n) {
     out.cyclic_cos[static_cast<std::size_t>(n - 1)] = at(2 * n - 1);

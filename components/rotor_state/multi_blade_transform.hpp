@@ -6,7 +6,8 @@
 //   x_0  = 1/B sum_b x_b                 x_nc = 2/B sum_b x_b cos(n psi_b)      x_ns = 2/B sum_b x_b sin(n psi_b)
 //   x_d  = 1/B sum_b x_b (-1)^b          x_b  = x_0 + sum_n (x_nc cos(n psi_b) + x_ns sin(n psi_b)) + x_d (-1)^b,
 // exactly (B equations, B unknowns). Rates follow from d/dt of the same sums at rotor speed Omega:
-//   d x_nc/dt = 2/B sum_b xdot_b cos(n psi_b) - n Omega x_ns,   d x_ns/dt = 2/B sum_b xdot_b sin(n psi_b) + n Omega x_nc.
+//   d x_nc/dt = 2/B sum_b xdot_b cos(n psi_b) - n Omega x_ns,   d x_ns/dt = 2/B sum_b xdot_b sin(n psi_b) + n Omega
+//   x_nc.
 // Angles in degrees, azimuths in radians, rates in deg/s, Omega in rad/s.
 #include <Eigen/Core>
 
@@ -45,7 +46,7 @@ struct CoordinateEstimate {
 // The multi-blade coordinates of one angle.
 struct MultiBladeCoordinates {
   int blades = 0;
-  CoordinateEstimate collective;                         // x_0
+  CoordinateEstimate collective;                             // x_0
   std::array<CoordinateEstimate, kMaxCyclics> cyclic_cos{};  // x_nc at index n - 1; beyond cyclic_count: zeros
   std::array<CoordinateEstimate, kMaxCyclics> cyclic_sin{};  // x_ns
   bool has_differential = false;

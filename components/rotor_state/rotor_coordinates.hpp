@@ -16,7 +16,7 @@ namespace rsms::rotor_state {
 
 struct RotorCoordinates {
   std::array<MultiBladeCoordinates, kAngleCount> angles{};  // flap, lag, pitch
-  double psi_rad = 0.0;                                      // blade 0's azimuth
+  double psi_rad = 0.0;                                     // blade 0's azimuth
   double omega_rad_s = 0.0;
 };
 
@@ -26,7 +26,6 @@ RotorCoordinates multi_blade_estimate(std::span<const BladePrediction> predictio
 
 // The single-blade estimate of a rotor of `blades` blades from blade `blade_id`'s filter at time t (the filter's
 // preconditions for t). std::invalid_argument for B outside 2..7 or blade_id not below B.
-RotorCoordinates single_blade_estimate(const BladeFilter& filter, std::chrono::nanoseconds t, int blade_id,
-                                       int blades);
+RotorCoordinates single_blade_estimate(const BladeFilter& filter, std::chrono::nanoseconds t, int blade_id, int blades);
 
 }  // namespace rsms::rotor_state

@@ -15,8 +15,7 @@ using config::Parameter;
 // flight at 7 and 61 triggers per revolution, a 1 deg cyclic step, a 1 %/s rpm ramp.
 constexpr std::array kParameters{
     Parameter{"harmonics", "harmonics", 2.0, 1.0, 4.0,
-              "H: the harmonics of each blade angle's model (the mean and H cosine/sine pairs)",
-              true},
+              "H: the harmonics of each blade angle's model (the mean and H cosine/sine pairs)", true},
     Parameter{"flap_process_noise", "deg^2/s^3", 0.01, 1e-6, 1e4,
               "q of flap: spectral density of the white acceleration of each harmonic coefficient"},
     Parameter{"lag_process_noise", "deg^2/s^3", 0.01, 1e-6, 1e4, "q of lag (as flap_process_noise)"},
@@ -49,7 +48,8 @@ constexpr std::array kParameters{
 
 std::span<const Parameter> rotor_state_parameters() { return kParameters; }
 
-RotorStateConfig::RotorStateConfig() : values_(kParameters, config::ParameterWording{"is not a rotor-state parameter"}) {}
+RotorStateConfig::RotorStateConfig()
+    : values_(kParameters, config::ParameterWording{"is not a rotor-state parameter"}) {}
 
 RotorStateStageOptions RotorStateConfig::stage_options(int blade_count, std::uint16_t blade_id) const {
   RotorStateStageOptions o;

@@ -19,7 +19,7 @@ std::span<const config::Parameter> rotor_state_parameters();
 
 class RotorStateConfig {
  public:
-  RotorStateConfig();  // every default, from the table
+  RotorStateConfig();                                                  // every default, from the table
   double get(std::string_view key) const { return values_.get(key); }  // std::out_of_range for a key not there
   void set(std::string_view key, double value, const std::string& source) { values_.set(key, value, source); }
   const config::ParameterValues& values() const noexcept { return values_; }

@@ -60,8 +60,9 @@ struct WorstSigma {
   const char* what = "";
 };
 WorstSigma worst_sigma(const RotorCoordinates& r) {
-  static const char* const kNames[kAngleCount][3] = {
-      {"flap x_0", "flap x_1c", "flap x_1s"}, {"lag x_0", "lag x_1c", "lag x_1s"}, {"pitch x_0", "pitch x_1c", "pitch x_1s"}};
+  static const char* const kNames[kAngleCount][3] = {{"flap x_0", "flap x_1c", "flap x_1s"},
+                                                     {"lag x_0", "lag x_1c", "lag x_1s"},
+                                                     {"pitch x_0", "pitch x_1c", "pitch x_1s"}};
   WorstSigma w;
   for (int a = 0; a < kAngleCount; ++a) {
     const auto& z = r.angles[static_cast<std::size_t>(a)];
@@ -84,7 +85,8 @@ RotorStateStage::RotorStateStage(const BladeFilterParameters& filter, const Roto
     m << "rotor-state stage: " << name << " = " << value << " is out of bounds (" << bound << ")";
     throw std::invalid_argument(m.str());
   };
-  if (options.blade_count < kMinBlades || options.blade_count > kMaxBlades) refuse("blade_count", options.blade_count, "2..7");
+  if (options.blade_count < kMinBlades || options.blade_count > kMaxBlades)
+    refuse("blade_count", options.blade_count, "2..7");
   if (options.blade_id >= options.blade_count) refuse("blade_id", options.blade_id, "below blade_count");
   if (!(options.max_coast_s > 0.0)) refuse("max_coast_s", options.max_coast_s, "> 0");
   if (!(options.max_usable_sigma_deg > 0.0)) refuse("max_usable_sigma_deg", options.max_usable_sigma_deg, "> 0");

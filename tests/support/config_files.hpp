@@ -21,8 +21,7 @@ inline std::string write_config_yaml(const std::string& prefix, const std::strin
 
 // The ConfigError message of load(path) for such a file, or "" when it loads; the file is removed either way.
 template <typename Load>
-std::string config_load_error(const std::string& prefix, const std::string& name, const std::string& body,
-                              Load load) {
+std::string config_load_error(const std::string& prefix, const std::string& name, const std::string& body, Load load) {
   const std::string path = write_config_yaml(prefix, name, body);
   std::string message;
   try {

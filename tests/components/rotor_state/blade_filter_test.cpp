@@ -23,7 +23,9 @@ using namespace rsms::rotor_state::testing;
 BladeFilterParameters defaults() { return RotorStateConfig().filter_parameters(); }
 
 // The single-blade estimate (five-blade rotor, blade 0) at the filter's last sample.
-RotorCoordinates estimate(const BladeFilter& f, std::chrono::nanoseconds t) { return single_blade_estimate(f, t, 0, 5); }
+RotorCoordinates estimate(const BladeFilter& f, std::chrono::nanoseconds t) {
+  return single_blade_estimate(f, t, 0, 5);
+}
 
 // x_0, x_1c, x_1s of one angle: estimate, sigma and truth (identical blades: the flight's coefficients).
 struct FirstCoordinates {
@@ -69,8 +71,10 @@ std::array<std::array<ErrorStats, 3>, kAngleCount> trimmed_errors(const Flight& 
     const RotorCoordinates r = estimate(filter, s.time);
     for (int a = 0; a < kAngleCount; ++a) {
       const auto c = first_coordinates(r, flight, a, t);
-      for (int k = 0; k < 3; ++k) stats[static_cast<std::size_t>(a)][static_cast<std::size_t>(k)].add(
-          c.value[static_cast<std::size_t>(k)] - c.truth[static_cast<std::size_t>(k)], c.sigma[static_cast<std::size_t>(k)]);
+      for (int k = 0; k < 3; ++k)
+        stats[static_cast<std::size_t>(a)][static_cast<std::size_t>(k)].add(
+            c.value[static_cast<std::size_t>(k)] - c.truth[static_cast<std::size_t>(k)],
+            c.sigma[static_cast<std::size_t>(k)]);
     }
   }
   return stats;
@@ -137,10 +141,11 @@ TEST(BladeFilter, PredictsToAnyInstantWithItsCovariance) {
     EXPECT_THROW(filter.predict(s.time - std::chrono::nanoseconds(1)), std::invalid_argument);
   }
   for (int a = 0; a < kAngleCount; ++a) {
-    std::printf("[ numbers ] prediction %s: angle rms %.4f max %.4f deg (rms/sigma %.2f), rate rms %.3f deg/s "
-                "(rms/sigma %.2f)\n",
-                kAngleNames[a], value_error[a].rms(), value_error[a].max_abs, value_error[a].rms_normalised(),
-                rate_error[a].rms(), rate_error[a].rms_normalised());
+    std::printf(
+        "[ numbers ] prediction %s: angle rms %.4f max %.4f deg (rms/sigma %.2f), rate rms %.3f deg/s "
+        "(rms/sigma %.2f)\n",
+        kAngleNames[a], value_error[a].rms(), value_error[a].max_abs, value_error[a].rms_normalised(),
+        rate_error[a].rms(), rate_error[a].rms_normalised());
     EXPECT_LT(value_error[a].rms_normalised(), 1.5) << kAngleNames[a];
     EXPECT_LT(rate_error[a].rms_normalised(), 1.5) << kAngleNames[a];
     EXPECT_LE(value_error[a].beyond_4_sigma, value_error[a].count / 1000) << kAngleNames[a];
@@ -188,9 +193,10 @@ TEST(BladeFilter, CoastsThroughMissingAndInvalidSamplesAndSaysForHowLong) {
   const double coast_end = filter.coast_time_s(last_taken);
   EXPECT_EQ(coast_end, 0.0);
   EXPECT_EQ(filter.coasted(), static_cast<std::uint64_t>(coasted));
-  std::printf("[ numbers ] coast 1.5 s: flap x1c sigma %.4f deg before, %.4f deg at the end of the coast, %.4f deg "
-              "1.5 s after\n",
-              sigma_before, sigma_at_end, previous_sigma);
+  std::printf(
+      "[ numbers ] coast 1.5 s: flap x1c sigma %.4f deg before, %.4f deg at the end of the coast, %.4f deg "
+      "1.5 s after\n",
+      sigma_before, sigma_at_end, previous_sigma);
   EXPECT_GT(sigma_at_end, 1.5 * sigma_before);
   EXPECT_LT(previous_sigma, 1.5 * sigma_before);  // back once the samples are
   // The coast time is reported from the last sample taken: 1.5 s of stall -> about 1.5 s at its last trigger.
@@ -219,7 +225,8 @@ TEST(BladeFilter, ASpikeIsGatedAndCountedAndDoesNotMoveTheState) {
   std::uint64_t expected_gated = 0;
   for (const auto& spike : spikes) {
     BladeSample s = sample_at(flight, j++, rng);
-    for (int a = 0; a < kAngleCount; ++a) s.value_deg[static_cast<std::size_t>(a)] += spike[static_cast<std::size_t>(a)];
+    for (int a = 0; a < kAngleCount; ++a)
+      s.value_deg[static_cast<std::size_t>(a)] += spike[static_cast<std::size_t>(a)];
     BladeFilter twin = filter;  // the same filter, told the trigger had no data
     BladeSample nothing = s;
     nothing.status = SampleStatus::kMissing;
@@ -278,10 +285,10 @@ TEST(BladeFilter, TracksAOneDegreeCyclicStepWithBoundedSettlingTime) {
     }
     const double settling_s = settled_at - flight.step_time_s;
     const double rev_s = 60.0 / flight.rpm;
-    std::printf("[ numbers ] 1 deg cyclic step, N=%d: settled within 0.1 deg after %.3f s (%.2f rev); reacquired %d "
-                "times, %d samples gated\n",
-                n, settling_s, settling_s / rev_s, static_cast<int>(filter.reacquisitions()),
-                static_cast<int>(filter.gated()));
+    std::printf(
+        "[ numbers ] 1 deg cyclic step, N=%d: settled within 0.1 deg after %.3f s (%.2f rev); reacquired %d "
+        "times, %d samples gated\n",
+        n, settling_s, settling_s / rev_s, static_cast<int>(filter.reacquisitions()), static_cast<int>(filter.gated()));
     ASSERT_GE(settled_at, 0.0) << n;
     EXPECT_LT(settling_s, 2.0 * rev_s) << n;  // bounded: two revolutions
     EXPECT_LE(worst_after_settling, 0.1);
@@ -310,9 +317,10 @@ TEST(BladeFilter, TracksAOnePercentPerSecondRpmRamp) {
     angle.add(p.angles[kFlap].value_deg - flight.truth(kFlap, half), std::sqrt(p.angles[kFlap].covariance(0, 0)));
     EXPECT_NEAR(p.omega_rad_s, flight.omega(t), 0.001 * flight.omega(t));
   }
-  std::printf("[ numbers ] 1 %%/s rpm ramp: flap x1c rms %.4f max %.4f deg (rms/sigma %.2f); flap half a trigger "
-              "ahead rms %.4f max %.4f deg (rms/sigma %.2f)\n",
-              x1c.rms(), x1c.max_abs, x1c.rms_normalised(), angle.rms(), angle.max_abs, angle.rms_normalised());
+  std::printf(
+      "[ numbers ] 1 %%/s rpm ramp: flap x1c rms %.4f max %.4f deg (rms/sigma %.2f); flap half a trigger "
+      "ahead rms %.4f max %.4f deg (rms/sigma %.2f)\n",
+      x1c.rms(), x1c.max_abs, x1c.rms_normalised(), angle.rms(), angle.max_abs, angle.rms_normalised());
   EXPECT_LT(x1c.rms_normalised(), 1.5);
   EXPECT_LT(x1c.max_abs, 0.1);
   EXPECT_LT(angle.rms_normalised(), 1.5);

@@ -28,9 +28,9 @@ struct Harmonics {
 
 struct Flight {
   std::array<Harmonics, kAngleCount> before{Harmonics{4.0, -1.5, 0.8, 0.2, -0.1},    // flap
-                                           Harmonics{-2.0, 0.3, -0.4, 0.1, 0.05},   // lag
-                                           Harmonics{10.0, 1.5, -6.0, 0.1, 0.05}};  // pitch
-  std::array<Harmonics, kAngleCount> after = before;  // from step_time_s on
+                                            Harmonics{-2.0, 0.3, -0.4, 0.1, 0.05},   // lag
+                                            Harmonics{10.0, 1.5, -6.0, 0.1, 0.05}};  // pitch
+  std::array<Harmonics, kAngleCount> after = before;                                 // from step_time_s on
   double step_time_s = 1e9;
   double rpm = 293.0;
   double ramp_per_s = 0.0;  // relative speed change per second (0.01: 1 %/s)

@@ -19,10 +19,10 @@ using namespace rsms::rotor_state;
 using namespace rsms::rotor_state::testing;
 
 struct Comparison {
-  double filter_rms = 0.0, fit_rms = 0.0;      // flap x1c error, trimmed part (before the step)
+  double filter_rms = 0.0, fit_rms = 0.0;            // flap x1c error, trimmed part (before the step)
   double filter_delay_s = -1.0, fit_delay_s = -1.0;  // step to within 0.1 deg for good
-  int fit_undetermined = 0;                    // revolutions without a fit (the drop-out)
-  double filter_worst_in_dropout_sigma = 0.0;  // worst |error| / sigma while coasting
+  int fit_undetermined = 0;                          // revolutions without a fit (the drop-out)
+  double filter_worst_in_dropout_sigma = 0.0;        // worst |error| / sigma while coasting
 };
 
 // 7/rev, 0.05 px; trimmed until 10 s, blade stalled (MISSING) 10.0 .. 10.5 s, flap x1c +1 deg at 15 s, end at 20 s.
@@ -58,8 +58,10 @@ Comparison fly() {
           ++fit_n;
         }
         if (end > flight.step_time_s) {
-          if (std::abs(error) > 0.1) run.fit_delay_s = -1.0;
-          else if (run.fit_delay_s < 0.0) run.fit_delay_s = end - flight.step_time_s;
+          if (std::abs(error) > 0.1)
+            run.fit_delay_s = -1.0;
+          else if (run.fit_delay_s < 0.0)
+            run.fit_delay_s = end - flight.step_time_s;
         }
       }
       revolution.clear();
@@ -76,10 +78,13 @@ Comparison fly() {
       filter_sq += error * error;
       ++filter_n;
     }
-    if (stalled) run.filter_worst_in_dropout_sigma = std::max(run.filter_worst_in_dropout_sigma, std::abs(error) / z.sigma_deg);
+    if (stalled)
+      run.filter_worst_in_dropout_sigma = std::max(run.filter_worst_in_dropout_sigma, std::abs(error) / z.sigma_deg);
     if (t >= flight.step_time_s) {
-      if (std::abs(error) > 0.1) run.filter_delay_s = -1.0;
-      else if (run.filter_delay_s < 0.0) run.filter_delay_s = t - flight.step_time_s;
+      if (std::abs(error) > 0.1)
+        run.filter_delay_s = -1.0;
+      else if (run.filter_delay_s < 0.0)
+        run.filter_delay_s = t - flight.step_time_s;
     }
   }
   run.filter_rms = std::sqrt(filter_sq / filter_n);
@@ -92,11 +97,12 @@ Comparison fly() {
 TEST(FilterVsRevolutionFit, TheFilterIsAsRightInTrimAndFasterAfterAStepAndRidesThroughADropOut) {
   RSMS_VERIFIES("LLR-ROT-026", "HLR-RSF-003");
   const Comparison run = fly();
-  std::printf("[ numbers ] flap x1c, 7/rev, 0.05 px: trimmed rms filter %.4f deg (every trigger), per-revolution fit "
-              "%.4f deg (once per revolution); 1 deg step to within 0.1 deg: filter %.3f s, fit %.3f s; 0.5 s "
-              "drop-out: fit undetermined for %d revolutions, filter worst %.2f sigma while coasting\n",
-              run.filter_rms, run.fit_rms, run.filter_delay_s, run.fit_delay_s, run.fit_undetermined,
-              run.filter_worst_in_dropout_sigma);
+  std::printf(
+      "[ numbers ] flap x1c, 7/rev, 0.05 px: trimmed rms filter %.4f deg (every trigger), per-revolution fit "
+      "%.4f deg (once per revolution); 1 deg step to within 0.1 deg: filter %.3f s, fit %.3f s; 0.5 s "
+      "drop-out: fit undetermined for %d revolutions, filter worst %.2f sigma while coasting\n",
+      run.filter_rms, run.fit_rms, run.filter_delay_s, run.fit_delay_s, run.fit_undetermined,
+      run.filter_worst_in_dropout_sigma);
   const double rev_s = 60.0 / 293.0;
   EXPECT_LT(run.filter_rms, 1.2 * run.fit_rms);
   ASSERT_GE(run.filter_delay_s, 0.0);

@@ -38,8 +38,7 @@ TEST(MultiBladeTransform, RoundTripIsExactForTwoToSevenBlades) {
       for (int b = 0; b < blades; ++b) {
         EXPECT_NEAR(back[static_cast<std::size_t>(b)], x[static_cast<std::size_t>(b)], 1e-12) << blades << " " << b;
       }
-      const BladeMatrix identity =
-          inverse_multi_blade_matrix(blades, psi) * multi_blade_matrix(blades, psi);
+      const BladeMatrix identity = inverse_multi_blade_matrix(blades, psi) * multi_blade_matrix(blades, psi);
       EXPECT_LT((identity - BladeMatrix::Identity(blades, blades)).cwiseAbs().maxCoeff(), 1e-13) << blades;
     }
   }
@@ -94,11 +93,10 @@ TEST(MultiBladeTransform, IdenticalHarmonicMotionGivesItsCoefficients) {
   }
   // Two blades: no cyclic at all; the 1/rev is invisible to x_0 and the differential carries it.
   const double psi = 0.7;
-  const std::vector<double> two{motion(psi) , motion(psi + kPi)};
+  const std::vector<double> two{motion(psi), motion(psi + kPi)};
   const auto z2 = to_multi_blade(two, psi);
   EXPECT_NEAR(z2.collective.value_deg, 4.0 + 0.2 * std::cos(2 * psi) - 0.1 * std::sin(2 * psi), 1e-12);
-  EXPECT_NEAR(z2.differential.value_deg, -1.5 * std::cos(psi) + 0.8 * std::sin(psi) + 0.05 * std::cos(3 * psi),
-              1e-12);
+  EXPECT_NEAR(z2.differential.value_deg, -1.5 * std::cos(psi) + 0.8 * std::sin(psi) + 0.05 * std::cos(3 * psi), 1e-12);
 }
 
 TEST(MultiBladeTransform, RatesAndSigmaFollowTheLinearMap) {
@@ -146,10 +144,10 @@ TEST(MultiBladeTransform, PositiveFirstCyclicsTiltTheTipPathPlaneAsDocumented) {
   // highest at psi = 0 (over the tail); with x_1s > 0 alone at psi = 90 deg.
   const auto tip_height = [](double flap_deg) {
     const double f = flap_deg * kPi / 180.0;
-    const Eigen::Matrix3d r = (Eigen::AngleAxisd(0.0, Eigen::Vector3d::UnitZ()) *
-                               Eigen::AngleAxisd(f, Eigen::Vector3d::UnitY()) *
-                               Eigen::AngleAxisd(0.0, Eigen::Vector3d::UnitX()))
-                                  .toRotationMatrix();
+    const Eigen::Matrix3d r =
+        (Eigen::AngleAxisd(0.0, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(f, Eigen::Vector3d::UnitY()) *
+         Eigen::AngleAxisd(0.0, Eigen::Vector3d::UnitX()))
+            .toRotationMatrix();
     return -(r * Eigen::Vector3d(5000.0, 0.0, 0.0)).z();  // mm above the hub plane
   };
   for (const bool cosine : {true, false}) {

@@ -39,7 +39,8 @@ struct Estimates {
 };
 Estimates fly_rotor(const Flight& flight, int blades, int triggers, double blade2_offset_deg, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
-  std::vector<BladeFilter> filters(static_cast<std::size_t>(blades), BladeFilter(RotorStateConfig().filter_parameters()));
+  std::vector<BladeFilter> filters(static_cast<std::size_t>(blades),
+                                   BladeFilter(RotorStateConfig().filter_parameters()));
   BladeSample last;
   for (int j = 0; j < triggers; ++j) {
     for (int b = 0; b < blades; ++b) {
