@@ -156,6 +156,11 @@ TEST(CliConvention, AnOldSpellingStillWorksAndSaysTheNewOneOnStderr) {
 
 TEST(CliConvention, QuietDropsThePerItemLinesAndKeepsTheSummary) {
   RSMS_VERIFIES("LLR-CLI-064");
+  for (const char* command : {"run", "accuracy", "estimation", "pai", "acquisition", "health", "campaign", "estimate",
+                              "calibrate", "render", "record", "replay", "export", "info", "topic"}) {
+    const auto help = run_process(RSMS_CLI_PATH, {command, "--help"});
+    EXPECT_EQ(parse_help(help.output).declared.count("quiet"), 1u) << command << " takes no --quiet";
+  }
   const auto loud = run_process(RSMS_CLI_PATH, {"accuracy", "--mode", "centroids"});
   const auto quiet = run_process(RSMS_CLI_PATH, {"accuracy", "--mode", "centroids", "--quiet"});
   ASSERT_EQ(loud.exit_code, 0) << loud.output;

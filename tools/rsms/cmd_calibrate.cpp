@@ -23,10 +23,11 @@ namespace po = boost::program_options;
 namespace rsms::cli {
 namespace {
 
-void print_stereo(const calibration::StereoCalibrationResult& r) {
+// `quiet`: the counts without a line per rejected view.
+void print_stereo(const calibration::StereoCalibrationResult& r, bool quiet) {
   std::printf("stereo calibration: %d view(s) used, %zu rejected\n", r.views_used, r.rejected.size());
   for (const auto& v : r.rejected) {
-    std::printf("  rejected: %s + %s: %s\n", v.left_name.c_str(), v.right_name.c_str(), v.reason.c_str());
+    if (!quiet) std::printf("  rejected: %s + %s: %s\n", v.left_name.c_str(), v.right_name.c_str(), v.reason.c_str());
   }
   std::printf("  RMS reprojection error: left %.4f px, right %.4f px, stereo %.4f px\n", r.rms_left_px, r.rms_right_px,
               r.rms_stereo_px);
@@ -37,9 +38,10 @@ void print_stereo(const calibration::StereoCalibrationResult& r) {
   std::printf("  baseline %.3f mm\n", r.baseline_mm());
 }
 
-void print_registration(const calibration::HubRegistrationResult& r) {
+void print_registration(const calibration::HubRegistrationResult& r, bool quiet) {
   std::printf("hub registration: %d fixture view(s) used, %zu rejected; residual RMS %.4f mm, max %.4f mm\n",
               r.views_used, r.rejected.size(), r.rms_residual_mm, r.max_residual_mm);
+  if (quiet) return;
   for (const auto& v : r.rejected) std::printf("  rejected: %s: %s\n", v.name.c_str(), v.reason.c_str());
 }
 
@@ -73,18 +75,19 @@ int write_json(const std::string& path, const std::string& text) {
   return kExitOk;
 }
 
-int calibrate_virtual(const std::string& out, const std::string& save_dir, std::uint64_t seed,
-                      const std::string& json) {
+int calibrate_virtual(const std::string& out, const std::string& save_dir, std::uint64_t seed, const std::string& json,
+                      bool quiet) {
   try {
     calibration::VirtualCalibrationOptions o;
     o.seed = seed;
     o.save_images_dir = save_dir;
-    std::printf("rendering %d chessboard views and %zu x %d fixture views of the virtual rig ...\n", o.board_views,
-                calibration::default_fixture_poses().size(), o.frames_per_fixture_pose);
+    if (!quiet)
+      std::printf("rendering %d chessboard views and %zu x %d fixture views of the virtual rig ...\n", o.board_views,
+                  calibration::default_fixture_poses().size(), o.frames_per_fixture_pose);
     std::fflush(stdout);
     const auto r = calibration::calibrate_virtual_rig(simulation::default_virtual_installation(), o);
-    print_stereo(r.stereo);
-    print_registration(r.hub);
+    print_stereo(r.stereo, quiet);
+    print_registration(r.hub, quiet);
     std::printf(
         "against the rig's truth: baseline %+.4f %%, focal lengths within %.4f %%, hub_T_left %.4f deg and "
         "%.4f mm\n",
@@ -126,6 +129,7 @@ int run_calibrate(const std::vector<std::string>& args) {
       "unregistered", po::bool_switch(), "write the file without hub registration (hub_T_left = identity)");
   add_json_option(options, "also write the results to FILE");
   add_force_option(options, "overwrite --out if it exists");
+  add_quiet_option(options, "no progress lines and no line per rejected view (the counts and errors remain)");
   const auto parsed = parse_options(
       "calibrate",
       "Zhang calibration of each camera and of the pair with OpenCV (5-term distortion k1 k2 p1 p2 k3) from\n"
@@ -149,7 +153,7 @@ int run_calibrate(const std::vector<std::string>& args) {
     refuse_to_overwrite("--out", out, given(vm, "force"));
     return calibrate_virtual(out, vm.count("save-images") ? vm["save-images"].as<std::string>() : std::string(),
                              vm["seed"].as<std::uint64_t>(),
-                             vm.count("json") ? vm["json"].as<std::string>() : std::string());
+                             vm.count("json") ? vm["json"].as<std::string>() : std::string(), given(vm, "quiet"));
   }
   for (const char* o : {"left", "right", "board", "square"}) {
     if (!vm.count(o)) return report_usage_error("calibrate", std::string("--") + o + " is required (or --virtual)");
@@ -175,18 +179,19 @@ int run_calibrate(const std::vector<std::string>& args) {
   }
   try {
     const auto views = calibration::load_stereo_views(vm["left"].as<std::string>(), vm["right"].as<std::string>());
-    std::printf("calibrating from %zu view(s), board %dx%d, square %g mm\n", views.size(), board.cols, board.rows,
-                board.square_mm);
+    if (!given(vm, "quiet"))
+      std::printf("calibrating from %zu view(s), board %dx%d, square %g mm\n", views.size(), board.cols, board.rows,
+                  board.square_mm);
     std::fflush(stdout);
     const auto stereo = calibration::calibrate_stereo(views, board);
-    print_stereo(stereo);
+    print_stereo(stereo, given(vm, "quiet"));
     estimation::StereoModel model = stereo.model;
     std::optional<calibration::HubRegistrationResult> hub;
     if (fixture) {
       const auto spec = calibration::load_fixture(*fixture);
       hub = calibration::register_hub(model, spec.nominal_hub_T_left, estimation::load_target(spec.target_path),
                                       calibration::fixture_views_from_images(spec));
-      print_registration(*hub);
+      print_registration(*hub, given(vm, "quiet"));
       model.hub_T_left = hub->hub_T_left;
     } else {
       std::printf("hub_T_left NOT registered: the identity is written (--unregistered)\n");

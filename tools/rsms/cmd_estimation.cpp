@@ -28,6 +28,7 @@ int run_estimation(const std::vector<std::string>& args) {
       "duration", po::value<double>()->default_value(0.0)->value_name("S"),
       "stop after S seconds (0: run until Ctrl-C)");
   add_json_option(options, "write the sample counts to FILE at the end");
+  add_quiet_option(options, "no line when it starts (the summary only)");
   add_dds_options(options, "estimation");
   add_realtime_option(options);
   static constexpr RenamedOption kRenamed[] = {{"summary-json", "json"}};
@@ -69,9 +70,10 @@ int run_estimation(const std::vector<std::string>& args) {
       estimation::EstimationStage(estimation::SampleEstimator(model, target), vm["triggers-per-rev"].as<int>()),
       role_text == "primary" ? estimation::EstimationRole::kPrimary : estimation::EstimationRole::kBackup);
   component.subscribe_to_centroids(participant);
-  std::cout << "rsms estimation: " << role_text << " on DDS domain " << dds_options.domain_id
-            << security_note(dds_options) << "\n"
-            << std::flush;
+  if (!given(vm, "quiet"))
+    std::cout << "rsms estimation: " << role_text << " on DDS domain " << dds_options.domain_id
+              << security_note(dds_options) << "\n"
+              << std::flush;
 
   runtime.on_termination_signal([&](int) { runtime.stop(); });
   if (duration_s > 0) {
