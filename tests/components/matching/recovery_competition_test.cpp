@@ -189,7 +189,7 @@ TEST(RecoveryCompetition, EachAngleAloneDifferingBeyondTheToleranceMakesAnotherP
 // while removing the extra blob gives the eight-disk set. X is the disk whose dropping fits best, so the 7-disk
 // set is the best fit; the 8-disk set agrees with it and is returned when within the bound, and not when beyond.
 TEST(RecoveryCompetition, TheAgreeingSetWithMoreDisksIsTheAnswerOnlyWithinTheBound) {
-  RSMS_VERIFIES("LLR-EST-071", "LLR-EST-070", "HLR-REC-001");
+  RSMS_VERIFIES("LLR-EST-071", "HLR-REC-001");
   const Rig rig;
   const auto [left, clean_right] = rig.centres(3, 5, -8);
   const double r8 = rig.solve(left, clean_right, kAll, kAll).rms_residual_mm;
@@ -286,7 +286,10 @@ TEST(RecoveryCompetition, ATargetWithABowedColumnIsStillRecoveredThroughThePredi
     const auto r = rig.recover(left, right, {});
     ASSERT_TRUE(r.recovered) << r.reason;
     EXPECT_EQ(r.reason, "spurious blob rejected, solved from 8");
-    EXPECT_NEAR(r.solution.fit.angles.pitch_deg, -8.0, 0.05);
+    // LLR-EST-070's bound for a recovered sample: 0.15 deg on each angle (the centres are wobbled by 0.05 px).
+    EXPECT_NEAR(r.solution.fit.angles.lag_deg, 3.0, 0.15);
+    EXPECT_NEAR(r.solution.fit.angles.flap_deg, 5.0, 0.15);
+    EXPECT_NEAR(r.solution.fit.angles.pitch_deg, -8.0, 0.15);
   }
   auto [left, right] = straight.centres(3, 5, -8);
   right.push_back({60.0, 50.0});
