@@ -11,3 +11,4 @@ rsms_add_library(rsms_deployment SOURCES link_budget.cpp device_access.cpp deplo
 add_executable(rsms-flight rsms_flight_main.cpp)
 target_link_libraries(rsms-flight PRIVATE rsms_deployment rsms_project_options)
 set_target_properties(rsms-flight PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+install(TARGETS rsms-flight RUNTIME DESTINATION bin)  # beside rsms (packaging/, docs/install.md)

@@ -107,12 +107,12 @@ TEST(Install, TheInstalledTreeRunsFromACopyAtAnotherPathWithTheSourceAndBuildTre
   const fs::path moved = root / "elsewhere" / "rsms";
   install_into(installed);
   for (const char* file :
-       {"bin/rsms", "share/rsms/dds/rsms_dds_profiles.xml", "share/rsms/dds/rsms_discovery_server.xml",
-        "share/rsms/dds/security/governance.xml", "share/rsms/dds/security/make_test_pki.sh",
-        "share/rsms/simulation/virtual_rig.yaml", "share/rsms/simulation/render.yaml",
-        "share/rsms/simulation/fault_campaign.yaml", "share/rsms/systemd/rsms.default", "share/man/man1/rsms.1",
-        "share/doc/rsms/README.md", "share/doc/rsms/docs/install.md", "share/doc/rsms/tools/docs/run.md",
-        "lib/systemd/system/rsms.target"}) {
+       {"bin/rsms", "bin/rsms-flight", "share/rsms/dds/rsms_dds_profiles.xml",
+        "share/rsms/dds/rsms_discovery_server.xml", "share/rsms/dds/security/governance.xml",
+        "share/rsms/dds/security/make_test_pki.sh", "share/rsms/simulation/virtual_rig.yaml",
+        "share/rsms/simulation/render.yaml", "share/rsms/simulation/fault_campaign.yaml",
+        "share/rsms/systemd/rsms.default", "share/man/man1/rsms.1", "share/doc/rsms/README.md",
+        "share/doc/rsms/docs/install.md", "share/doc/rsms/tools/docs/run.md", "lib/systemd/system/rsms.target"}) {
     EXPECT_TRUE(fs::is_regular_file(installed / file)) << file;
   }
   // The copy at another path, the installed tree removed: only the copy can serve.
@@ -129,6 +129,9 @@ TEST(Install, TheInstalledTreeRunsFromACopyAtAnotherPathWithTheSourceAndBuildTre
   const auto help = run_hidden(rsms, {"--help"});
   EXPECT_EQ(help.exit_code, 0) << help.output;
   EXPECT_TRUE(contains(help.output, "Commands:")) << help.output;
+  const auto flight = run_hidden((moved / "bin/rsms-flight").string(), {"--help"});
+  EXPECT_EQ(flight.exit_code, 0) << flight.output;
+  EXPECT_TRUE(contains(flight.output, "usage: rsms-flight")) << flight.output;
   // The default fault plan is the copy's own.
   const auto campaign_help = run_hidden(rsms, {"campaign", "--help"});
   EXPECT_EQ(campaign_help.exit_code, 0) << campaign_help.output;
@@ -160,7 +163,10 @@ TEST(Install, TheInstalledTreeRunsFromACopyAtAnotherPathWithTheSourceAndBuildTre
   // instrumented (sanitizers and coverage keep the build's paths as data).
   for (const auto& folder : hidden_folders()) {
     auto mentions = files_mentioning(moved, folder);
-    if (RSMS_INSTRUMENTED_BUILD) std::erase(mentions, moved / "bin/rsms");
+    if (RSMS_INSTRUMENTED_BUILD) {
+      std::erase(mentions, moved / "bin/rsms");
+      std::erase(mentions, moved / "bin/rsms-flight");
+    }
     EXPECT_TRUE(mentions.empty()) << mentions.front() << " names " << folder;
   }
   fs::remove_all(root);
