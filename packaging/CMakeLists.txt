@@ -2,15 +2,17 @@
 # executable's install rule is beside it) and the data files (rsms_data_file, beside each file): the man pages, the
 # documentation, the systemd units of the flight computer and the Debian package's settings (docs/install.md).
 
-# Man pages from `--help` (help2man), rebuilt whenever rsms is: build/man/man1/rsms.1 and rsms-CMD.1 per command.
+# Man pages from `--help` (help2man), rebuilt whenever rsms or rsms-flight is: build/man/man1/rsms.1, rsms-CMD.1 per
+# command and rsms-flight.1.
 find_program(RSMS_HELP2MAN help2man REQUIRED)  # scripts/setup.sh installs it
 set(RSMS_MAN_DIR ${CMAKE_BINARY_DIR}/man/man1)
 add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/man/man_pages.stamp
   # detect_leaks=0: in the sanitizer build a leak report at the exit of `rsms CMD --help` is not a man page's concern.
   COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0
-          ${CMAKE_COMMAND} -DRSMS=$<TARGET_FILE:rsms> -DHELP2MAN=${RSMS_HELP2MAN} -DOUT=${RSMS_MAN_DIR}
+          ${CMAKE_COMMAND} -DRSMS=$<TARGET_FILE:rsms> -DFLIGHT=$<TARGET_FILE:rsms-flight> -DVERSION=${PROJECT_VERSION}
+          -DHELP2MAN=${RSMS_HELP2MAN} -DOUT=${RSMS_MAN_DIR}
           -DSTAMP=${CMAKE_BINARY_DIR}/man/man_pages.stamp -P ${CMAKE_CURRENT_SOURCE_DIR}/man_pages.cmake
-  DEPENDS rsms ${CMAKE_CURRENT_SOURCE_DIR}/man_pages.cmake
+  DEPENDS rsms rsms-flight ${CMAKE_CURRENT_SOURCE_DIR}/man_pages.cmake
   COMMENT "Man pages of rsms from its --help (help2man)" VERBATIM)
 add_custom_target(rsms_man_pages ALL DEPENDS ${CMAKE_BINARY_DIR}/man/man_pages.stamp)
 install(CODE "set(RSMS_MAN_DIR \"${RSMS_MAN_DIR}\")

@@ -1,6 +1,7 @@
-# Writes the man pages of rsms from its --help (help2man), one for `rsms` and one per command (rsms-CMD.1), into
-# OUT, then the stamp STAMP. Run at build time (cmake -P) by packaging/CMakeLists.txt:
-#   cmake -DRSMS=build/bin/rsms -DHELP2MAN=/usr/bin/help2man -DOUT=build/man/man1 -DSTAMP=... -P man_pages.cmake
+# Writes the man pages of rsms from its --help (help2man), one for `rsms` and one per command (rsms-CMD.1), and
+# rsms-flight.1 from the flight executable's --help, into OUT, then the stamp STAMP. Run at build time (cmake -P) by packaging/CMakeLists.txt:
+#   cmake -DRSMS=build/bin/rsms -DFLIGHT=build/bin/rsms-flight -DVERSION=0.1.0 -DHELP2MAN=/usr/bin/help2man
+#         -DOUT=build/man/man1 -DSTAMP=... -P man_pages.cmake
 # The commands are read from `rsms --help` (the lines under "Commands:"), so a new command gets its page without
 # a change here. The help prints defaults found beside the executable (build/share/rsms/...): the install step
 # puts the prefix in their place (install_man_pages.cmake).
@@ -49,4 +50,14 @@ foreach(line IN LISTS lines)
   file(WRITE ${OUT}/rsms-${cmd}.1 "${page}")
   math(EXPR count "${count} + 1")
 endforeach()
+# The flight executable (FLIGHT, optional): its page from its --help; it has no --version, the project's is given.
+if(DEFINED FLIGHT)
+  execute_process(COMMAND ${HELP2MAN} --no-info --no-discard-stderr --section 1 --source RSMS
+                          --version-string=${VERSION} --name "the RSMS flight executable: the airborne components only"
+                          --output ${OUT}/rsms-flight.1 ${FLIGHT} RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "help2man failed on ${FLIGHT} --help (${rc})")
+  endif()
+  math(EXPR count "${count} + 1")
+endif()
 file(WRITE ${STAMP} "${count} man pages\n")

@@ -228,6 +228,10 @@ TEST(Install, EveryCommandHasAManPageMadeFromItsHelp) {
     }
     EXPECT_GT(options, 0) << name;
   }
+  // The flight executable's page, from its own --help.
+  const std::string flight = read_text_file(prefix / "share/man/man1/rsms-flight.1");
+  EXPECT_TRUE(contains(flight, ".TH RSMS-FLIGHT \"1\"")) << flight.substr(0, 300);
+  for (const char* option : {"\\-\\-config", "\\-\\-check\\-config"}) EXPECT_TRUE(contains(flight, option)) << option;
   // The defaults the help printed from the build tree name the installed prefix instead.
   EXPECT_TRUE(contains(read_text_file(prefix / "share/man/man1/rsms-campaign.1"),
                        (prefix / "share/rsms/simulation/fault_campaign.yaml").string()));
