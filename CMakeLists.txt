@@ -44,6 +44,8 @@ add_subdirectory(idl)
 add_subdirectory(platform)
 add_subdirectory(components)
 add_subdirectory(health)
+# The flight computer's composition: the deployment file and rsms-flight, above components and health.
+add_subdirectory(flight)
 
 # Ground code: the simulator, the command line, benchmarks and the evidence package.
 add_subdirectory(simulation)
@@ -62,4 +64,4 @@ add_subdirectory(fuzz)  # libFuzzer targets, only with -DRSMS_FUZZ=ON and clang
 
 # The layering rule: no airborne target links a ground one (the include side: certification/tools/check_layering.py).
 include(cmake/RsmsLayering.cmake)
-rsms_check_layering(AIRBORNE components platform health idl GROUND tools simulation bench tests fuzz)
+rsms_check_layering(AIRBORNE components platform health idl flight GROUND tools simulation bench tests fuzz)

@@ -2,7 +2,7 @@
 # or through other targets, a target defined in a ground folder. Checked when the project is configured, so that
 # a ground library cannot slip into what flies by a target_link_libraries line; the include side of the rule is
 # certification/tools/check_layering.py (run by the test suite).
-#   rsms_check_layering(AIRBORNE components platform health idl GROUND tools simulation bench tests fuzz)
+#   rsms_check_layering(AIRBORNE components platform health idl flight GROUND tools simulation bench tests fuzz)
 
 # The folder (first path component under the project) a target is defined in, or "" for imported targets.
 function(_rsms_layer_folder target out)

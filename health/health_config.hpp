@@ -43,7 +43,7 @@ void check_ordered(const HealthConfig& config, const std::string& source, const 
 // Reads `path` (YAML, platform/config; keys of health_parameters()), on top of the defaults. Throws
 // config::ConfigError naming the file, key, value and bound.
 HealthConfig load_health_config(const std::string& path);
-// The keys of `section`, a map of `file` (the `health:` section of a deployment file, platform/deployment; or the
+// The keys of `section`, a map of `file` (the `health:` section of a deployment file, flight; or the
 // file's top level), on top of the defaults, checked as a file is. Errors name the key by its path ("health.window_s").
 HealthConfig load_health_config(const config::YamlFile& file, const config::YamlNode& section);
 

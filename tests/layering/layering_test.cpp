@@ -43,6 +43,42 @@ TEST(Layering, AGroundIncludeInAirborneCodeIsNamedWithItsFileAndLine) {
   fs::remove_all(root);
 }
 
+// Arrows point down only: tools -> simulation -> flight -> components/health -> platform -> idl. The deployment
+// configuration, first written in platform/, included the acquisition component: that is the case shown here.
+TEST(Layering, AnIncludeThatPointsUpALayerIsNamedWithItsFileAndLine) {
+  RSMS_VERIFIES("LLR-BLD-009");
+  const fs::path root = rsms::test::fresh_temp_dir("rsms-layering-up-");
+  write_text_file(root / "platform/deployment/links.hpp",
+                  "#pragma once\n#include \"platform/config/table.hpp\"\n#include \"components/acquisition/frame.hpp\"\n");
+  write_text_file(root / "components/acquisition/frame.hpp", "#pragma once\n#include \"flight/deployment.hpp\"\n");
+  write_text_file(root / "idl/wire.idl", "#include \"platform/dds/x.idl\"\n");
+  // Down, or within a layer: allowed.
+  write_text_file(root / "health/reader.hpp", "#include \"components/acquisition/frame.hpp\"\n#include \"idl/wire.hpp\"\n");
+  write_text_file(root / "flight/deployment.hpp", "#include \"health/reader.hpp\"\n#include \"platform/x.hpp\"\n");
+  write_text_file(root / "simulation/rig.cpp", "#include \"flight/deployment.hpp\"\n");
+  write_text_file(root / "tools/cli.cpp", "#include \"simulation/rig.hpp\"\n");
+  write_text_file(root / "tests/t.cpp", "#include \"tools/cli.hpp\"\n");
+  const auto r = run_process(RSMS_PYTHON, {RSMS_LAYERING_CHECKER, "--root", root.string()});
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("platform/deployment/links.hpp:3: platform/ includes components/acquisition/frame.hpp of a "
+                          "higher layer"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("components/acquisition/frame.hpp:2: components/ includes flight/deployment.hpp of a higher "
+                          "layer"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("idl/wire.idl:1: idl/ includes platform/dds/x.idl of a higher layer"), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("tools -> simulation -> flight -> components/health -> platform -> idl"), std::string::npos)
+      << r.output;
+  for (const char* allowed : {"health/reader.hpp", "flight/deployment.hpp:", "simulation/rig.cpp", "tools/cli.cpp",
+                              "tests/t.cpp"})
+    EXPECT_EQ(r.output.find(allowed), std::string::npos) << allowed << ": " << r.output;
+  EXPECT_NE(r.output.find("layering: 3 violation(s)"), std::string::npos) << r.output;
+  fs::remove_all(root);
+}
+
 // A project of three interface libraries laid out like ours: components/x links platform, which links tools when
 // `platform_links_ground`. The configuration must fail naming both airborne targets (the second one through
 // the first), and pass when the link is not there.

@@ -1,6 +1,6 @@
-// What a deployment file gives each component's configuration (platform/deployment/deployment_links.hpp): the values
+// What a deployment file gives each component's configuration (flight/deployment_links.hpp): the values
 // of the file, value for value, and the component's own defaults for everything else.
-#include "platform/deployment/deployment_links.hpp"
+#include "flight/deployment_links.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>

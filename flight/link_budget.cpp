@@ -1,4 +1,4 @@
-#include "platform/deployment/link_budget.hpp"
+#include "flight/link_budget.hpp"
 
 #include <cmath>
 #include <cstdio>

@@ -1,5 +1,5 @@
-// The link budget (platform/deployment/link_budget.hpp): frame bytes x 10 bits x trigger rate against the baud rate.
-#include "platform/deployment/link_budget.hpp"
+// The link budget (flight/link_budget.hpp): frame bytes x 10 bits x trigger rate against the baud rate.
+#include "flight/link_budget.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// rsms-flight (platform/deployment/rsms_flight_main.cpp): the flight executable holds no ground code, and
+// rsms-flight (flight/rsms_flight_main.cpp): the flight executable holds no ground code, and
 // --check-config loads a deployment file with every check and prints the verdict. The executable is run for real.
 #include <gtest/gtest.h>
 #include <pty.h>

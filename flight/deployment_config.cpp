@@ -1,4 +1,4 @@
-#include "platform/deployment/deployment_config.hpp"
+#include "flight/deployment_config.hpp"
 
 #include <arpa/inet.h>
 
@@ -14,8 +14,8 @@
 #include "platform/config/parameter_sections.hpp"
 #include "platform/config/yaml_file.hpp"
 #include "platform/dds/participant.hpp"
-#include "platform/deployment/device_access.hpp"
-#include "platform/deployment/link_budget.hpp"
+#include "flight/device_access.hpp"
+#include "flight/link_budget.hpp"
 
 namespace rsms::deployment {
 

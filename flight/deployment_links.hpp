@@ -11,7 +11,7 @@
 #include "components/acquisition/acquisition_component.hpp"
 #include "components/acquisition/link_trigger_input.hpp"
 #include "platform/dds/participant.hpp"
-#include "platform/deployment/deployment_config.hpp"
+#include "flight/deployment_config.hpp"
 
 namespace rsms::deployment {
 

@@ -1,7 +1,7 @@
-// The deployment configuration (platform/deployment): its tables are the docs', its example loads, every mistake is
+// The deployment configuration (flight): its tables are the docs', its example loads, every mistake is
 // refused with the file, the key, the value and the bound, the link budget refuses a line too slow for the rate,
 // and devices that do not exist or cannot be opened refuse the start (real pseudo-terminals, real files).
-#include "platform/deployment/deployment_config.hpp"
+#include "flight/deployment_config.hpp"
 
 #include <gtest/gtest.h>
 #include <pty.h>

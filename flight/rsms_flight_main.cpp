@@ -2,7 +2,7 @@
 // platform/, health/, idl/): no simulator, renderer, calibration, recording or other ground tool, which the `rsms`
 // ground tool keeps. A test fails when a ground symbol or library enters it (FlightExecutable.LinksNoGroundCode).
 //
-// This slice: it loads the computer's deployment file with every check (platform/deployment/docs/README.md) and,
+// This slice: it loads the computer's deployment file with every check (flight/docs/README.md) and,
 // with --check-config, prints what it would run on and the verdict. Running the components from the file is the
 // next slice; until then it refuses to run rather than pretend.
 //
@@ -13,13 +13,13 @@
 #include <vector>
 
 #include "platform/config/config_error.hpp"
-#include "platform/deployment/deployment_config.hpp"
+#include "flight/deployment_config.hpp"
 
 namespace {
 
 constexpr const char* kUsage =
     "usage: rsms-flight --config FILE [--check-config]\n"
-    "  --config FILE    the deployment file of this computer (platform/deployment/docs/README.md)\n"
+    "  --config FILE    the deployment file of this computer (flight/docs/README.md)\n"
     "  --check-config   load and check it (keys, bounds, link budget, files, devices), print the verdict, exit\n";
 
 }  // namespace

@@ -1,4 +1,4 @@
-#include "platform/deployment/deployment_links.hpp"
+#include "flight/deployment_links.hpp"
 
 namespace rsms::deployment {
 

@@ -1,4 +1,4 @@
-#include "platform/deployment/device_access.hpp"
+#include "flight/device_access.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>
