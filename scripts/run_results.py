@@ -64,6 +64,18 @@ def fuzz_figures(text):
     return figures
 
 
+def figures_of(path, parse, what, whose):
+    """parse(text of path), or {} said on stderr when the file cannot be read or holds no `what`."""
+    try:
+        found = parse(pathlib.Path(path).read_text(encoding="utf-8", errors="replace"))
+    except OSError as e:
+        print(f"run_results: {path}: {e.strerror}: no figures for {whose}", file=sys.stderr)
+        return {}
+    if not found:
+        print(f"run_results: {path}: no {what}: no figures for {whose}", file=sys.stderr)
+    return found
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--out", type=pathlib.Path, required=True)
@@ -87,23 +99,9 @@ def main(argv=None):
     if args.total is not None:
         figures["total.seconds"] = {"value": args.total, "unit": "s"}
     for name, path in args.ctest:
-        try:
-            found = ctest_figures(name, pathlib.Path(path).read_text(encoding="utf-8", errors="replace"))
-        except OSError as e:
-            found = {}
-            print(f"run_results: {path}: {e.strerror}: no figures for {name}", file=sys.stderr)
-        if not found:
-            print(f"run_results: {path}: no CTest summary line: no figures for {name}", file=sys.stderr)
-        figures.update(found)
+        figures.update(figures_of(path, lambda text, name=name: ctest_figures(name, text), "CTest summary line", name))
     if args.fuzz:
-        try:
-            found = fuzz_figures(args.fuzz.read_text(encoding="utf-8", errors="replace"))
-        except OSError as e:
-            found = {}
-            print(f"run_results: {args.fuzz}: {e.strerror}: no fuzz figures", file=sys.stderr)
-        if not found:
-            print(f"run_results: {args.fuzz}: no fuzz/run table: no fuzz figures", file=sys.stderr)
-        figures.update(found)
+        figures.update(figures_of(args.fuzz, fuzz_figures, "fuzz/run table", "the fuzzers"))
     results = {"run": {"id": run_id, "what": "the README's test command (" + ", ".join(p[0] for p in args.phase) + ")",
                        "command": args.command, "commit": commit, "tree_modified": modified,
                        "date": now.isoformat(timespec="seconds")},
