@@ -1,5 +1,5 @@
 rsms_add_test(rsms_acquisition_tests SOURCES ../../support/allocation_counter.cpp crc16_test.cpp frame_codec_test.cpp trigger_generator_test.cpp stereo_assembler_test.cpp
-  trigger_report_codec_test.cpp DEPS rsms_acquisition)
+  trigger_report_codec_test.cpp reported_trigger_test.cpp DEPS rsms_acquisition)
 # The chain over real pseudo-terminals: simulated cameras, links, acquisition component (issue 5).
 rsms_add_test(rsms_acquisition_chain_tests SOURCES acquisition_chain_test.cpp acquisition_component_test.cpp
   DEPS rsms_acquisition_component rsms_simulated_cameras)
