@@ -15,6 +15,7 @@
 #include "health/arrival_watchdog.hpp"
 #include "health/bus_monitor.hpp"
 #include "health/event_log.hpp"
+#include "health/health_parameters.hpp"
 #include "health/ping_watchdog.hpp"
 #include "health/rate_monitors.hpp"
 #include "health/sliding_window.hpp"
@@ -49,16 +50,21 @@ struct AcquisitionSnapshot {
   std::array<CameraActivity, 2> cameras{};
 };
 
+// Defaults: the health table (health_parameters.hpp), the one declaration of each value.
 struct WatchdogOptions {
-  std::chrono::milliseconds tick{5};          // the watchdog loop's period
-  std::chrono::milliseconds ping_period{10};  // a ping to each strand at most this often
-  PingThresholds acquisition_ping{std::chrono::milliseconds(20), std::chrono::milliseconds(100)};
-  PingThresholds estimation_ping{std::chrono::milliseconds(50), std::chrono::milliseconds(200)};
-  PingThresholds health_ping{std::chrono::milliseconds(20), std::chrono::milliseconds(100)};
+  std::chrono::milliseconds tick{health_default_ms("watchdog_tick_s")};  // the watchdog loop's period
+  // A ping to each strand at most this often.
+  std::chrono::milliseconds ping_period{health_default_ms("ping_period_s")};
+  PingThresholds acquisition_ping{health_default_ns("ping_acquisition_warn_s"),
+                                  health_default_ns("ping_acquisition_fatal_s")};
+  PingThresholds estimation_ping{health_default_ns("ping_estimation_warn_s"),
+                                 health_default_ns("ping_estimation_fatal_s")};
+  PingThresholds health_ping{health_default_ns("ping_health_warn_s"), health_default_ns("ping_health_fatal_s")};
   // 1.5 trigger periods at 35 Hz: a stall is reported within 2 trigger periods (57 ms) of the last frame.
-  std::chrono::nanoseconds frame_timeout{std::chrono::microseconds(43000)};
-  std::chrono::nanoseconds trigger_timeout{std::chrono::milliseconds(100)};
-  std::chrono::milliseconds stroke_period{100};  // the external watchdog's stroke period
+  std::chrono::nanoseconds frame_timeout{health_default_ns("frame_timeout_s")};
+  std::chrono::nanoseconds trigger_timeout{health_default_ns("trigger_timeout_s")};
+  // The external watchdog's stroke period.
+  std::chrono::milliseconds stroke_period{health_default_ms("external_watchdog_period_s")};
 };
 
 // The component name under which the acquisition's own process publishes the units it judges from the
@@ -72,7 +78,7 @@ inline constexpr const char* kAcquisitionSelf = "acquisition-self";
 enum class Publication { kAll, kAcquisitionUnits };
 
 struct HealthComponentOptions {
-  std::chrono::milliseconds window{1000};  // > 0; also the span of the sliding-window monitors
+  std::chrono::milliseconds window{health_default_ms("window_s")};  // > 0; also the sliding-window monitors' span
   Publication publication = Publication::kAll;
   WindowThresholds thresholds;
   WatchdogOptions watchdogs;

@@ -13,69 +13,6 @@ namespace {
 using config::ConfigError;
 using config::format_number;
 
-constexpr std::array kParameters{
-    HealthParameter{"window_s", "s", 1.0, 0.1, 60.0,
-                    "assessment window: each component is judged and its HealthStatus published once per window"},
-    HealthParameter{"loss_degraded_fraction", "fraction", 0.01, 0.0, 1.0,
-                    "MISSING (acquisition) or INVALID (estimation) share of a window's records above which the "
-                    "component is DEGRADED"},
-    HealthParameter{"loss_failed_fraction", "fraction", 0.5, 0.0, 1.0,
-                    "share above which the component is FAILED; not below loss_degraded_fraction"},
-    HealthParameter{"hysteresis_fraction", "fraction", 0.5, 0.0, 0.95,
-                    "a DEGRADED or FAILED level is left only when the loss falls to its threshold x (1 - this)"},
-    HealthParameter{"min_records", "records", 1.0, 1.0, 100000.0,
-                    "fewer records than this in a window: STALE (nothing to judge); a whole number", true},
-    // Watchdogs (the watchdog loop, every watchdog_tick_s).
-    HealthParameter{"watchdog_tick_s", "s", 0.005, 0.001, 0.1,
-                    "period of the watchdog loop: pings, frame and trigger watchdogs, external watchdog, publication "
-                    "on change"},
-    HealthParameter{"ping_period_s", "s", 0.01, 0.001, 1.0,
-                    "a keyed ping is posted to each watched strand at most this often (one outstanding at a time)"},
-    HealthParameter{"ping_acquisition_warn_s", "s", 0.02, 0.001, 10.0,
-                    "acquisition strand: a ping answered later than this is DEGRADED"},
-    HealthParameter{"ping_acquisition_fatal_s", "s", 0.1, 0.001, 10.0,
-                    "acquisition strand: a ping unanswered or answered later than this is FAILED; not below the warn"},
-    HealthParameter{"ping_estimation_warn_s", "s", 0.05, 0.001, 10.0,
-                    "estimation strand: a ping answered later than this is DEGRADED"},
-    HealthParameter{"ping_estimation_fatal_s", "s", 0.2, 0.001, 10.0,
-                    "estimation strand: a ping unanswered or answered later than this is FAILED; not below the warn"},
-    HealthParameter{"ping_health_warn_s", "s", 0.02, 0.001, 10.0,
-                    "the health loop's own strand: a ping answered later than this is DEGRADED"},
-    HealthParameter{"ping_health_fatal_s", "s", 0.1, 0.001, 10.0,
-                    "the health loop's own strand: later than this is FAILED; not below the warn"},
-    HealthParameter{"frame_timeout_s", "s", 0.043, 0.005, 10.0,
-                    "a camera with no frame for this long after a trigger it had to answer is FAILED (1.5 trigger "
-                    "periods at 35 Hz)"},
-    HealthParameter{"trigger_timeout_s", "s", 0.1, 0.005, 10.0, "no trigger for this long: the trigger unit is STALE"},
-    HealthParameter{"external_watchdog_period_s", "s", 0.1, 0.01, 10.0,
-                    "the external watchdog is stroked this often while every ping is answered within its fatal "
-                    "threshold"},
-    // Monitors over the sliding window (window_s), with hysteresis_fraction.
-    HealthParameter{"frame_rate_min_hz", "Hz", 10.0, 0.0, 1000.0,
-                    "a camera's frame rate below this over a full window is DEGRADED"},
-    HealthParameter{"frame_rate_max_hz", "Hz", 60.0, 0.0, 1000.0,
-                    "a camera's frame rate above this over a full window is DEGRADED; not below frame_rate_min_hz"},
-    HealthParameter{"frame_rate_tolerance_fraction", "fraction", 0.05, 0.0, 1.0,
-                    "a camera's frame rate further than this from the trigger rate (relative) is DEGRADED"},
-    HealthParameter{"missing_frame_degraded_fraction", "fraction", 0.01, 0.0, 1.0,
-                    "share of a window's triggers without a camera's frame above which that camera is DEGRADED"},
-    HealthParameter{"missing_frame_failed_fraction", "fraction", 0.5, 0.0, 1.0,
-                    "share above which the camera is FAILED; not below missing_frame_degraded_fraction"},
-    HealthParameter{"crc_reject_degraded_fraction", "fraction", 0.01, 0.0, 1.0,
-                    "share of a camera's frames rejected by CRC above which it is DEGRADED (in the acquisition's "
-                    "process)"},
-    HealthParameter{"crc_reject_failed_fraction", "fraction", 0.2, 0.0, 1.0,
-                    "share above which the camera is FAILED; not below crc_reject_degraded_fraction"},
-    HealthParameter{"recovered_degraded_fraction", "fraction", 0.2, 0.0, 1.0,
-                    "share of a window's BladeState RECOVERED (7 of 8 disks) above which estimation is DEGRADED"},
-    HealthParameter{"recovered_failed_fraction", "fraction", 0.9, 0.0, 1.0,
-                    "share above which estimation is FAILED; not below recovered_degraded_fraction"},
-    HealthParameter{"latency_degraded_ms", "ms", 20.0, 0.01, 10000.0,
-                    "worst BladeState host latency in a window above which estimation is DEGRADED"},
-    HealthParameter{"latency_failed_ms", "ms", 100.0, 0.01, 10000.0,
-                    "worst host latency above which estimation is FAILED; not below latency_degraded_ms"},
-};
-
 // Pairs that must not cross: the first (a warn or lower bound) not above the second.
 struct OrderedPair {
   std::string_view low, high;
@@ -94,9 +31,9 @@ constexpr std::array kOrderedPairs{
 
 }  // namespace
 
-std::span<const HealthParameter> health_parameters() { return kParameters; }
+std::span<const HealthParameter> health_parameters() { return kHealthParameters; }
 
-HealthConfig::HealthConfig() : values_(kParameters, config::ParameterWording{"is not a health parameter"}) {}
+HealthConfig::HealthConfig() : values_(kHealthParameters, config::ParameterWording{"is not a health parameter"}) {}
 
 HealthComponentOptions HealthConfig::component_options() const {
   HealthComponentOptions o;

@@ -9,6 +9,7 @@
 #include <string_view>
 
 #include "health/health_component.hpp"
+#include "health/health_parameters.hpp"
 #include "platform/config/parameter_table.hpp"
 
 namespace rsms::health {
@@ -16,7 +17,7 @@ namespace rsms::health {
 // A row of the table: platform/config's parameter (key, unit, default, min, max, description, whole_number).
 using HealthParameter = config::Parameter;
 
-std::span<const HealthParameter> health_parameters();
+std::span<const HealthParameter> health_parameters();  // kHealthParameters (health_parameters.hpp)
 
 class HealthConfig {
  public:
@@ -26,8 +27,8 @@ class HealthConfig {
     values_.set(key, value, source);
   }
   const config::ParameterValues& values() const noexcept { return values_; }
-  // The health component's options these values select: every field that has a key, from the table (the
-  // initialisers of HealthComponentOptions' structs are not the defaults; hysteresis_fraction's 0.0 there is not 0.5).
+  // The health component's options these values select: every field that has a key, from these values (a
+  // default-constructed HealthComponentOptions holds the table's defaults too: health_parameters.hpp).
   HealthComponentOptions component_options() const;
 
  private:

@@ -5,25 +5,33 @@
 #include <cstdint>
 #include <string>
 
+#include "health/health_parameters.hpp"
 #include "health/window_health.hpp"
 
 namespace rsms::health {
 
+// Defaults: the health table (health_parameters.hpp), the one declaration of each value.
 struct CameraThresholds {
-  double frame_rate_min_hz = 10.0;  // a frame rate outside [min, max] over a full window: DEGRADED
-  double frame_rate_max_hz = 60.0;
-  double frame_rate_tolerance = 0.05;  // |frame rate - trigger rate| / trigger rate above this: DEGRADED
-  double missing_degraded = 0.01;      // share of the window's triggers without this camera's frame
-  double missing_failed = 0.5;
-  double crc_degraded = 0.01;  // share of the camera's frames rejected by CRC
-  double crc_failed = 0.2;
+  // A frame rate outside [min, max] over a full window: DEGRADED.
+  double frame_rate_min_hz = health_default("frame_rate_min_hz");
+  double frame_rate_max_hz = health_default("frame_rate_max_hz");
+  // |frame rate - trigger rate| / trigger rate above this: DEGRADED.
+  double frame_rate_tolerance = health_default("frame_rate_tolerance_fraction");
+  // Share of the window's triggers without this camera's frame.
+  double missing_degraded = health_default("missing_frame_degraded_fraction");
+  double missing_failed = health_default("missing_frame_failed_fraction");
+  // Share of the camera's frames rejected by CRC.
+  double crc_degraded = health_default("crc_reject_degraded_fraction");
+  double crc_failed = health_default("crc_reject_failed_fraction");
 };
 
 struct EstimationThresholds {
-  double recovered_degraded = 0.2;  // share of the window's samples RECOVERED (7-of-8)
-  double recovered_failed = 0.9;
-  double latency_degraded_ms = 20.0;  // worst BladeState host latency in the window
-  double latency_failed_ms = 100.0;
+  // Share of the window's samples RECOVERED (7-of-8).
+  double recovered_degraded = health_default("recovered_degraded_fraction");
+  double recovered_failed = health_default("recovered_failed_fraction");
+  // Worst BladeState host latency in the window.
+  double latency_degraded_ms = health_default("latency_degraded_ms");
+  double latency_failed_ms = health_default("latency_failed_ms");
 };
 
 // One camera over the window.

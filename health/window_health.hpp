@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <string>
 
+#include "health/health_parameters.hpp"
 #include "health/reason_code.hpp"
 
 namespace rsms::health {
@@ -20,12 +21,14 @@ struct WindowCounts {
 };
 
 struct WindowThresholds {
-  double degraded_loss_fraction = 0.01;  // MISSING + INVALID above this fraction of the window: DEGRADED
-  double failed_loss_fraction = 0.5;     // above this: FAILED
-  std::uint64_t min_triggers = 1;        // fewer records than this in the window: STALE (nothing to judge)
+  // Defaults: the health table (health_parameters.hpp), the one declaration of each value.
+  double degraded_loss_fraction = health_default("loss_degraded_fraction");  // MISSING + INVALID above: DEGRADED
+  double failed_loss_fraction = health_default("loss_failed_fraction");      // above this: FAILED
+  // Fewer records than this in the window: STALE (nothing to judge).
+  std::uint64_t min_triggers = static_cast<std::uint64_t>(health_default("min_records"));
   // A level, once entered, is left only when the loss falls to its threshold x (1 - hysteresis_fraction) or
   // below, so that a loss hovering at a threshold does not make the state flap window after window.
-  double hysteresis_fraction = 0.0;
+  double hysteresis_fraction = health_default("hysteresis_fraction");
 };
 
 // The level of `value` against two rising thresholds with hysteresis, given the level it had (OK, DEGRADED or

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <regex>
 #include <string>
+#include <utility>
 
 #include "platform/config/config_error.hpp"
 #include "tests/support/config_files.hpp"
@@ -49,6 +50,49 @@ TEST(HealthConfig, DefaultsAndAFileOnTopOfThemSelectTheComponentOptions) {
   EXPECT_EQ(options.thresholds.failed_loss_fraction, 0.5);  // not in the file: the default
   EXPECT_EQ(options.thresholds.hysteresis_fraction, 0.5);
   EXPECT_EQ(options.thresholds.min_triggers, 3u);
+}
+
+// The structs' initialisers are the table's defaults (health_parameters.hpp): a default-constructed options value
+// and the one the table selects agree field by field (the struct once held hysteresis_fraction 0.0, the table 0.5).
+TEST(HealthConfig, ADefaultConstructedOptionsValueHoldsTheTablesDefaults) {
+  RSMS_VERIFIES("LLR-CFG-002", "LLR-CFG-001");
+  const rsms::health::HealthComponentOptions initialised;
+  const rsms::health::HealthComponentOptions table = rsms::health::HealthConfig().component_options();
+  EXPECT_EQ(initialised.window, table.window);
+  EXPECT_EQ(initialised.thresholds.degraded_loss_fraction, table.thresholds.degraded_loss_fraction);
+  EXPECT_EQ(initialised.thresholds.failed_loss_fraction, table.thresholds.failed_loss_fraction);
+  EXPECT_EQ(initialised.thresholds.hysteresis_fraction, table.thresholds.hysteresis_fraction);
+  EXPECT_EQ(initialised.thresholds.hysteresis_fraction, 0.5);
+  EXPECT_EQ(initialised.thresholds.min_triggers, table.thresholds.min_triggers);
+  const auto& w = initialised.watchdogs;
+  const auto& tw = table.watchdogs;
+  EXPECT_EQ(w.tick, tw.tick);
+  EXPECT_EQ(w.ping_period, tw.ping_period);
+  for (const auto& [a, b] :
+       {std::pair{w.acquisition_ping, tw.acquisition_ping}, std::pair{w.estimation_ping, tw.estimation_ping},
+        std::pair{w.health_ping, tw.health_ping}}) {
+    EXPECT_EQ(a.warn, b.warn);
+    EXPECT_EQ(a.fatal, b.fatal);
+  }
+  EXPECT_EQ(w.frame_timeout, tw.frame_timeout);
+  EXPECT_EQ(w.frame_timeout.count(), 43'000'000);
+  EXPECT_EQ(w.trigger_timeout, tw.trigger_timeout);
+  EXPECT_EQ(w.stroke_period, tw.stroke_period);
+  const auto& c = initialised.cameras;
+  const auto& tc = table.cameras;
+  EXPECT_EQ(c.frame_rate_min_hz, tc.frame_rate_min_hz);
+  EXPECT_EQ(c.frame_rate_max_hz, tc.frame_rate_max_hz);
+  EXPECT_EQ(c.frame_rate_tolerance, tc.frame_rate_tolerance);
+  EXPECT_EQ(c.missing_degraded, tc.missing_degraded);
+  EXPECT_EQ(c.missing_failed, tc.missing_failed);
+  EXPECT_EQ(c.crc_degraded, tc.crc_degraded);
+  EXPECT_EQ(c.crc_failed, tc.crc_failed);
+  const auto& e = initialised.estimation;
+  const auto& te = table.estimation;
+  EXPECT_EQ(e.recovered_degraded, te.recovered_degraded);
+  EXPECT_EQ(e.recovered_failed, te.recovered_failed);
+  EXPECT_EQ(e.latency_degraded_ms, te.latency_degraded_ms);
+  EXPECT_EQ(e.latency_failed_ms, te.latency_failed_ms);
 }
 
 TEST(HealthConfig, EveryMistakeIsRefusedNamingTheFileKeyValueAndBound) {
