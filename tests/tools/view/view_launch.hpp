@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <csignal>
+
 #include <memory>
 #include <regex>
 #include <string>
@@ -17,9 +19,22 @@ namespace rsms::test {
 inline std::string view_test_domain() { return std::to_string(20 + getpid() % 200); }
 inline std::string view_test_partition() { return "rsms-view-test-" + std::to_string(getpid()); }
 
+// A running `rsms view`, stopped cleanly (SIGINT, then its exit awaited) when it goes out of scope, so that its
+// participant leaves the bus as in use (a SIGKILL would leave its shared-memory files behind).
 struct RunningView {
   std::unique_ptr<ChildProcess> process;
   std::uint16_t port = 0;  // 0: it did not start (the test has failed already)
+
+  RunningView() = default;
+  RunningView(RunningView&&) = default;
+  RunningView& operator=(RunningView&&) = default;
+  ~RunningView() { stop(); }
+  // SIGINT and its exit (15 s at most); nothing when it has ended already.
+  ProcessResult stop() {
+    if (!process) return {};
+    process->signal(SIGINT);
+    return process->wait(15);
+  }
 };
 
 // `rsms view --port 0 --domain D --partition P extra...`; waits (10 s at most) for the URL it prints.
@@ -27,7 +42,8 @@ inline RunningView start_view(const std::vector<std::string>& extra) {
   std::vector<std::string> args{
       "view", "--port", "0", "--domain", view_test_domain(), "--partition", view_test_partition()};
   args.insert(args.end(), extra.begin(), extra.end());
-  RunningView view{std::make_unique<ChildProcess>(RSMS_CLI_PATH, args), 0};
+  RunningView view;
+  view.process = std::make_unique<ChildProcess>(RSMS_CLI_PATH, args);
   if (!view.process->wait_for_output("/ (DDS domain", 10)) {
     ADD_FAILURE() << "rsms view printed no URL: " << view.process->output_so_far();
     return view;

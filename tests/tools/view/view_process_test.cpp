@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include <chrono>
+#include <csignal>
 #include <fstream>
 #include <map>
 #include <set>
@@ -162,8 +163,7 @@ TEST(ViewProcess, BrowsersReceiveSamplesWithStatusesAndAStalledOneCostsOnlyItsQu
   EXPECT_NEAR(last.at("blades")[0].at("rpm").get<double>(), 293.0, 3.0);
   EXPECT_NEAR(last.at("blades")[0].at("trigger_rate_hz").get<double>(), 293.0 / 60 * 7, 1.5);
 
-  view.process->signal(SIGINT);
-  const auto ended = view.process->wait(15);
+  const auto ended = view.stop();
   EXPECT_EQ(ended.exit_code, 0) << ended.output;
   EXPECT_NE(ended.output.find("messages dropped for slow browsers"), std::string::npos) << ended.output;
 }
@@ -197,4 +197,61 @@ TEST(ViewProcess, CommandLineIsLoopbackByDefaultAndRefusesBadValues) {
   EXPECT_EQ(j.at("samples_seen"), 0);
   EXPECT_EQ(j.at("bus_state"), "no_publisher");
   std::remove(summary.c_str());
+}
+
+TEST(ViewProcess, AReplayedRecordingDrivesTheView) {
+  RSMS_VERIFIES("LLR-VIEW-013");
+  // A recording of a short run, made on this test's domain and partition.
+  const std::string stem = "/tmp/rsms-view-replay-" + rsms::test::view_test_partition();
+  const std::string recording = stem + ".sqlite", replay_json = stem + ".json";
+  std::remove(recording.c_str());
+  rsms::test::ChildProcess record(RSMS_CLI_PATH,
+                                  {"record", "--out", recording, "--duration", "9", "--quiet", "--domain",
+                                   rsms::test::view_test_domain(), "--partition", rsms::test::view_test_partition()});
+  ASSERT_TRUE(record.wait_for_output("rsms record: recording domain", 10)) << record.output_so_far();
+  const auto run = rsms::test::start_run({"--duration", "5"});
+  ASSERT_EQ(run->wait(30).exit_code, 0);
+  ASSERT_EQ(record.wait(20).exit_code, 0);
+
+  // The recording replayed on the same domain and partition, into a running view.
+  auto view = rsms::test::start_view({"--duration", "40"});
+  ASSERT_NE(view.port, 0);
+  WebSocketClient client(view.port, "/ws");
+  // The view reads four of the five topics; a reader of the fifth lets --wait-for-readers 1 hold for every topic,
+  // so that the replay starts once the view's readers are matched and none of its samples is lost before.
+  rsms::test::ChildProcess centroids(
+      RSMS_CLI_PATH, {"topic", "echo", "StereoCentroids", "--duration", "30", "--domain",
+                      rsms::test::view_test_domain(), "--partition", rsms::test::view_test_partition()});
+  rsms::test::ChildProcess replay(
+      RSMS_CLI_PATH, {"replay", recording, "--wait-for-readers", "1", "--json", replay_json, "--quiet", "--domain",
+                      rsms::test::view_test_domain(), "--partition", rsms::test::view_test_partition()});
+  long represented = 0, harmonics = 0;
+  nlohmann::json last;
+  bool replay_done = false;
+  const auto end = std::chrono::steady_clock::now() + 30s;
+  while (std::chrono::steady_clock::now() < end) {
+    last = next_message(client);
+    ASSERT_FALSE(last.is_null());
+    for (const auto& p : last.at("points")) represented += p.at("n").get<long>();
+    harmonics += static_cast<long>(last.at("harmonics").size());
+    if (!replay_done && replay.output_so_far().find("rsms replay: " + recording) != std::string::npos) {
+      replay_done = true;  // its summary line: every sample published
+    }
+    if (replay_done && last.at("bus").at("state") == "publisher_gone") break;
+  }
+  const auto replayed = replay.wait(20);
+  ASSERT_EQ(replayed.exit_code, 0) << replayed.output;
+  const auto j = rsms::test::read_json_file(replay_json);
+  const long published = j.at("published").at("BladeState").get<long>();
+  EXPECT_GT(published, 100);  // 5 s at 34 Hz
+  // Every replayed BladeState reached the page's points, with the session and the harmonics of the recording.
+  EXPECT_EQ(represented, published) << last.dump();
+  EXPECT_EQ(last.at("counts").at("total").get<long>(), published);
+  EXPECT_EQ(harmonics, j.at("published").at("RotorHarmonics").get<long>());
+  EXPECT_EQ(last.at("session").at("name"), "rsms-run");
+  EXPECT_EQ(last.at("bus").at("state"), "publisher_gone");
+  centroids.signal(SIGINT);
+  centroids.wait(10);
+  std::remove(recording.c_str());
+  std::remove(replay_json.c_str());
 }
