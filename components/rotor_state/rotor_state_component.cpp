@@ -31,6 +31,8 @@ void RotorStateComponent::post(rsms::BladeState sample) {
   boost::asio::post(strand_, [this, s = std::move(sample), received = steady_now_ns()] { process(s, received); });
 }
 
+void RotorStateComponent::finish(std::function<void()> done) { boost::asio::post(strand_, std::move(done)); }
+
 void RotorStateComponent::subscribe_to_blade_states(dds::DdsParticipant& participant) {
   // The DDS thread only hands the sample to the strand.
   blade_states_ = std::make_unique<dds::TypedReader<BladeStatePubSubType>>(

@@ -29,6 +29,9 @@ class RotorStateComponent {
   void post(rsms::BladeState sample);
   // Take BladeState from the bus.
   void subscribe_to_blade_states(dds::DdsParticipant& participant);
+  // End of run: `done` runs on the strand after every BladeState posted before this call has been written as its
+  // RotorState (the strand keeps the order).
+  void finish(std::function<void()> done);
 
   // Read on the strand, or after the io_context has stopped.
   std::uint64_t written() const noexcept { return written_; }

@@ -24,6 +24,7 @@ target_sources(rsms PRIVATE cmd_render.cpp)  # render: a stereo pair of target i
 target_link_libraries(rsms PRIVATE rsms_image_renderer opencv_imgcodecs)
 target_sources(rsms PRIVATE cmd_health.cpp)  # health: the health component in its own process
 target_link_libraries(rsms PRIVATE rsms_health_component rsms_health_config)  # health, run
+target_link_libraries(rsms PRIVATE rsms_rotor_state_component rsms_rotor_state_config)  # run: RotorState
 target_sources(rsms PRIVATE dds_options.cpp)  # --domain, --partition, --secure of every command on the bus
 target_sources(rsms PRIVATE realtime_option.cpp)  # --realtime of the airborne commands
 target_sources(rsms PRIVATE cmd_campaign.cpp)  # campaign: the fault campaign on the virtual rig

@@ -1,10 +1,11 @@
 // rsms run: the main job, the embedded default on the virtual rig. The rotor at nominal rpm in trimmed flight,
 // the 1/rev pulse, the trigger generator, two simulated smart cameras on pseudo-terminals, the acquisition,
-// the estimation with harmonics, and health, all in one process (health on an io_context and thread of its
-// own), publishing everything on DDS (loopback). One line per revolution; a summary at the end.
-// The command is parse (RunOptions) -> run (RunResult) -> report.
+// the estimation with harmonics, the rotor state (RotorState at every trigger) and health, all in one process (health
+// on an io_context and thread of its own), publishing everything on DDS (loopback). One line per revolution; a summary
+// at the end. The command is parse (RunOptions) -> run (RunResult) -> report.
 #include <boost/asio/post.hpp>
 
+#include <array>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -12,6 +13,8 @@
 #include <optional>
 
 #include "components/estimation/estimation_component.hpp"
+#include "components/rotor_state/rotor_state_component.hpp"
+#include "components/rotor_state/rotor_state_config.hpp"
 #include "health/health_component.hpp"
 #include "health/health_config.hpp"
 #include "platform/dds/participant.hpp"
@@ -41,12 +44,16 @@ using namespace std::chrono_literals;
 
 // How long `rsms run` lets DDS discovery settle before the first trigger (participant announcements every 1 s).
 constexpr auto kDiscoverySettle = std::chrono::milliseconds(1500);
+// The rig's rotor has the AW139's five blades; with one of them measured, RotorState is the single-blade estimate of
+// a five-blade rotor (identical blades assumed, components/rotor_state/docs/README.md).
+constexpr int kRotorBlades = 5;
 
 struct RunOptions {
   double duration_s = 0.0;  // 0: until a signal
   tools::RunConfig config;
-  std::string config_text;  // the file as given, or the defaults as YAML: what the session publishes
-  std::string json_path;    // empty: no JSON summary
+  rotor_state::RotorStateConfig rotor_state;  // the filter's table (components/rotor_state/docs/README.md)
+  std::string config_text;                    // the file as given, or the defaults as YAML: what the session publishes
+  std::string json_path;                      // empty: no JSON summary
   bool quiet = false;
   dds::ParticipantOptions dds;
 };
@@ -56,6 +63,10 @@ struct RunResult {
   acquisition::AcquisitionCounters acquisition;
   estimation::SampleCounters estimation;
   std::uint64_t centroids_published = 0;
+  // RotorStates written, and per status (rsms::sample_status order: VALID, RECOVERED, DEGRADED, INVALID, MISSING).
+  std::uint64_t rotor_states = 0;
+  std::array<std::uint64_t, 5> rotor_status{};
+  std::uint64_t gated = 0;  // samples the filter's chi-square gate rejected
   std::uint64_t corrupted_accepted = 0;
   std::uint64_t unverifiable = 0;  // accepted frames the audit could no longer find in the camera's log
   tools::ProcessMemory memory_after_10s, memory_end;
@@ -66,7 +77,9 @@ std::optional<RunOptions> parse(const std::vector<std::string>& args, int& exit_
   options.add_options()("duration", po::value<double>()->default_value(0.0)->value_name("S"),
                         "stop after S seconds (0: until Ctrl-C)")(
       "config", po::value<std::string>()->value_name("FILE"), "run configuration YAML (keys in tools/docs/run.md)")(
-      "blade", po::value<int>()->value_name("N"), "blade id 0..4 (overrides the configuration)");
+      "blade", po::value<int>()->value_name("N"), "blade id 0..4 (overrides the configuration)")(
+      "rotor-state-config", po::value<std::string>()->value_name("FILE"),
+      "the rotor-state filter's keys (components/rotor_state/docs/README.md)");
   add_json_option(options, "write the run summary to FILE");
   add_quiet_option(options, "no line per revolution (the summary only)");
   add_dds_options(options, "run");
@@ -97,6 +110,11 @@ std::optional<RunOptions> parse(const std::vector<std::string>& args, int& exit_
     const int blade = vm["blade"].as<int>();
     if (blade < 0 || blade > 4) throw UsageError{"--blade must be 0..4 (got " + std::to_string(blade) + ")"};
     o.config.rig.blade_id = static_cast<std::uint16_t>(blade);
+  }
+  if (vm.count("rotor-state-config") != 0) {
+    const std::string path = vm["rotor-state-config"].as<std::string>();
+    require_readable_file("--rotor-state-config", path);
+    o.rotor_state = rotor_state::load_rotor_state_config(path);  // refused naming file, key, value and bound
   }
   if (o.config_text.empty()) o.config_text = tools::to_yaml(o.config);
   if (vm.count("json") != 0) o.json_path = vm["json"].as<std::string>();
@@ -133,6 +151,18 @@ RunResult run(const RunOptions& o) {
   health::HealthComponent health(
       health_thread.make_strand(), participant, health::HealthConfig().component_options(),
       [&](const HealthStatus& h) { boost::asio::post(estimation_strand, [&, h] { print(display.on_health(h)); }); });
+  // The rotor state on a strand of its own: every BladeState of the measured blade gives one RotorState.
+  RunResult result;
+  rotor_state::RotorStateComponent rotor(
+      runtime.make_strand(), participant,
+      rotor_state::RotorStateStage(o.rotor_state.filter_parameters(),
+                                   o.rotor_state.stage_options(kRotorBlades, config.rig.blade_id)),
+      [&](const RotorState& s) {
+        ++result.rotor_states;
+        const auto status = static_cast<std::size_t>(s.status());
+        if (status < result.rotor_status.size()) ++result.rotor_status[status];
+        result.gated = s.gated_samples();
+      });
   estimation::EstimationComponent estimation(
       estimation_strand, participant,
       estimation::EstimationStage(estimation::SampleEstimator(installation.stereo, target), 7),
@@ -140,12 +170,12 @@ RunResult run(const RunOptions& o) {
       {[&](const BladeState& s) {
          display.on_blade_state(s);
          health.post(s);
+         rotor.post(s);
        },
        [&](const RotorHarmonics& h) { print(display.on_harmonics(h)); }});
 
   // Acquisition on the virtual rig: every StereoCentroids goes on the bus and straight to estimation.
   dds::TypedWriter<StereoCentroidsPubSubType> centroids_writer(participant, dds::kStereoCentroidsTopic);
-  RunResult result;
   tools::SimulatedAcquisition rig(runtime.context(), config.rig, [&](const StereoCentroids& s) {
     if (centroids_writer.write(s)) ++result.centroids_published;
     estimation.post(s);
@@ -175,7 +205,9 @@ RunResult run(const RunOptions& o) {
                               runtime.stop();
                               return;
                             }
-                            rig.finish([&] { estimation.finish([&] { runtime.stop(); }); });
+                            // The rotor state last: the estimation posted every BladeState to it before its own
+                            // finish, so the rotor state's finish comes after the last RotorState.
+                            rig.finish([&] { estimation.finish([&] { rotor.finish([&] { runtime.stop(); }); }); });
                           }});
   run_session.run();
   health_thread.stop();
@@ -194,14 +226,20 @@ RunResult run(const RunOptions& o) {
 int report(const RunOptions& o, const RunResult& r) {
   const auto& acq = r.acquisition;
   const auto& est = r.estimation;
+  std::uint64_t rotor_counted = 0;
+  for (const auto n : r.rotor_status) rotor_counted += n;
+  // One RotorState per trigger, each with one status.
   const bool adds_up = est.triggers == est.valid + est.recovered + est.degraded + est.invalid + est.missing &&
-                       est.triggers == acq.triggers && acq.paired + acq.missing == acq.triggers;
+                       est.triggers == acq.triggers && acq.paired + acq.missing == acq.triggers &&
+                       r.rotor_states == est.triggers && rotor_counted == r.rotor_states;
   const long growth_kb = rss_growth_kb(r.memory_after_10s, r.memory_end);
   std::cout << "rsms run: " << acq.triggers << " triggers, " << est.triggers << " samples (valid " << est.valid
             << ", recovered " << est.recovered << ", degraded " << est.degraded << ", invalid " << est.invalid
             << ", missing " << est.missing << "), " << est.harmonics_published << " revolutions, "
-            << r.centroids_published << " centroid samples published, corrupted frames accepted "
-            << r.corrupted_accepted << ", unverifiable frames " << r.unverifiable
+            << r.centroids_published << " centroid samples published, " << r.rotor_states << " rotor states (valid "
+            << r.rotor_status[0] << ", recovered " << r.rotor_status[1] << ", degraded " << r.rotor_status[2]
+            << ", invalid " << r.rotor_status[3] << ", missing " << r.rotor_status[4] << ", gated samples " << r.gated
+            << "), corrupted frames accepted " << r.corrupted_accepted << ", unverifiable frames " << r.unverifiable
             << ", counters add up: " << (adds_up ? "yes" : "NO") << "\n";
   std::cout << "rsms run: memory: RSS " << r.memory_after_10s.rss_kb << " kB after 10 s, " << r.memory_end.rss_kb
             << " kB at the end (growth " << growth_kb << " kB), peak " << r.memory_end.peak_kb << " kB"
@@ -213,6 +251,10 @@ int report(const RunOptions& o, const RunResult& r) {
         << ", \"invalid\": " << est.invalid << ", \"missing\": " << est.missing
         << "}, \"samples_published\": " << est.triggers << ", \"revolutions\": " << est.harmonics_published
         << ", \"centroids_published\": " << r.centroids_published
+        << ", \"rotor_states\": {\"written\": " << r.rotor_states << ", \"valid\": " << r.rotor_status[0]
+        << ", \"recovered\": " << r.rotor_status[1] << ", \"degraded\": " << r.rotor_status[2]
+        << ", \"invalid\": " << r.rotor_status[3] << ", \"missing\": " << r.rotor_status[4]
+        << ", \"gated_samples\": " << r.gated << "}"
         << ", \"corrupted_frames_accepted\": " << r.corrupted_accepted
         << ", \"unverifiable_frames\": " << r.unverifiable << ", \"counters_add_up\": " << (adds_up ? "true" : "false")
         << ", \"memory_kb\": {\"rss_after_10s\": " << r.memory_after_10s.rss_kb
