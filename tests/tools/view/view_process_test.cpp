@@ -252,6 +252,5 @@ TEST(ViewProcess, AReplayedRecordingDrivesTheView) {
   EXPECT_EQ(last.at("bus").at("state"), "publisher_gone");
   centroids.signal(SIGINT);
   centroids.wait(10);
-  std::remove(recording.c_str());
-  std::remove(replay_json.c_str());
+  for (const std::string& f : {recording, recording + "-shm", recording + "-wal", replay_json}) std::remove(f.c_str());
 }
