@@ -8,7 +8,9 @@ rsms_add_library(rsms_deployment SOURCES link_budget.cpp device_access.cpp deplo
 
 # rsms-flight: the flight executable, airborne libraries only (the ground tool is tools/rsms). In an airborne folder,
 # so the configure-time layering check (cmake/RsmsLayering.cmake) refuses a ground target in its link closure.
-add_executable(rsms-flight rsms_flight_main.cpp)
-target_link_libraries(rsms-flight PRIVATE rsms_deployment rsms_project_options)
+# flight_chain: the role's components composed from the file (acquisition, estimation, health on DDS).
+add_executable(rsms-flight rsms_flight_main.cpp flight_chain.cpp)
+target_link_libraries(rsms-flight PRIVATE rsms_deployment rsms_estimation_component rsms_health_component
+  rsms_health_acquisition rsms_platform_runtime rsms_project_options)
 set_target_properties(rsms-flight PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 install(TARGETS rsms-flight RUNTIME DESTINATION bin)  # beside rsms (packaging/, docs/install.md)

@@ -1,0 +1,199 @@
+// rsms-flight runs the roles of a deployment file (flight/flight_chain.hpp), as a real process on real
+// pseudo-terminals: this test plays the hardware the file names — the trigger unit (TriggerUnitModel's reports on
+// its tty) and two smart cameras (frame_codec frames of the virtual rig's projected blobs on theirs), paced at the
+// rotor's 293 rpm — and reads BladeState from rsms-flight with a DDS reader of its own (own domain and partition,
+// loopback). Every trigger the unit fired gives one BladeState: VALID where both frames came, MISSING where none
+// did or the trigger's report was lost (its frames are then counted as frames of no trigger), not VALID with one
+// camera's frame. SIGTERM stops it cleanly. The test may use ground code (the rig's projection); rsms-flight may not.
+#include <gtest/gtest.h>
+#include <pty.h>
+#include <signal.h>
+#include <termios.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "components/acquisition/frame_codec.hpp"
+#include "components/acquisition/trigger_report_codec.hpp"
+#include "components/estimation/calibration_file.hpp"
+#include "components/estimation/target_file.hpp"
+#include "platform/dds/participant.hpp"
+#include "platform/dds/topics.hpp"
+#include "platform/dds/typed_reader.hpp"
+#include "rsms_idl/BladeStatePubSubTypes.h"
+#include "simulation/projected_blob_source.hpp"
+#include "simulation/virtual_installation.hpp"
+#include "tests/support/requirement_tag.hpp"
+#include "tests/support/subprocess.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace std::chrono_literals;
+using rsms::acquisition::FiredTrigger;
+
+// A pseudo-terminal named `name` in `dir`, raw on both sides (no echo back into the writer's master).
+struct Pty {
+  int master = -1, slave = -1;
+  Pty(const fs::path& dir, const char* name) {
+    char path[256] = {};
+    EXPECT_EQ(openpty(&master, &slave, path, nullptr, nullptr), 0);
+    termios t{};
+    tcgetattr(slave, &t);
+    cfmakeraw(&t);
+    tcsetattr(slave, TCSANOW, &t);
+    fs::create_symlink(path, dir / name);
+  }
+  ~Pty() {
+    ::close(master);
+    ::close(slave);
+  }
+  void write_all(const std::byte* p, std::size_t n) const {
+    while (n > 0) {
+      const ssize_t w = ::write(master, p, n);
+      ASSERT_GT(w, 0);
+      p += w;
+      n -= static_cast<std::size_t>(w);
+    }
+  }
+};
+
+// What the trigger unit fires in `seconds` at 293 rpm, 7/rev (its firmware model, the 1/rev pulses on time).
+std::vector<FiredTrigger> fire(double seconds) {
+  rsms::acquisition::TriggerUnitModel tg;
+  const std::chrono::nanoseconds period(static_cast<std::int64_t>(60.0e9 / 293.0));
+  std::vector<FiredTrigger> out;
+  for (int r = 0; r * period < std::chrono::duration<double>(seconds); ++r) {
+    while (auto f = tg.poll(r * period)) out.push_back(*f);
+    tg.on_pulse(r * period);
+  }
+  return out;
+}
+
+TEST(FlightRun, TheRolesRunFromTheDeploymentFileAndEveryReportedTriggerGivesOneBladeState) {
+  RSMS_VERIFIES("LLR-DEP-022", "LLR-DEP-023", "LLR-ACQ-032", "HLR-DEP-003", "HLR-ACT-001");
+  char templ[] = "/tmp/rsms-flight-run-XXXXXX";
+  const fs::path dir = mkdtemp(templ);
+  const Pty trigger(dir, "ttyTRIGGER"), left(dir, "ttyLEFT"), right(dir, "ttyRIGHT");
+  const auto rig = rsms::simulation::default_virtual_installation();
+  const auto target = rsms::simulation::target_for(rig, rsms::estimation::Pattern::C);
+  rsms::estimation::save_calibration((dir / "calib.yaml").string(), rig.stereo);
+  rsms::estimation::save_target((dir / "target.yaml").string(), target);
+  const int domain = 60 + static_cast<int>((getpid() + 91) % 150);
+  const std::string partition = "rsms-flight-run-" + std::to_string(getpid());
+  std::ofstream(dir / "deploy.yaml") << "%YAML:1.0\n---\nrole: all\ndds_domain: " << domain
+                                     << "\ndds_partition: " << partition
+                                     << "\ntrigger:\n  device: ttyTRIGGER\nblades:\n"
+                                        "  - blade_id: 0\n    calibration: calib.yaml\n    target: target.yaml\n"
+                                        "    left:\n      device: ttyLEFT\n    right:\n      device: ttyRIGHT\n";
+
+  rsms::dds::ParticipantOptions options;
+  options.domain_id = domain;
+  options.partition = partition;
+  options.name = "flight-run-test";
+  rsms::dds::DdsParticipant consumer(options);
+  std::mutex mutex;
+  std::vector<rsms::BladeState> states;
+  rsms::dds::TypedReader<rsms::BladeStatePubSubType> reader(consumer, rsms::dds::kBladeStateTopic,
+                                                            {[&](rsms::BladeState&& s) {
+                                                               const std::lock_guard lock(mutex);
+                                                               states.push_back(std::move(s));
+                                                             },
+                                                             {}});
+  rsms::test::ChildProcess flight(RSMS_FLIGHT_PATH, {"--config", (dir / "deploy.yaml").string()});
+  ASSERT_TRUE(flight.wait_for_output("rsms-flight: running", 20.0)) << flight.output_so_far();
+  EXPECT_NE(flight.output_so_far().find("trigger unit on serial " + (dir / "ttyTRIGGER").string() + " 115200 8N1"),
+            std::string::npos)
+      << flight.output_so_far();
+  for (int i = 0; i < 200 && reader.matched_writers() == 0; ++i) std::this_thread::sleep_for(50ms);
+  ASSERT_GT(reader.matched_writers(), 0);
+  std::this_thread::sleep_for(300ms);  // the links open (the components start on their strands)
+
+  // The hardware: every report on the trigger tty, 3 ms later both cameras' frames (they come after the report on
+  // the aircraft too: the camera's processing and its longer frame). Trigger 20's report is corrupted on the line,
+  // trigger 30 has no frames, trigger 40 the right camera's only.
+  const std::vector<FiredTrigger> fired = fire(3.0);
+  ASSERT_GT(fired.size(), 60U);
+  rsms::simulation::ProjectedBlobSource source(rig, rsms::estimation::Pattern::C, rsms::simulation::BladeMotion{},
+                                               rsms::simulation::RotorSpeedProfile(293.0), 0ns, 0.05, 7);
+  const auto start = std::chrono::steady_clock::now();
+  for (std::size_t i = 0; i < fired.size(); ++i) {
+    const FiredTrigger& f = fired[i];
+    std::this_thread::sleep_until(start + f.trigger.time);
+    std::byte report[rsms::acquisition::kTriggerFrameBytes];
+    ASSERT_EQ(encode_trigger_report(f.report, report), sizeof report);
+    if (i == 20) report[12] ^= std::byte{0x40};  // a bit error in the counter: the CRC refuses the report
+    trigger.write_all(report, sizeof report);
+    std::this_thread::sleep_for(3ms);
+    for (std::uint8_t cam = 0; cam < 2; ++cam) {
+      if (i == 30 || (i == 40 && cam == 0)) continue;
+      rsms::acquisition::CameraFrame frame;
+      frame.camera_id = cam;
+      frame.frame_counter = f.report.counter;  // the cameras count the trigger pulses, as the unit does
+      frame.trigger_index = f.report.k;
+      source(f.trigger, cam, frame);
+      std::byte bytes[rsms::acquisition::kMaxFrameBytes];
+      const std::size_t n = encode_frame(frame, bytes);
+      ASSERT_GT(n, 0U);
+      (cam == 0 ? left : right).write_all(bytes, n);
+    }
+  }
+  // The last trigger's sample is out once both its frames are in.
+  for (int i = 0; i < 100; ++i) {
+    {
+      const std::lock_guard lock(mutex);
+      if (states.size() >= fired.size()) break;
+    }
+    std::this_thread::sleep_for(50ms);
+  }
+  flight.signal(SIGTERM);
+  const auto result = flight.wait(20.0);
+  EXPECT_EQ(result.exit_code, 0) << result.output;
+  std::cout << result.output;  // its summary, for the log of the run
+  EXPECT_NE(result.output.find("rsms-flight: signal 15: stopping"), std::string::npos) << result.output;
+  // The process's own accounting: one rejected report, its trigger filled in, two frames of no trigger.
+  EXPECT_NE(
+      result.output.find("rsms-flight: trigger link: " + std::to_string(fired.size() - 1) + " reports, 1 rejected; " +
+                         std::to_string(fired.size()) + " triggers (1 filled for lost reports, 0 refused)"),
+      std::string::npos)
+      << result.output;
+  EXPECT_NE(result.output.find("rsms-flight: acquisition: " + std::to_string(fired.size()) + " triggers, " +
+                               std::to_string(fired.size()) + " records (paired " + std::to_string(fired.size() - 3) +
+                               ", missing 3), frames of no trigger 2"),
+            std::string::npos)
+      << result.output;
+
+  std::vector<rsms::BladeState> got;
+  {
+    const std::lock_guard lock(mutex);
+    got = states;
+  }
+  // At the subscriber: every trigger the unit fired, once, by its counter. A complete sample is out as soon as both
+  // frames are in, a MISSING one at its timeout: the order is the acquisition's, not the triggers'.
+  std::sort(got.begin(), got.end(), [](const auto& a, const auto& b) { return a.seq_no() < b.seq_no(); });
+  ASSERT_EQ(got.size(), fired.size());
+  for (std::size_t i = 0; i < got.size(); ++i) {
+    EXPECT_EQ(got[i].seq_no(), fired[i].report.counter) << i;
+    EXPECT_EQ(got[i].k(), fired[i].report.k) << i;
+    EXPECT_EQ(got[i].revolution(), fired[i].report.revolution) << i;
+    if (i == 20 || i == 30) {
+      EXPECT_EQ(got[i].status(), rsms::sample_status::MISSING) << i << ": " << got[i].reason();
+    } else if (i == 40) {
+      EXPECT_NE(got[i].status(), rsms::sample_status::VALID) << i;
+      EXPECT_NE(got[i].status(), rsms::sample_status::MISSING) << i;
+    } else {
+      EXPECT_EQ(got[i].status(), rsms::sample_status::VALID) << i << ": " << got[i].reason();
+    }
+  }
+  fs::remove_all(dir);
+}
+
+}  // namespace
