@@ -18,11 +18,23 @@ std::string choice_list(const Parameter& p) {
   return list;
 }
 
+// "[a, b, c]", each number formatted by `number`.
+template <typename Format>
+std::string list_text(std::span<const double> values, Format number) {
+  std::string text = "[";
+  for (std::size_t i = 0; i < values.size(); ++i) text += (i == 0 ? "" : ", ") + number(values[i]);
+  return text + "]";
+}
+
 }  // namespace
 
 ParameterValues::ParameterValues(std::span<const Parameter> table, ParameterWording wording)
     : table_(table), wording_(wording) {
   for (const auto& p : table_) {
+    if (p.length > 0) {
+      lists_.emplace(std::string(p.key), std::vector<double>(p.default_list.begin(), p.default_list.end()));
+      continue;
+    }
     values_.emplace(std::string(p.key), p.default_value);
     if (p.free_text) texts_.emplace(std::string(p.key), std::string(p.default_text));
   }
@@ -48,6 +60,12 @@ std::string_view ParameterValues::text(std::string_view key) const {
   return p->choices[static_cast<std::size_t>(get(key))];
 }
 
+std::span<const double> ParameterValues::list(std::string_view key) const {
+  const auto found = lists_.find(key);
+  if (found == lists_.end()) throw std::out_of_range("no list parameter '" + std::string(key) + "' in the table");
+  return found->second;
+}
+
 void ParameterValues::refuse_unknown(const std::string& name, const std::string& source,
                                      std::span<const std::string_view> sections) const {
   std::string known = parameter_keys(table_);
@@ -69,6 +87,8 @@ void ParameterValues::set_text(std::string_view key, std::string_view value, con
 }
 
 void ParameterValues::assign(const Parameter& p, const std::string& name, double value, const std::string& source) {
+  if (p.length > 0)
+    throw ConfigError(source, name, "is a list", format_number(value), std::to_string(p.length) + " numbers");
   std::string bound = "[" + format_number(p.min) + ", " + format_number(p.max) + "]";
   if (wording_.unit_in_bound) bound += " " + std::string(p.unit);
   if (!std::isfinite(value) || value < p.min || value > p.max) {
@@ -78,6 +98,28 @@ void ParameterValues::assign(const Parameter& p, const std::string& name, double
     throw ConfigError(source, name, "is not a whole number", format_number(value), bound);
   }
   values_[std::string(p.key)] = value == 0.0 ? 0.0 : value;  // -0 (in bounds) is 0: written back as 0, not "-0"
+}
+
+void ParameterValues::assign_list(const Parameter& p, const YamlNode& node, const std::string& source) {
+  std::string bound =
+      std::to_string(p.length) + " numbers in [" + format_number(p.min) + ", " + format_number(p.max) + "]";
+  if (wording_.unit_in_bound) bound += " " + std::string(p.unit);
+  if (!node.is_sequence() || node.size() != p.length) {
+    const std::string value = node.is_sequence() ? std::to_string(node.size()) + " elements" : node.text();
+    throw ConfigError(source, node.name(), "is not a list of " + std::to_string(p.length) + " numbers", value, bound);
+  }
+  std::vector<double> numbers;
+  for (std::size_t i = 0; i < p.length; ++i) {
+    const YamlNode element = node[i];
+    if (!element.is_number()) throw ConfigError(source, element.name(), "is not a number", element.text(), bound);
+    const double v = element.number();
+    if (!std::isfinite(v) || v < p.min || v > p.max)
+      throw ConfigError(source, element.name(), std::string(wording_.out_of_bounds), format_number(v), bound);
+    if (p.whole_number && v != std::floor(v))
+      throw ConfigError(source, element.name(), "is not a whole number", format_number(v), bound);
+    numbers.push_back(v == 0.0 ? 0.0 : v);
+  }
+  lists_[std::string(p.key)] = std::move(numbers);
 }
 
 void ParameterValues::assign_text(const Parameter& p, const std::string& name, std::string_view value,
@@ -108,6 +150,10 @@ void ParameterValues::load(const YamlFile& file, const YamlNode& map, std::span<
     if (std::find(sections.begin(), sections.end(), key) != sections.end()) continue;
     const Parameter* p = find(key);
     if (p == nullptr) refuse_unknown(node.name(), file.path(), sections);
+    if (p->length > 0) {
+      assign_list(*p, node, file.path());
+      continue;
+    }
     if (p->free_text) {
       if (node.absent() || node.is_null() || node.is_map() || node.is_sequence())
         throw ConfigError(file.path(), node.name(), "is not text", "", "a scalar (" + std::string(p->unit) + ")");
@@ -141,10 +187,14 @@ std::string describe_parameters(const ParameterValues& current) {
   for (const auto& p : current.table()) {
     char line[512];
     const bool word = !p.choices.empty() || p.free_text;
+    const auto shown = [](double v) { return format_number(v); };
     std::snprintf(line, sizeof line, "%-31s %-10s %-10s %-10s %-10s %-10s %s\n", std::string(p.key).c_str(),
                   std::string(p.unit).c_str(),
-                  word ? std::string(current.text(p.key)).c_str() : format_number(current.get(p.key)).c_str(),
-                  p.free_text          ? std::string(p.default_text).c_str()
+                  p.length > 0 ? list_text(current.list(p.key), shown).c_str()
+                  : word       ? std::string(current.text(p.key)).c_str()
+                               : format_number(current.get(p.key)).c_str(),
+                  p.length > 0         ? list_text(p.default_list, shown).c_str()
+                  : p.free_text        ? std::string(p.default_text).c_str()
                   : !p.choices.empty() ? std::string(p.choices[static_cast<std::size_t>(p.default_value)]).c_str()
                                        : format_number(p.default_value).c_str(),
                   word ? "-" : format_number(p.min).c_str(), word ? "-" : format_number(p.max).c_str(),
@@ -165,6 +215,10 @@ std::string parameter_docs_row(const Parameter& p) {
     std::snprintf(text, sizeof text, "%.10g", v);
     return std::string(text);
   };
+  if (p.length > 0) {
+    return "| " + std::string(p.key) + " | " + std::string(p.unit) + " | " + list_text(p.default_list, number) + " | " +
+           number(p.min) + " | " + number(p.max) + " | " + std::string(p.description) + " |";
+  }
   if (!p.choices.empty()) {
     return "| " + std::string(p.key) + " | " + std::string(p.unit) + " | " +
            std::string(p.choices[static_cast<std::size_t>(p.default_value)]) + " | - | - | " +

@@ -10,6 +10,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "platform/config/yaml_file.hpp"
 
@@ -32,6 +33,12 @@ struct Parameter {
   // still say the key, the value and the bound when the value is wrong.
   bool free_text = false;
   std::string_view default_text = "";
+  // A fixed-length list of numbers (a 3-vector in mm, five distortion terms): its value is exactly `length` numbers,
+  // each within [min, max] (and whole where whole_number), default `default_list`; default_value is unused. 0: one
+  // number. Why a kind of its own: a point or a direction is one key in a file (`aim_point_hub_mm: [50, 0, -30]`),
+  // and writing it as three keys would change every file.
+  std::size_t length = 0;
+  std::span<const double> default_list = {};
 };
 
 inline constexpr std::size_t kMaxParameterTextBytes = 1024;
@@ -42,6 +49,16 @@ constexpr Parameter text_parameter(std::string_view key, std::string_view unit, 
   Parameter p{key, unit, 0.0, 0.0, 0.0, description};
   p.free_text = true;
   p.default_text = default_text;
+  return p;
+}
+
+// A fixed-length list row: `list_parameter("aim_point_hub_mm", "mm", kAim, -1e4, 1e4, "where the cameras aim")`,
+// its length that of `defaults` (a static array).
+constexpr Parameter list_parameter(std::string_view key, std::string_view unit, std::span<const double> defaults,
+                                   double min, double max, std::string_view description) {
+  Parameter p{key, unit, 0.0, min, max, description};
+  p.length = defaults.size();
+  p.default_list = defaults;
   return p;
 }
 
@@ -64,6 +81,8 @@ class ParameterValues {
   double get(std::string_view key) const;  // throws std::out_of_range for a key not in the table
   // A word key's word or a free-text key's text (std::out_of_range for a number key or one not in the table).
   std::string_view text(std::string_view key) const;
+  // A fixed-length list key's numbers (std::out_of_range for any other key).
+  std::span<const double> list(std::string_view key) const;
   // Validated against the table; throws ConfigError naming `source`, the key, the value and the bound.
   void set(std::string_view key, double value, const std::string& source);
   // A free-text key's value, validated as load() validates it.
@@ -79,6 +98,7 @@ class ParameterValues {
 
  private:
   void assign(const Parameter& p, const std::string& name, double value, const std::string& source);
+  void assign_list(const Parameter& p, const YamlNode& node, const std::string& source);
   void assign_text(const Parameter& p, const std::string& name, std::string_view value, const std::string& source);
   [[noreturn]] void refuse_unknown(const std::string& name, const std::string& source,
                                    std::span<const std::string_view> sections) const;
@@ -86,7 +106,8 @@ class ParameterValues {
   std::span<const Parameter> table_;
   ParameterWording wording_;
   std::map<std::string, double, std::less<>> values_;
-  std::map<std::string, std::string, std::less<>> texts_;  // free-text keys
+  std::map<std::string, std::string, std::less<>> texts_;          // free-text keys
+  std::map<std::string, std::vector<double>, std::less<>> lists_;  // fixed-length list keys
 };
 
 // The keys of a table, comma-separated ("one of ..." in messages).
@@ -96,7 +117,8 @@ std::string parameter_keys(std::span<const Parameter> table);
 std::string describe_parameters(const ParameterValues& current);
 
 // A parameter's row in its docs page: "| key | unit | default | min | max | description |" (numbers as %.10g; a
-// word key: its default word and "-" for min and max; a free-text key: its default text, "-" when empty).
+// word key: its default word and "-" for min and max; a free-text key: its default text, "-" when empty; a list
+// key: its default numbers as "[a, b, c]").
 std::string parameter_docs_row(const Parameter& p);
 
 }  // namespace rsms::config

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <span>
 #include <string>
 
 #include "platform/config/config_error.hpp"
@@ -19,10 +20,12 @@ constexpr std::array kTable{
     Parameter{"count", "records", 3.0, 1.0, 10.0, "how many; a whole number", true},
 };
 
-std::string error_of(const std::string& body) {
-  ParameterValues values(kTable, ParameterWording{"is not a test parameter"});
+// The refusal of `body` as file `file` against `table`, or "" when it loads.
+std::string error_of(const std::string& body, std::span<const Parameter> table = kTable,
+                     const std::string& file = "t.yaml") {
+  ParameterValues values(table, ParameterWording{"is not a test parameter"});
   try {
-    values.load(YamlFile("t.yaml", "%YAML:1.0\n" + body));
+    values.load(YamlFile(file, "%YAML:1.0\n" + body));
   } catch (const ConfigError& e) {
     return e.what();
   }
@@ -53,6 +56,43 @@ TEST(ParameterTable, EveryMistakeNamesTheFileKeyValueAndBound) {
   EXPECT_EQ(error_of("rate_hz: .nan\n"), "t.yaml: rate_hz is not finite (nan, expected a finite number)");
   EXPECT_EQ(error_of("- 1\n"), "t.yaml: is not a map of keys");
   EXPECT_EQ(error_of(""), "");
+}
+
+constexpr std::array kAimDefault{50.0, 0.0, -30.0};
+constexpr std::array kListTable{
+    list_parameter("aim_point_hub_mm", "mm", kAimDefault, -1000.0, 1000.0, "where the cameras aim"),
+    Parameter{"baseline_mm", "mm", 200.0, 10.0, 1000.0, "between the cameras"},
+};
+
+std::string list_error(const std::string& body) { return error_of(body, kListTable, "rig.yaml"); }
+
+TEST(ParameterTable, AFixedLengthListHasItsDefaultNumbersAndEachElementIsChecked) {
+  RSMS_VERIFIES("LLR-CFG-003", "HLR-CFG-001");
+  ParameterValues values(kListTable, ParameterWording{"is not a rig key"});
+  ASSERT_EQ(values.list("aim_point_hub_mm").size(), 3u);
+  EXPECT_EQ(values.list("aim_point_hub_mm")[2], -30.0);
+  EXPECT_THROW(values.list("baseline_mm"), std::out_of_range);
+  EXPECT_THROW(values.get("aim_point_hub_mm"), std::out_of_range);
+  values.load(YamlFile("rig.yaml", "%YAML:1.0\naim_point_hub_mm: [1.5, -2, 3]\n"));
+  EXPECT_EQ(values.list("aim_point_hub_mm")[0], 1.5);
+  EXPECT_EQ(values.list("aim_point_hub_mm")[1], -2.0);
+  EXPECT_EQ(values.get("baseline_mm"), 200.0);
+  EXPECT_EQ(parameter_docs_row(kListTable[0]),
+            "| aim_point_hub_mm | mm | [50, 0, -30] | -1000 | 1000 | where the cameras aim |");
+  EXPECT_NE(describe_parameters(values).find("[1.5, -2, 3]"), std::string::npos);
+  EXPECT_NE(describe_parameters(values).find("[50, 0, -30]"), std::string::npos);
+  EXPECT_EQ(
+      list_error("aim_point_hub_mm: [1, 2]\n"),
+      "rig.yaml: aim_point_hub_mm is not a list of 3 numbers (2 elements, expected 3 numbers in [-1000, 1000] mm)");
+  EXPECT_EQ(list_error("aim_point_hub_mm: 4\n"),
+            "rig.yaml: aim_point_hub_mm is not a list of 3 numbers (4, expected 3 numbers in [-1000, 1000] mm)");
+  EXPECT_EQ(list_error("aim_point_hub_mm: [1, 2000, 3]\n"),
+            "rig.yaml: aim_point_hub_mm[1] is out of bounds (2000, expected 3 numbers in [-1000, 1000] mm)");
+  EXPECT_EQ(list_error("aim_point_hub_mm: [1, x, 3]\n"),
+            "rig.yaml: aim_point_hub_mm[1] is not a number (x, expected 3 numbers in [-1000, 1000] mm)");
+  EXPECT_EQ(list_error("aim_point_hub_mm: [1, 2, .nan]\n"),
+            "rig.yaml: aim_point_hub_mm[2] is out of bounds (nan, expected 3 numbers in [-1000, 1000] mm)");
+  EXPECT_THROW(values.set("aim_point_hub_mm", 1.0, "cli"), ConfigError);
 }
 
 constexpr std::array<std::string_view, 2> kLinkWords{"serial", "udp"};
