@@ -196,4 +196,31 @@ TEST(FlightRun, TheRolesRunFromTheDeploymentFileAndEveryReportedTriggerGivesOneB
   fs::remove_all(dir);
 }
 
+// A calibration file that does not load refuses the start (exit 1), naming the file, before any link is opened.
+TEST(FlightRun, ACalibrationThatDoesNotLoadRefusesTheStartNamingTheFile) {
+  RSMS_VERIFIES("LLR-DEP-022", "HLR-DEP-001");
+  char templ[] = "/tmp/rsms-flight-bad-XXXXXX";
+  const fs::path dir = mkdtemp(templ);
+  const Pty trigger(dir, "ttyTRIGGER"), left(dir, "ttyLEFT"), right(dir, "ttyRIGHT");
+  const auto rig = rsms::simulation::default_virtual_installation();
+  rsms::estimation::save_target((dir / "target.yaml").string(),
+                                rsms::simulation::target_for(rig, rsms::estimation::Pattern::C));
+  std::ofstream(dir / "calib.yaml") << "%YAML:1.0\n---\nimage_width: 640\n";  // readable, not a calibration
+  std::ofstream(dir / "deploy.yaml") << "%YAML:1.0\n---\ndds_domain: " << 60 + (getpid() + 17) % 150
+                                     << "\ndds_partition: rsms-flight-bad-" << getpid()
+                                     << "\ntrigger:\n  device: ttyTRIGGER\nblades:\n"
+                                        "  - calibration: calib.yaml\n    target: target.yaml\n"
+                                        "    left:\n      device: ttyLEFT\n    right:\n      device: ttyRIGHT\n";
+  const auto run = rsms::test::run_process(RSMS_FLIGHT_PATH, {"--config", (dir / "deploy.yaml").string()});
+  EXPECT_EQ(run.exit_code, 1) << run.output;
+  EXPECT_NE(run.output.find((dir / "calib.yaml").string()), std::string::npos) << run.output;
+  EXPECT_EQ(run.output.find("rsms-flight: running"), std::string::npos) << run.output;
+  const auto role =
+      rsms::test::run_process(RSMS_FLIGHT_PATH, {"--config", (dir / "deploy.yaml").string(), "--role", "pilot"});
+  EXPECT_EQ(role.exit_code, 2) << role.output;
+  EXPECT_NE(role.output.find("--role must be all, acquisition, estimation or health (got 'pilot')"), std::string::npos)
+      << role.output;
+  fs::remove_all(dir);
+}
+
 }  // namespace
