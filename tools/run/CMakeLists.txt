@@ -12,3 +12,6 @@ target_compile_definitions(rsms_session_publisher PRIVATE RSMS_VERSION="${PROJEC
 # Health on a thread of its own, and the watchdogs of a one-process chain (rsms run, rsms campaign).
 rsms_add_library(rsms_health_thread SOURCES health_thread.cpp
                  DEPS rsms_run rsms_health_component rsms_health_acquisition rsms_platform_runtime Threads::Threads)
+
+# The rig's rotor of B blades: each blade's motion at its azimuth, with the dissimilarity (issue 18 item 2).
+rsms_add_library(rsms_rotor_blades SOURCES rotor_blades.cpp DEPS rsms_rotor_model)
