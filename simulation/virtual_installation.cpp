@@ -1,63 +1,87 @@
 #include "simulation/virtual_installation.hpp"
 
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
-#include <vector>
 
+#include "platform/config/config_error.hpp"
+#include "platform/config/parameter_table.hpp"
 #include "platform/config/yaml_file.hpp"
 #include "platform/runtime/data_paths.hpp"
 
 namespace rsms::simulation {
 namespace {
 
-[[noreturn]] void fail(const std::string& path, const std::string& key, const std::string& what) {
-  throw std::runtime_error(path + ": " + key + ": " + what);
+using config::ConfigError;
+using config::format_number;
+using config::list_parameter;
+using config::Parameter;
+
+constexpr std::array kPrincipalPointLeft{3.2, -2.1};
+constexpr std::array kPrincipalPointRight{-1.8, 2.6};
+constexpr std::array kDistortionLeft{-0.24, 0.11, 0.0006, -0.0004, -0.02};
+constexpr std::array kDistortionRight{-0.23, 0.10, -0.0005, 0.0007, -0.02};
+constexpr std::array kRigCentre{-38.1, 0.0, -103.9};
+constexpr std::array kAimPoint{50.0, 0.0, -30.0};
+constexpr std::array kBaselineDirection{0.0, 1.0, 0.0};
+constexpr std::array kTargetCentre{50.0, 0.0, -30.0};
+constexpr std::array kTargetRowDirection{-1.0, 0.0, 0.0};
+constexpr std::array kTargetColumnDirection{0.0, 1.0, 0.0};
+
+// Every key of virtual_rig.yaml: the one declaration (simulation/docs/README.md shows it, a test keeps the two
+// equal). The defaults are the shipped file's values; why these numbers: the file's comments and the docs.
+constexpr std::array kParameters{
+    Parameter{"image_width", "px", 640.0, 16.0, 10000.0, "image width of both cameras; a whole number", true},
+    Parameter{"image_height", "px", 480.0, 16.0, 10000.0, "image height of both cameras; a whole number", true},
+    Parameter{"focal_length_mm", "mm", 4.5, 0.5, 100.0, "lens focal length"},
+    Parameter{"pixel_pitch_um", "um", 7.4, 0.5, 50.0, "sensor pixel pitch (square pixels)"},
+    list_parameter("principal_point_offset_px_left", "px", kPrincipalPointLeft, -20.0, 20.0,
+                   "left camera: principal point minus the image centre ((w-1)/2, (h-1)/2)"),
+    list_parameter("principal_point_offset_px_right", "px", kPrincipalPointRight, -20.0, 20.0,
+                   "right camera: the same"),
+    list_parameter("distortion_left", "-", kDistortionLeft, -1.0, 1.0, "left camera: OpenCV distortion k1 k2 p1 p2 k3"),
+    list_parameter("distortion_right", "-", kDistortionRight, -1.0, 1.0, "right camera: the same"),
+    list_parameter("rig_centre_hub_mm", "mm", kRigCentre, -10000.0, 10000.0,
+                   "midpoint between the two optical centres, hub frame"),
+    list_parameter("aim_point_hub_mm", "mm", kAimPoint, -10000.0, 10000.0,
+                   "the point both optical axes pass through, hub frame; at least 50 mm from the rig centre"),
+    list_parameter("baseline_direction_hub", "-", kBaselineDirection, -10000.0, 10000.0,
+                   "unit vector from the left to the right camera, hub frame"),
+    Parameter{"baseline_mm", "mm", 200.0, 10.0, 1000.0, "distance between the optical centres"},
+    Parameter{"image_roll_deg_left", "deg", -28.5, -180.0, 180.0, "left camera's roll about its optical axis"},
+    Parameter{"image_roll_deg_right", "deg", 12.0, -180.0, 180.0, "right camera's roll about its optical axis"},
+    Parameter{"image_right_sign", "-", 1.0, -1.0, 1.0,
+              "1: image x along the baseline direction; -1: against it (a mirrored pair); 1 or -1"},
+    list_parameter("target_centre_hub_mm", "mm", kTargetCentre, -10000.0, 10000.0,
+                   "target centre at zero blade angles, hub frame"),
+    list_parameter("target_row_direction_hub", "-", kTargetRowDirection, -10000.0, 10000.0,
+                   "unit vector from row to row (E/F row first), hub frame"),
+    list_parameter("target_column_direction_hub", "-", kTargetColumnDirection, -10000.0, 10000.0,
+                   "unit vector from column to column (E column first), hub frame; orthogonal to the rows"),
+};
+
+constexpr config::ParameterWording kWording{"is not a key of the virtual rig"};
+
+Eigen::Vector3d vec3(const config::ParameterValues& v, std::string_view key) {
+  const auto l = v.list(key);
+  return {l[0], l[1], l[2]};
 }
 
-double read_number(const config::YamlFile& fs, const std::string& path, const std::string& key, double lo, double hi) {
-  const config::YamlNode node = fs[key];
-  if (node.absent() || !node.is_number()) fail(path, key, "missing or not a number");
-  const double v = node.number();
-  if (!std::isfinite(v) || v < lo || v > hi) {
-    fail(path, key, "value " + std::to_string(v) + " outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+// A direction key: a unit vector within 1e-6, returned normalised.
+Eigen::Vector3d unit(const config::ParameterValues& v, const std::string& path, std::string_view key) {
+  const Eigen::Vector3d d = vec3(v, key);
+  if (std::abs(d.norm() - 1.0) > 1e-6) {
+    throw ConfigError(path, std::string(key), "is not a unit vector", "norm " + format_number(d.norm()), "1 +/- 1e-06");
   }
-  return v;
+  return d.normalized();
 }
 
-std::vector<double> read_vector(const config::YamlFile& fs, const std::string& path, const std::string& key,
-                                std::size_t size, double bound) {
-  const config::YamlNode node = fs[key];
-  if (node.absent() || !node.is_sequence() || node.size() != size) {
-    fail(path, key, "missing or not a list of " + std::to_string(size) + " numbers");
-  }
-  std::vector<double> out;
-  for (std::size_t i = 0; i < node.size(); ++i) {
-    const double v = node[i].number();
-    if (!std::isfinite(v) || std::abs(v) > bound) {
-      fail(path, key, "value " + std::to_string(v) + " is not finite or exceeds |" + std::to_string(bound) + "|");
-    }
-    out.push_back(v);
-  }
-  return out;
-}
-
-Eigen::Vector3d read_vec3(const config::YamlFile& fs, const std::string& path, const std::string& key) {
-  const auto v = read_vector(fs, path, key, 3, 1e4);
-  return {v[0], v[1], v[2]};
-}
-
-Eigen::Vector3d read_unit(const config::YamlFile& fs, const std::string& path, const std::string& key) {
-  const Eigen::Vector3d v = read_vec3(fs, path, key);
-  if (std::abs(v.norm() - 1.0) > 1e-6) fail(path, key, "not a unit vector (norm " + std::to_string(v.norm()) + ")");
-  return v.normalized();
-}
-
-estimation::CameraIntrinsics read_camera(const config::YamlFile& fs, const std::string& path, const std::string& side,
-                                         double f_px, int width, int height) {
+estimation::CameraIntrinsics camera(const config::ParameterValues& v, const std::string& side, double f_px, int width,
+                                    int height) {
   estimation::CameraIntrinsics cam;
-  const auto pp = read_vector(fs, path, "principal_point_offset_px_" + side, 2, 20.0);
-  const auto d = read_vector(fs, path, "distortion_" + side, 5, 1.0);
+  const auto pp = v.list("principal_point_offset_px_" + side);
+  const auto d = v.list("distortion_" + side);
   cam.K << f_px, 0.0, 0.5 * (width - 1) + pp[0], 0.0, f_px, 0.5 * (height - 1) + pp[1], 0.0, 0.0, 1.0;
   for (int i = 0; i < 5; ++i) cam.D(i) = d[static_cast<std::size_t>(i)];
   return cam;
@@ -81,30 +105,37 @@ Eigen::Isometry3d camera_pose_looking_at(const Eigen::Vector3d& position_hub, co
   return hub_T_cam;
 }
 
+std::span<const config::Parameter> virtual_rig_parameters() { return kParameters; }
+
 VirtualInstallation load_virtual_installation(const std::string& path) {
-  const config::YamlFile fs = config::read_map_file(path, "the virtual rig keys (simulation/docs)");
+  config::ParameterValues v(kParameters, kWording);
+  v.load(config::read_map_file(path, "the virtual rig keys (simulation/docs/README.md)"));
 
   VirtualInstallation rig;
-  const int width = static_cast<int>(read_number(fs, path, "image_width", 16, 10000));
-  const int height = static_cast<int>(read_number(fs, path, "image_height", 16, 10000));
-  rig.focal_length_mm = read_number(fs, path, "focal_length_mm", 0.5, 100.0);
-  rig.pixel_pitch_um = read_number(fs, path, "pixel_pitch_um", 0.5, 50.0);
+  const int width = static_cast<int>(v.get("image_width"));
+  const int height = static_cast<int>(v.get("image_height"));
+  rig.focal_length_mm = v.get("focal_length_mm");
+  rig.pixel_pitch_um = v.get("pixel_pitch_um");
   const double f_px = rig.focal_length_mm * 1000.0 / rig.pixel_pitch_um;
   rig.stereo.image_width = width;
   rig.stereo.image_height = height;
-  rig.stereo.left = read_camera(fs, path, "left", f_px, width, height);
-  rig.stereo.right = read_camera(fs, path, "right", f_px, width, height);
+  rig.stereo.left = camera(v, "left", f_px, width, height);
+  rig.stereo.right = camera(v, "right", f_px, width, height);
 
-  const Eigen::Vector3d rig_centre_hub = read_vec3(fs, path, "rig_centre_hub_mm");
-  const Eigen::Vector3d aim_hub = read_vec3(fs, path, "aim_point_hub_mm");
-  const Eigen::Vector3d baseline_dir_hub = read_unit(fs, path, "baseline_direction_hub");
-  rig.baseline_mm = read_number(fs, path, "baseline_mm", 10.0, 1000.0);
-  const double roll_left_deg = read_number(fs, path, "image_roll_deg_left", -180.0, 180.0);
-  const double roll_right_deg = read_number(fs, path, "image_roll_deg_right", -180.0, 180.0);
-  const double mirror = read_number(fs, path, "image_right_sign", -1.0, 1.0);
-  if (mirror != 1.0 && mirror != -1.0) fail(path, "image_right_sign", "must be 1 or -1");
+  const Eigen::Vector3d rig_centre_hub = vec3(v, "rig_centre_hub_mm");
+  const Eigen::Vector3d aim_hub = vec3(v, "aim_point_hub_mm");
+  const Eigen::Vector3d baseline_dir_hub = unit(v, path, "baseline_direction_hub");
+  rig.baseline_mm = v.get("baseline_mm");
+  const double roll_left_deg = v.get("image_roll_deg_left");
+  const double roll_right_deg = v.get("image_roll_deg_right");
+  const double mirror = v.get("image_right_sign");
+  if (mirror != 1.0 && mirror != -1.0)
+    throw ConfigError(path, "image_right_sign", "is neither 1 nor -1", format_number(mirror), "1 or -1");
   rig.standoff_mm = (aim_hub - rig_centre_hub).norm();
-  if (rig.standoff_mm < 50.0) fail(path, "aim_point_hub_mm", "closer than 50 mm to the rig centre");
+  if (rig.standoff_mm < 50.0) {
+    throw ConfigError(path, "aim_point_hub_mm", "is closer than 50 mm to rig_centre_hub_mm",
+                      format_number(rig.standoff_mm) + " mm", ">= 50 mm");
+  }
 
   const Eigen::Vector3d left_hub = rig_centre_hub - 0.5 * rig.baseline_mm * baseline_dir_hub;
   const Eigen::Vector3d right_hub = rig_centre_hub + 0.5 * rig.baseline_mm * baseline_dir_hub;
@@ -117,11 +148,13 @@ VirtualInstallation load_virtual_installation(const std::string& path) {
   rig.stereo.hub_T_left = hub_T_left;
   rig.stereo.left_T_right = hub_T_left.inverse() * hub_T_right;
 
-  rig.placement.center_hub = read_vec3(fs, path, "target_centre_hub_mm");
-  rig.placement.row_dir_hub = read_unit(fs, path, "target_row_direction_hub");
-  rig.placement.col_dir_hub = read_unit(fs, path, "target_column_direction_hub");
-  if (std::abs(rig.placement.row_dir_hub.dot(rig.placement.col_dir_hub)) > 1e-9) {
-    fail(path, "target_column_direction_hub", "not orthogonal to target_row_direction_hub");
+  rig.placement.center_hub = vec3(v, "target_centre_hub_mm");
+  rig.placement.row_dir_hub = unit(v, path, "target_row_direction_hub");
+  rig.placement.col_dir_hub = unit(v, path, "target_column_direction_hub");
+  const double dot = rig.placement.row_dir_hub.dot(rig.placement.col_dir_hub);
+  if (std::abs(dot) > 1e-9) {
+    throw ConfigError(path, "target_column_direction_hub", "is not orthogonal to target_row_direction_hub",
+                      "dot " + format_number(dot), "|dot| <= 1e-09");
   }
   return rig;
 }

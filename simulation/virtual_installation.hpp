@@ -4,10 +4,12 @@
 // includes this file. The geometry and why it was chosen are in simulation/docs/README.md.
 #include <Eigen/Core>
 
+#include <span>
 #include <string>
 
 #include "components/estimation/stereo_model.hpp"
 #include "components/estimation/target_model.hpp"
+#include "platform/config/parameter_table.hpp"
 
 namespace rsms::simulation {
 
@@ -22,8 +24,14 @@ struct VirtualInstallation {
   double standoff_mm = 0.0;      // distance from the rig centre to the aim point
 };
 
-// Reads the documented YAML (cv::FileStorage) at `path`. Throws std::runtime_error naming the file and the
-// key when a key is missing or a value is out of its bound.
+// Every key of virtual_rig.yaml with unit, default, bounds and meaning: the one declaration (platform/config's
+// parameter table; simulation/docs/README.md shows it).
+std::span<const config::Parameter> virtual_rig_parameters();
+
+// Reads the YAML at `path` (platform/config) on top of the table's defaults (the shipped file's values): a key the
+// file does not name keeps its default. Throws config::ConfigError (a std::runtime_error) naming the file, the
+// key, the value and the bound for an unknown key, a value out of bounds, a direction that is not a unit vector,
+// crossed directions or an aim point closer than 50 mm to the rig centre.
 VirtualInstallation load_virtual_installation(const std::string& path);
 
 // The rig of the shipped virtual_rig.yaml (share/rsms/simulation/, found beside the executable:

@@ -1,7 +1,10 @@
 # rsms_simulation_tests: the virtual rig (installation, Table 3, centroid projector).
 rsms_add_test(rsms_simulation_tests
-  SOURCES virtual_rig_test.cpp centroid_projector_test.cpp accuracy_verdict_test.cpp
+  SOURCES virtual_rig_test.cpp virtual_rig_config_test.cpp centroid_projector_test.cpp accuracy_verdict_test.cpp
   DEPS rsms_simulation rsms_estimation)
+target_compile_definitions(rsms_simulation_tests PRIVATE
+  RSMS_VIRTUAL_RIG_FILE="${PROJECT_SOURCE_DIR}/simulation/config/virtual_rig.yaml"
+  RSMS_SIMULATION_DOCS="${PROJECT_SOURCE_DIR}/simulation/docs/README.md")
 rsms_add_test(rsms_rotor_model_tests SOURCES rotor_model_test.cpp DEPS rsms_rotor_model)
 rsms_add_test(rsms_simulated_camera_tests SOURCES simulated_camera_test.cpp DEPS rsms_simulated_cameras)
 rsms_add_test(rsms_image_renderer_tests
