@@ -57,13 +57,15 @@ void print_summary(const rsms::deployment::FlightCounters& c) {
     missing += a.missing;
     for (const auto& cam : a.camera) unmatched += cam.assembler.unexpected + cam.assembler.late;
   }
-  std::cout << "rsms-flight: trigger link: " << c.trigger_link.decoder.reports_accepted << " reports, "
-            << c.trigger_link.decoder.frames_rejected() << " rejected; " << c.reported.triggers << " triggers ("
-            << c.reported.filled << " filled for lost reports, " << c.reported.refused_stale + c.reported.refused_n
-            << " refused)\n";
-  std::cout << "rsms-flight: acquisition: " << triggers << " triggers, " << records << " records (paired " << paired
-            << ", missing " << missing << "), frames of no trigger " << unmatched << ", centroids published "
-            << c.centroids_published << "\n";
+  if (!c.acquisition.empty()) {  // estimation or health alone opens no link
+    std::cout << "rsms-flight: trigger link: " << c.trigger_link.decoder.reports_accepted << " reports, "
+              << c.trigger_link.decoder.frames_rejected() << " rejected; " << c.reported.triggers << " triggers ("
+              << c.reported.filled << " filled for lost reports, " << c.reported.refused_stale + c.reported.refused_n
+              << " refused)\n";
+    std::cout << "rsms-flight: acquisition: " << triggers << " triggers, " << records << " records (paired " << paired
+              << ", missing " << missing << "), frames of no trigger " << unmatched << ", centroids published "
+              << c.centroids_published << "\n";
+  }
   for (std::size_t i = 0; i < c.estimation.size(); ++i) {
     const auto& e = c.estimation[i];
     std::cout << "rsms-flight: estimation " << i << ": " << e.triggers << " samples (valid " << e.valid

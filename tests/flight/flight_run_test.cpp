@@ -16,6 +16,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <mutex>
 #include <string>
 #include <thread>
@@ -78,82 +79,147 @@ std::vector<FiredTrigger> fire(double seconds) {
   return out;
 }
 
+// The bench of one blade: the three ptys the deployment file names, the rig's calibration and target files, and the
+// file itself (role all, its own DDS domain and partition).
+struct Bench {
+  fs::path dir;
+  std::unique_ptr<Pty> trigger, left, right;
+  int domain = 0;
+  std::string partition;
+  std::string deploy;
+  rsms::simulation::VirtualInstallation rig = rsms::simulation::default_virtual_installation();
+
+  explicit Bench(int salt) {
+    char templ[] = "/tmp/rsms-flight-run-XXXXXX";
+    dir = mkdtemp(templ);
+    trigger = std::make_unique<Pty>(dir, "ttyTRIGGER");
+    left = std::make_unique<Pty>(dir, "ttyLEFT");
+    right = std::make_unique<Pty>(dir, "ttyRIGHT");
+    rsms::estimation::save_calibration((dir / "calib.yaml").string(), rig.stereo);
+    rsms::estimation::save_target((dir / "target.yaml").string(),
+                                  rsms::simulation::target_for(rig, rsms::estimation::Pattern::C));
+    domain = 60 + static_cast<int>((getpid() + salt) % 150);
+    partition = "rsms-flight-run-" + std::to_string(getpid()) + "-" + std::to_string(salt);
+    deploy = (dir / "deploy.yaml").string();
+    std::ofstream(deploy) << "%YAML:1.0\n---\nrole: all\ndds_domain: " << domain << "\ndds_partition: " << partition
+                          << "\ntrigger:\n  device: ttyTRIGGER\nblades:\n"
+                             "  - blade_id: 0\n    calibration: calib.yaml\n    target: target.yaml\n"
+                             "    left:\n      device: ttyLEFT\n    right:\n      device: ttyRIGHT\n";
+  }
+  ~Bench() { fs::remove_all(dir); }
+
+  // The hardware, paced at the rotor: every report on the trigger tty, 3 ms later both cameras' frames (they come
+  // after the report on the aircraft too: the camera's processing and its longer frame). Trigger 20's report is
+  // corrupted on the line, trigger 30 has no frames, trigger 40 the right camera's only.
+  void play(const std::vector<FiredTrigger>& fired) const {
+    rsms::simulation::ProjectedBlobSource source(rig, rsms::estimation::Pattern::C, rsms::simulation::BladeMotion{},
+                                                 rsms::simulation::RotorSpeedProfile(293.0), 0ns, 0.05, 7);
+    const auto start = std::chrono::steady_clock::now();
+    for (std::size_t i = 0; i < fired.size(); ++i) {
+      const FiredTrigger& f = fired[i];
+      std::this_thread::sleep_until(start + f.trigger.time);
+      std::byte report[rsms::acquisition::kTriggerFrameBytes];
+      ASSERT_EQ(encode_trigger_report(f.report, report), sizeof report);
+      if (i == 20) report[12] ^= std::byte{0x40};  // a bit error in the counter: the CRC refuses the report
+      trigger->write_all(report, sizeof report);
+      std::this_thread::sleep_for(3ms);
+      for (std::uint8_t cam = 0; cam < 2; ++cam) {
+        if (i == 30 || (i == 40 && cam == 0)) continue;
+        rsms::acquisition::CameraFrame frame;
+        frame.camera_id = cam;
+        frame.frame_counter = f.report.counter;  // the cameras count the trigger pulses, as the unit does
+        frame.trigger_index = f.report.k;
+        source(f.trigger, cam, frame);
+        std::byte bytes[rsms::acquisition::kMaxFrameBytes];
+        const std::size_t n = encode_frame(frame, bytes);
+        ASSERT_GT(n, 0U);
+        (cam == 0 ? *left : *right).write_all(bytes, n);
+      }
+    }
+  }
+};
+
+// BladeState as a subscriber of this test receives it, on the bench's domain and partition.
+class BladeStates {
+ public:
+  explicit BladeStates(const Bench& bench)
+      : participant_(options(bench)),
+        reader_(participant_, rsms::dds::kBladeStateTopic,
+                {[this](rsms::BladeState&& s) {
+                   const std::lock_guard lock(mutex_);
+                   states_.push_back(std::move(s));
+                 },
+                 {}}) {}
+  bool wait_matched() const {
+    for (int i = 0; i < 200 && reader_.matched_writers() == 0; ++i) std::this_thread::sleep_for(50ms);
+    return reader_.matched_writers() > 0;
+  }
+  // Waits (bounded) for `n` states; returns them sorted by seq_no. A complete sample is out as soon as both frames
+  // are in, a MISSING one at its timeout: the order is the acquisition's, not the triggers'.
+  std::vector<rsms::BladeState> wait_for(std::size_t n) {
+    for (int i = 0; i < 100; ++i) {
+      {
+        const std::lock_guard lock(mutex_);
+        if (states_.size() >= n) break;
+      }
+      std::this_thread::sleep_for(50ms);
+    }
+    const std::lock_guard lock(mutex_);
+    std::vector<rsms::BladeState> got = states_;
+    std::sort(got.begin(), got.end(), [](const auto& a, const auto& b) { return a.seq_no() < b.seq_no(); });
+    return got;
+  }
+
+ private:
+  static rsms::dds::ParticipantOptions options(const Bench& bench) {
+    rsms::dds::ParticipantOptions o;
+    o.domain_id = bench.domain;
+    o.partition = bench.partition;
+    o.name = "flight-run-test";
+    return o;
+  }
+  rsms::dds::DdsParticipant participant_;
+  std::mutex mutex_;
+  std::vector<rsms::BladeState> states_;
+  rsms::dds::TypedReader<rsms::BladeStatePubSubType> reader_;
+};
+
+// Every trigger the unit fired, once, by its counter: VALID with both frames, MISSING with none or a lost report,
+// neither with one camera's frame.
+void expect_one_state_per_trigger(const std::vector<rsms::BladeState>& got, const std::vector<FiredTrigger>& fired) {
+  ASSERT_EQ(got.size(), fired.size());
+  for (std::size_t i = 0; i < got.size(); ++i) {
+    EXPECT_EQ(got[i].seq_no(), fired[i].report.counter) << i;
+    EXPECT_EQ(got[i].k(), fired[i].report.k) << i;
+    EXPECT_EQ(got[i].revolution(), fired[i].report.revolution) << i;
+    if (i == 20 || i == 30) {
+      EXPECT_EQ(got[i].status(), rsms::sample_status::MISSING) << i << ": " << got[i].reason();
+    } else if (i == 40) {
+      EXPECT_NE(got[i].status(), rsms::sample_status::VALID) << i;
+      EXPECT_NE(got[i].status(), rsms::sample_status::MISSING) << i;
+    } else {
+      EXPECT_EQ(got[i].status(), rsms::sample_status::VALID) << i << ": " << got[i].reason();
+    }
+  }
+}
+
 TEST(FlightRun, TheRolesRunFromTheDeploymentFileAndEveryReportedTriggerGivesOneBladeState) {
   RSMS_VERIFIES("LLR-DEP-022", "LLR-DEP-023", "LLR-ACQ-032", "HLR-DEP-003", "HLR-ACT-001");
-  char templ[] = "/tmp/rsms-flight-run-XXXXXX";
-  const fs::path dir = mkdtemp(templ);
-  const Pty trigger(dir, "ttyTRIGGER"), left(dir, "ttyLEFT"), right(dir, "ttyRIGHT");
-  const auto rig = rsms::simulation::default_virtual_installation();
-  const auto target = rsms::simulation::target_for(rig, rsms::estimation::Pattern::C);
-  rsms::estimation::save_calibration((dir / "calib.yaml").string(), rig.stereo);
-  rsms::estimation::save_target((dir / "target.yaml").string(), target);
-  const int domain = 60 + static_cast<int>((getpid() + 91) % 150);
-  const std::string partition = "rsms-flight-run-" + std::to_string(getpid());
-  std::ofstream(dir / "deploy.yaml") << "%YAML:1.0\n---\nrole: all\ndds_domain: " << domain
-                                     << "\ndds_partition: " << partition
-                                     << "\ntrigger:\n  device: ttyTRIGGER\nblades:\n"
-                                        "  - blade_id: 0\n    calibration: calib.yaml\n    target: target.yaml\n"
-                                        "    left:\n      device: ttyLEFT\n    right:\n      device: ttyRIGHT\n";
-
-  rsms::dds::ParticipantOptions options;
-  options.domain_id = domain;
-  options.partition = partition;
-  options.name = "flight-run-test";
-  rsms::dds::DdsParticipant consumer(options);
-  std::mutex mutex;
-  std::vector<rsms::BladeState> states;
-  rsms::dds::TypedReader<rsms::BladeStatePubSubType> reader(consumer, rsms::dds::kBladeStateTopic,
-                                                            {[&](rsms::BladeState&& s) {
-                                                               const std::lock_guard lock(mutex);
-                                                               states.push_back(std::move(s));
-                                                             },
-                                                             {}});
-  rsms::test::ChildProcess flight(RSMS_FLIGHT_PATH, {"--config", (dir / "deploy.yaml").string()});
+  const Bench bench(91);
+  BladeStates states(bench);
+  rsms::test::ChildProcess flight(RSMS_FLIGHT_PATH, {"--config", bench.deploy});
   ASSERT_TRUE(flight.wait_for_output("rsms-flight: running", 20.0)) << flight.output_so_far();
-  EXPECT_NE(flight.output_so_far().find("trigger unit on serial " + (dir / "ttyTRIGGER").string() + " 115200 8N1"),
-            std::string::npos)
+  EXPECT_NE(
+      flight.output_so_far().find("trigger unit on serial " + (bench.dir / "ttyTRIGGER").string() + " 115200 8N1"),
+      std::string::npos)
       << flight.output_so_far();
-  for (int i = 0; i < 200 && reader.matched_writers() == 0; ++i) std::this_thread::sleep_for(50ms);
-  ASSERT_GT(reader.matched_writers(), 0);
+  ASSERT_TRUE(states.wait_matched());
   std::this_thread::sleep_for(300ms);  // the links open (the components start on their strands)
 
-  // The hardware: every report on the trigger tty, 3 ms later both cameras' frames (they come after the report on
-  // the aircraft too: the camera's processing and its longer frame). Trigger 20's report is corrupted on the line,
-  // trigger 30 has no frames, trigger 40 the right camera's only.
   const std::vector<FiredTrigger> fired = fire(3.0);
   ASSERT_GT(fired.size(), 60U);
-  rsms::simulation::ProjectedBlobSource source(rig, rsms::estimation::Pattern::C, rsms::simulation::BladeMotion{},
-                                               rsms::simulation::RotorSpeedProfile(293.0), 0ns, 0.05, 7);
-  const auto start = std::chrono::steady_clock::now();
-  for (std::size_t i = 0; i < fired.size(); ++i) {
-    const FiredTrigger& f = fired[i];
-    std::this_thread::sleep_until(start + f.trigger.time);
-    std::byte report[rsms::acquisition::kTriggerFrameBytes];
-    ASSERT_EQ(encode_trigger_report(f.report, report), sizeof report);
-    if (i == 20) report[12] ^= std::byte{0x40};  // a bit error in the counter: the CRC refuses the report
-    trigger.write_all(report, sizeof report);
-    std::this_thread::sleep_for(3ms);
-    for (std::uint8_t cam = 0; cam < 2; ++cam) {
-      if (i == 30 || (i == 40 && cam == 0)) continue;
-      rsms::acquisition::CameraFrame frame;
-      frame.camera_id = cam;
-      frame.frame_counter = f.report.counter;  // the cameras count the trigger pulses, as the unit does
-      frame.trigger_index = f.report.k;
-      source(f.trigger, cam, frame);
-      std::byte bytes[rsms::acquisition::kMaxFrameBytes];
-      const std::size_t n = encode_frame(frame, bytes);
-      ASSERT_GT(n, 0U);
-      (cam == 0 ? left : right).write_all(bytes, n);
-    }
-  }
-  // The last trigger's sample is out once both its frames are in.
-  for (int i = 0; i < 100; ++i) {
-    {
-      const std::lock_guard lock(mutex);
-      if (states.size() >= fired.size()) break;
-    }
-    std::this_thread::sleep_for(50ms);
-  }
+  bench.play(fired);
+  const std::vector<rsms::BladeState> got = states.wait_for(fired.size());  // the last one's frames are in
   flight.signal(SIGTERM);
   const auto result = flight.wait(20.0);
   EXPECT_EQ(result.exit_code, 0) << result.output;
@@ -170,30 +236,40 @@ TEST(FlightRun, TheRolesRunFromTheDeploymentFileAndEveryReportedTriggerGivesOneB
                                ", missing 3), frames of no trigger 2"),
             std::string::npos)
       << result.output;
+  expect_one_state_per_trigger(got, fired);
+}
 
-  std::vector<rsms::BladeState> got;
-  {
-    const std::lock_guard lock(mutex);
-    got = states;
-  }
-  // At the subscriber: every trigger the unit fired, once, by its counter. A complete sample is out as soon as both
-  // frames are in, a MISSING one at its timeout: the order is the acquisition's, not the triggers'.
-  std::sort(got.begin(), got.end(), [](const auto& a, const auto& b) { return a.seq_no() < b.seq_no(); });
-  ASSERT_EQ(got.size(), fired.size());
-  for (std::size_t i = 0; i < got.size(); ++i) {
-    EXPECT_EQ(got[i].seq_no(), fired[i].report.counter) << i;
-    EXPECT_EQ(got[i].k(), fired[i].report.k) << i;
-    EXPECT_EQ(got[i].revolution(), fired[i].report.revolution) << i;
-    if (i == 20 || i == 30) {
-      EXPECT_EQ(got[i].status(), rsms::sample_status::MISSING) << i << ": " << got[i].reason();
-    } else if (i == 40) {
-      EXPECT_NE(got[i].status(), rsms::sample_status::VALID) << i;
-      EXPECT_NE(got[i].status(), rsms::sample_status::MISSING) << i;
-    } else {
-      EXPECT_EQ(got[i].status(), rsms::sample_status::VALID) << i << ": " << got[i].reason();
-    }
-  }
-  fs::remove_all(dir);
+// The same file run as two processes: --role acquisition (the links, StereoCentroids on the bus) and --role estimation
+// (StereoCentroids from the bus to the blade's estimation by blade id, BladeState out); SIGINT stops both cleanly.
+TEST(FlightRun, AcquisitionAndEstimationRolesInTwoProcessesGiveOneBladeStatePerTrigger) {
+  RSMS_VERIFIES("LLR-DEP-022", "LLR-DEP-023", "LLR-ACQ-032", "HLR-DEP-003");
+  const Bench bench(53);
+  BladeStates states(bench);
+  rsms::test::ChildProcess estimation(RSMS_FLIGHT_PATH, {"--config", bench.deploy, "--role", "estimation"});
+  rsms::test::ChildProcess acquisition(RSMS_FLIGHT_PATH, {"--config", bench.deploy, "--role", "acquisition"});
+  ASSERT_TRUE(estimation.wait_for_output("rsms-flight: running", 20.0)) << estimation.output_so_far();
+  ASSERT_TRUE(acquisition.wait_for_output("rsms-flight: running", 20.0)) << acquisition.output_so_far();
+  EXPECT_NE(estimation.output_so_far().find("role estimation_primary"), std::string::npos)
+      << estimation.output_so_far();
+  EXPECT_EQ(estimation.output_so_far().find("trigger unit on"), std::string::npos) << estimation.output_so_far();
+  ASSERT_TRUE(states.wait_matched());
+  std::this_thread::sleep_for(1500ms);  // discovery between the two processes (announcements every second)
+
+  const std::vector<FiredTrigger> fired = fire(3.0);
+  bench.play(fired);
+  const std::vector<rsms::BladeState> got = states.wait_for(fired.size());
+  acquisition.signal(SIGINT);
+  const auto acq = acquisition.wait(20.0);
+  estimation.signal(SIGINT);
+  const auto est = estimation.wait(20.0);
+  EXPECT_EQ(acq.exit_code, 0) << acq.output;
+  EXPECT_EQ(est.exit_code, 0) << est.output;
+  std::cout << acq.output << est.output;
+  EXPECT_NE(acq.output.find("centroids published " + std::to_string(fired.size())), std::string::npos) << acq.output;
+  EXPECT_NE(est.output.find("rsms-flight: estimation 0: " + std::to_string(fired.size()) + " samples"),
+            std::string::npos)
+      << est.output;
+  expect_one_state_per_trigger(got, fired);
 }
 
 // A calibration file that does not load refuses the start (exit 1), naming the file, before any link is opened.
