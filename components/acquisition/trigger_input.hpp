@@ -5,9 +5,8 @@
 // the computer", so that the host knows when each image was really taken (the camera frames arrive over RS-422
 // much later). A TriggerReport is that record. Where it comes from is a TriggerInput:
 //  - the trigger-unit link (docs/trigger-link-icd.md): the TG sends one frame per trigger over a serial line (or
-//    UDP on the bench); trigger_report_codec.hpp encodes and decodes it. The byte-stream TriggerInput that reads
-//    a serial port or UDP socket through platform/links and feeds a TriggerReportDecoder is the next slice
-//    (issue 17 item 2), as is wiring it into the acquisition's pairing;
+//    UDP on the bench); trigger_report_codec.hpp encodes and decodes it, LinkTriggerInput reads it from a serial
+//    port or UDP socket, and reported_trigger.hpp turns each report into the acquisition's trigger;
 //  - later, if an installation wires only the bare trigger pulse: a GPIO or modem-line (DCD/CTS) edge input,
 //    which would fill revolution, k and counter by counting and time from the host's own edge time stamp.
 // Whatever the source, the consumer sees the same value type in the order the TG fired the triggers.
@@ -39,7 +38,7 @@ struct TriggerReport {
   friend bool operator==(const TriggerReport&, const TriggerReport&) = default;
 };
 
-// A source of trigger reports (one trigger unit). Implementations: the trigger-unit link reader (next slice);
+// A source of trigger reports (one trigger unit). Implementations: the trigger-unit link reader (LinkTriggerInput);
 // a GPIO/modem-line edge input (later). Threading is the implementation's: it calls the sink on its own strand,
 // one report at a time, in firing order.
 class TriggerInput {

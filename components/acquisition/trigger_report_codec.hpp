@@ -106,8 +106,7 @@ struct FiredTrigger {
 // The TG as firmware: the project's TriggerGenerator (unchanged) plus what the TG reports of each trigger on the
 // trigger-unit link. Driven exactly like the generator (time injected, calls in non-decreasing time order):
 // on a pulse at t call poll(t) until it returns nothing, then on_pulse(t); at next_event_time() call poll.
-// Not wired into the acquisition or the virtual rig yet (next slice: the emulator writes the encoded reports
-// into a pseudo-terminal).
+// Not in the virtual rig yet (issue 17 item 5: the emulator writes the encoded reports into a pseudo-terminal).
 //
 // Flags: EXTRAPOLATED is the generator's Trigger::extrapolated. PULSE_LOST: extrapolated and no 1/rev pulse has
 // come for the trigger's revolution (a pulse that came displaced, an outlier, does not count as lost). RESTART:
