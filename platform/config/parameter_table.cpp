@@ -101,15 +101,22 @@ void ParameterValues::assign(const Parameter& p, const std::string& name, double
 }
 
 void ParameterValues::assign_list(const Parameter& p, const YamlNode& node, const std::string& source) {
-  std::string bound =
-      std::to_string(p.length) + " numbers in [" + format_number(p.min) + ", " + format_number(p.max) + "]";
+  const bool fixed = p.min_length == 0;
+  const std::string count =
+      fixed ? std::to_string(p.length)
+            : std::to_string(p.min_length) + " to " + std::to_string(p.length) +
+                  (p.length_step > 1 ? " (a multiple of " + std::to_string(p.length_step) + ")" : std::string());
+  std::string bound = count + " numbers in [" + format_number(p.min) + ", " + format_number(p.max) + "]";
   if (wording_.unit_in_bound) bound += " " + std::string(p.unit);
-  if (!node.is_sequence() || node.size() != p.length) {
-    const std::string value = node.is_sequence() ? std::to_string(node.size()) + " elements" : node.text();
-    throw ConfigError(source, node.name(), "is not a list of " + std::to_string(p.length) + " numbers", value, bound);
+  const std::size_t n = node.size();
+  const bool length_ok =
+      fixed ? n == p.length : n >= p.min_length && n <= p.length && (n - p.min_length) % p.length_step == 0;
+  if (!node.is_sequence() || !length_ok) {
+    const std::string value = node.is_sequence() ? std::to_string(n) + " elements" : node.text();
+    throw ConfigError(source, node.name(), "is not a list of " + count + " numbers", value, bound);
   }
   std::vector<double> numbers;
-  for (std::size_t i = 0; i < p.length; ++i) {
+  for (std::size_t i = 0; i < n; ++i) {
     const YamlNode element = node[i];
     if (!element.is_number()) throw ConfigError(source, element.name(), "is not a number", element.text(), bound);
     const double v = element.number();

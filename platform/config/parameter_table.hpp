@@ -39,6 +39,10 @@ struct Parameter {
   // and writing it as three keys would change every file.
   std::size_t length = 0;
   std::span<const double> default_list = {};
+  // A list of `min_length` to `length` numbers in steps of `length_step` (1 to 16 LED positions: 3 to 48 numbers in
+  // steps of 3); 0: exactly `length`.
+  std::size_t min_length = 0;
+  std::size_t length_step = 1;
 };
 
 inline constexpr std::size_t kMaxParameterTextBytes = 1024;
@@ -59,6 +63,17 @@ constexpr Parameter list_parameter(std::string_view key, std::string_view unit, 
   Parameter p{key, unit, 0.0, min, max, description};
   p.length = defaults.size();
   p.default_list = defaults;
+  return p;
+}
+
+// A list row of `min_length` to `max_length` numbers in steps of `step` (x y z triples: step 3), default `defaults`.
+constexpr Parameter list_parameter(std::string_view key, std::string_view unit, std::span<const double> defaults,
+                                   std::size_t min_length, std::size_t max_length, std::size_t step, double min,
+                                   double max, std::string_view description) {
+  Parameter p = list_parameter(key, unit, defaults, min, max, description);
+  p.length = max_length;
+  p.min_length = min_length;
+  p.length_step = step;
   return p;
 }
 

@@ -59,8 +59,10 @@ TEST(ParameterTable, EveryMistakeNamesTheFileKeyValueAndBound) {
 }
 
 constexpr std::array kAimDefault{50.0, 0.0, -30.0};
+constexpr std::array kLedsDefault{1.0, 2.0, 3.0, 4.0, 5.0, 6.0};
 constexpr std::array kListTable{
     list_parameter("aim_point_hub_mm", "mm", kAimDefault, -1000.0, 1000.0, "where the cameras aim"),
+    list_parameter("leds_mm", "mm", kLedsDefault, 3, 9, 3, -1000.0, 1000.0, "x y z of 1 to 3 LEDs"),
     Parameter{"baseline_mm", "mm", 200.0, 10.0, 1000.0, "between the cameras"},
 };
 
@@ -93,6 +95,27 @@ TEST(ParameterTable, AFixedLengthListHasItsDefaultNumbersAndEachElementIsChecked
   EXPECT_EQ(list_error("aim_point_hub_mm: [1, 2, .nan]\n"),
             "rig.yaml: aim_point_hub_mm[2] is out of bounds (nan, expected 3 numbers in [-1000, 1000] mm)");
   EXPECT_THROW(values.set("aim_point_hub_mm", 1.0, "cli"), ConfigError);
+}
+
+TEST(ParameterTable, AListOfBoundedLengthTakesAnyLengthInItsStepsAndNoOther) {
+  RSMS_VERIFIES("LLR-CFG-003", "HLR-CFG-001");
+  ParameterValues values(kListTable, ParameterWording{"is not a rig key"});
+  EXPECT_EQ(values.list("leds_mm").size(), 6u);
+  values.load(YamlFile("rig.yaml", "%YAML:1.0\nleds_mm: [7, 8, 9]\n"));
+  ASSERT_EQ(values.list("leds_mm").size(), 3u);
+  EXPECT_EQ(values.list("leds_mm")[2], 9.0);
+  values.load(YamlFile("rig.yaml", "%YAML:1.0\nleds_mm: [1, 2, 3, 4, 5, 6, 7, 8, 9]\n"));
+  EXPECT_EQ(values.list("leds_mm").size(), 9u);
+  const std::string bound = "expected 3 to 9 (a multiple of 3) numbers in [-1000, 1000] mm)";
+  EXPECT_EQ(list_error("leds_mm: [1, 2, 3, 4]\n"),
+            "rig.yaml: leds_mm is not a list of 3 to 9 (a multiple of 3) numbers (4 elements, " + bound);
+  EXPECT_EQ(list_error("leds_mm: []\n"),
+            "rig.yaml: leds_mm is not a list of 3 to 9 (a multiple of 3) numbers (0 elements, " + bound);
+  EXPECT_EQ(list_error("leds_mm: [1, 2, 3, 4, 5, 6, 7, 8, 9, 1, 2, 3]\n"),
+            "rig.yaml: leds_mm is not a list of 3 to 9 (a multiple of 3) numbers (12 elements, " + bound);
+  EXPECT_EQ(list_error("leds_mm: [1, 2, 3, 4, 5, 1e6]\n"), "rig.yaml: leds_mm[5] is out of bounds (1e+06, " + bound);
+  EXPECT_EQ(parameter_docs_row(kListTable[1]),
+            "| leds_mm | mm | [1, 2, 3, 4, 5, 6] | -1000 | 1000 | x y z of 1 to 3 LEDs |");
 }
 
 constexpr std::array<std::string_view, 2> kLinkWords{"serial", "udp"};
