@@ -30,6 +30,7 @@
 #include "platform/dds/topics.hpp"
 #include "platform/dds/typed_reader.hpp"
 #include "rsms_idl/BladeStatePubSubTypes.h"
+#include "rsms_idl/HealthStatusPubSubTypes.h"
 #include "simulation/projected_blob_source.hpp"
 #include "simulation/virtual_installation.hpp"
 #include "tests/support/requirement_tag.hpp"
@@ -270,6 +271,50 @@ TEST(FlightRun, AcquisitionAndEstimationRolesInTwoProcessesGiveOneBladeStatePerT
             std::string::npos)
       << est.output;
   expect_one_state_per_trigger(got, fired);
+}
+
+// --role health: the health component alone, on the bus, with the file's health keys (a 0.2 s window): its
+// HealthStatus comes within a few windows; SIGTERM stops it cleanly.
+TEST(FlightRun, TheHealthRoleAlonePublishesHealthStatusWithTheFilesWindow) {
+  RSMS_VERIFIES("LLR-DEP-022", "LLR-DEP-023");
+  const Bench bench(29);
+  std::ofstream(bench.deploy, std::ios::app) << "health:\n  window_s: 0.2\n";
+  rsms::dds::ParticipantOptions o;
+  o.domain_id = bench.domain;
+  o.partition = bench.partition;
+  rsms::dds::DdsParticipant participant(o);
+  std::mutex mutex;
+  std::vector<std::string> components;
+  rsms::dds::TypedReader<rsms::HealthStatusPubSubType> reader(participant, rsms::dds::kHealthStatusTopic,
+                                                              {[&](rsms::HealthStatus&& h) {
+                                                                 const std::lock_guard lock(mutex);
+                                                                 components.push_back(h.component_name().to_string());
+                                                               },
+                                                               {}});
+  rsms::test::ChildProcess health(RSMS_FLIGHT_PATH, {"--config", bench.deploy, "--role", "health"});
+  ASSERT_TRUE(health.wait_for_output("rsms-flight: running", 20.0)) << health.output_so_far();
+  const auto start = std::chrono::steady_clock::now();
+  std::size_t heard = 0;
+  while (std::chrono::steady_clock::now() - start < 10s) {
+    {
+      const std::lock_guard lock(mutex);
+      heard = static_cast<std::size_t>(std::count(components.begin(), components.end(), "health"));
+    }
+    if (heard >= 3) break;
+    std::this_thread::sleep_for(50ms);
+  }
+  const double waited_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  health.signal(SIGTERM);
+  const auto result = health.wait(20.0);
+  EXPECT_EQ(result.exit_code, 0) << result.output;
+  EXPECT_NE(result.output.find("rsms-flight: role health"), std::string::npos) << result.output;
+  EXPECT_EQ(result.output.find("trigger unit on"), std::string::npos) << result.output;  // no link opened
+  // Three periodic publications of its own state: about 0.6 s with the file's 0.2 s window, at least 2.9 s with the
+  // default 1 s one (the first comes one window after the start, before "running"); 2.5 s tells them apart with room
+  // for a loaded machine.
+  EXPECT_GE(heard, 3U) << "after " << waited_s << " s";
+  EXPECT_LT(waited_s, 2.5) << "the file's health.window_s was not taken";
+  std::cout << "health role: 3 HealthStatus of \"health\" after " << waited_s << " s\n";
 }
 
 // A calibration file that does not load refuses the start (exit 1), naming the file, before any link is opened.
