@@ -9,6 +9,8 @@
 #include <random>
 #include <stdexcept>
 
+#include "platform/config/config_error.hpp"
+#include "platform/config/parameter_table.hpp"
 #include "platform/config/yaml_file.hpp"
 #include "platform/runtime/data_paths.hpp"
 #include "simulation/centroid_projector.hpp"
@@ -22,57 +24,87 @@ constexpr float kSaturatedDn = 1000.0F;    // the sun's core: far above full sca
 
 // ---- config/render.yaml -----------------------------------------------------------------------------------
 
-[[noreturn]] void fail(const std::string& path, const std::string& key, const std::string& what) {
-  throw std::runtime_error(path + ": " + key + ": " + what);
+using config::ConfigError;
+using config::format_number;
+using config::list_parameter;
+using config::Parameter;
+
+constexpr std::array kLedPositions{20.0, -50.0, -150.0, 20.0, 50.0, -150.0, 35.0, -50.0, -160.0, 35.0, 50.0, -160.0};
+constexpr std::array kLedAim{90.0, 0.0, -30.0};
+constexpr std::array kSunUpperShadowPoint{62.0, 0.0, -30.0};
+constexpr std::array kSunUpperLitDirection{0.8, 0.6, 0.0};
+constexpr std::array kSunMiddleSourceRight{700.0, 250.0};
+constexpr std::array kSunMiddleSourceLeft{700.0, 240.0};
+constexpr std::array kSunLowerCentreLeft{470.0, 60.0};
+constexpr std::array kSunLowerCentreRight{170.0, 60.0};
+constexpr std::array kSunLowerSilhouetteOffset{-45.0, 20.0};
+constexpr std::array kSunLowerSilhouetteAxes{12.0, 7.0};
+// A unit vector's elements: within 1 and the rounding of a file's decimals.
+constexpr double kUnitBound = 1.0 + 1e-9;
+
+// Every key of render.yaml: the one declaration (simulation/docs/rendering.md shows it, a test keeps the two equal).
+// The defaults are the shipped file's values; what each does and why: the file's comments and the docs. Every key
+// is required in a file (render.yaml has always been read so: a render configuration is one whole scene).
+constexpr std::array kParameters{
+    list_parameter("led_positions_hub_mm", "mm", kLedPositions, 3, 48, 3, -1000.0, 1000.0,
+                   "strobe LED positions, hub frame: a flat list of x y z triples (1 to 16 LEDs)"),
+    list_parameter("led_aim_hub_mm", "mm", kLedAim, -1000.0, 1000.0,
+                   "where the LED axes point, hub frame; at least 1 mm from every LED"),
+    Parameter{"led_beam_exponent", "-", 1.0, 0.0, 50.0, "beam profile exponent m: 1 Lambertian, larger narrower"},
+    Parameter{"white_peak_dn", "DN", 220.0, 50.0, 255.0,
+              "the brightest point of the white plate at zero blade angles (sets the camera gain)"},
+    Parameter{"reflectance_disk", "-", 0.05, 0.0, 1.0, "diffuse reflectance of the black disks"},
+    Parameter{"reflectance_plate", "-", 0.85, 0.0, 1.0,
+              "diffuse reflectance of the white plate; above reflectance_disk"},
+    Parameter{"background_dn", "DN", 150.0, 0.0, 255.0, "uniform level of the hub and blade-root structure"},
+    Parameter{"plate_margin_mm", "mm", 6.0, 0.0, 100.0, "white border of the plate beyond the outermost disk edges"},
+    Parameter{"psf_sigma_px", "px", 0.5, 0.0, 5.0, "Gaussian point-spread function of the lens"},
+    Parameter{"read_noise_dn", "DN", 1.5, 0.0, 50.0, "read noise, 1-sigma"},
+    Parameter{"dn_per_electron", "DN/e-", 0.022, 0.0, 1.0, "conversion gain (shot noise)"},
+    Parameter{"exposure_us", "us", 10.0, 0.0, 10000.0, "the strobed exposure"},
+    Parameter{"time_samples", "-", 4.0, 1.0, 64.0,
+              "instants within the exposure at which the blade pose is sampled; a whole number", true},
+    Parameter{"jitter_translation_mm", "mm", 0.05, 0.0, 5.0,
+              "1-sigma per axis, random rigid offset of the camera pair per frame"},
+    Parameter{"jitter_rotation_deg", "deg", 0.01, 0.0, 5.0, "1-sigma per axis, rotation of the pair per frame"},
+    Parameter{"sun_upper_irradiance", "-", 12.0, 0.0, 100.0,
+              "upper sun: irradiance on the sunlit side, relative to the strobe at the target centre"},
+    list_parameter("sun_upper_shadow_point_hub_mm", "mm", kSunUpperShadowPoint, -1000.0, 1000.0,
+                   "upper sun: a point on the shadow line, hub frame"),
+    list_parameter("sun_upper_lit_direction_hub", "-", kSunUpperLitDirection, -kUnitBound, kUnitBound,
+                   "upper sun: unit vector from the shadow into the sunlit side, hub frame"),
+    Parameter{"sun_upper_penumbra_mm", "mm", 1.0, 0.01, 50.0, "upper sun: width of the shadow edge"},
+    Parameter{"sun_middle_glare_dn", "DN", 800.0, 0.0, 1000.0, "middle sun: veiling glare at its source point"},
+    list_parameter("sun_middle_source_px_right", "px", kSunMiddleSourceRight, -5000.0, 5000.0,
+                   "middle sun: the glare source's image point, right camera"),
+    list_parameter("sun_middle_source_px_left", "px", kSunMiddleSourceLeft, -5000.0, 5000.0,
+                   "middle sun: the same, left camera"),
+    Parameter{"sun_middle_radius_px", "px", 160.0, 1.0, 5000.0, "middle sun: e-folding distance of the glare"},
+    Parameter{"sun_middle_left_fraction", "-", 0.35, 0.0, 1.0, "middle sun: the left lens's share of the glare"},
+    list_parameter("sun_lower_centre_px_left", "px", kSunLowerCentreLeft, -5000.0, 5000.0,
+                   "lower sun: image point of the source, left camera"),
+    list_parameter("sun_lower_centre_px_right", "px", kSunLowerCentreRight, -5000.0, 5000.0,
+                   "lower sun: the same, right camera"),
+    Parameter{"sun_lower_core_radius_px", "px", 22.0, 0.0, 1000.0, "lower sun: saturated core"},
+    Parameter{"sun_lower_halo_dn", "DN", 400.0, 0.0, 5000.0, "lower sun: halo at the core's edge"},
+    Parameter{"sun_lower_halo_radius_px", "px", 60.0, 1.0, 5000.0, "lower sun: e-folding distance of the halo"},
+    list_parameter("sun_lower_silhouette_offset_px", "px", kSunLowerSilhouetteOffset, -1000.0, 1000.0,
+                   "lower sun: silhouette centre from the source centre"),
+    list_parameter("sun_lower_silhouette_axes_px", "px", kSunLowerSilhouetteAxes, 0.5, 500.0,
+                   "lower sun: the silhouette's semi-axes"),
+    Parameter{"sun_lower_silhouette_dn", "DN", 25.0, 0.0, 255.0, "lower sun: the silhouette's own (unlit) level"},
+};
+
+constexpr config::ParameterWording kWording{"is not a key of the render configuration"};
+
+Eigen::Vector3d vec3(const config::ParameterValues& v, std::string_view key) {
+  const auto l = v.list(key);
+  return {l[0], l[1], l[2]};
 }
 
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
-
-double read_number(const config::YamlFile& fs, const std::string& path, const std::string& key, double lo, double hi) {
-  const config::YamlNode node = fs[key];
-  if (node.absent() || !node.is_number()) fail(path, key, "missing or not a number");
-  const double v = node.number();
-  if (!std::isfinite(v) || v < lo || v > hi) {
-    fail(path, key, "value " + num(v) + " outside [" + num(lo) + ", " + num(hi) + "]");
-  }
-  return v;
-}
-
-std::vector<double> read_list(const config::YamlFile& fs, const std::string& path, const std::string& key,
-                              std::size_t size_multiple, std::size_t max_size, double lo, double hi) {
-  const config::YamlNode node = fs[key];
-  if (node.absent() || !node.is_sequence() || node.size() == 0 || node.size() % size_multiple != 0 ||
-      node.size() > max_size) {
-    fail(path, key,
-         size_multiple == max_size ? "missing or not a list of " + std::to_string(max_size) + " numbers"
-                                   : "missing or not a list of " + std::to_string(size_multiple) +
-                                         "k numbers (k >= 1, " + std::to_string(max_size) + " at most)");
-  }
-  std::vector<double> out;
-  for (std::size_t i = 0; i < node.size(); ++i) {
-    if (!node[i].is_number()) fail(path, key, "an element is not a number");
-    const double v = node[i].number();
-    if (!std::isfinite(v) || v < lo || v > hi) {
-      fail(path, key, "value " + num(v) + " outside [" + num(lo) + ", " + num(hi) + "]");
-    }
-    out.push_back(v);
-  }
-  return out;
-}
-
-Eigen::Vector3d read_vec3(const config::YamlFile& fs, const std::string& path, const std::string& key, double bound) {
-  const auto v = read_list(fs, path, key, 3, 3, -bound, bound);
-  return {v[0], v[1], v[2]};
-}
-
-Eigen::Vector2d read_vec2(const config::YamlFile& fs, const std::string& path, const std::string& key, double lo,
-                          double hi) {
-  const auto v = read_list(fs, path, key, 2, 2, lo, hi);
-  return {v[0], v[1]};
+Eigen::Vector2d vec2(const config::ParameterValues& v, std::string_view key) {
+  const auto l = v.list(key);
+  return {l[0], l[1]};
 }
 
 // ---- scene helpers ----------------------------------------------------------------------------------------
@@ -131,54 +163,67 @@ std::string_view sun_position_name(SunPosition sun) {
   return "?";
 }
 
+std::span<const config::Parameter> render_parameters() { return kParameters; }
+
 RenderConfig load_render_config(const std::string& path) {
-  const config::YamlFile fs = config::read_map_file(path, "the render configuration keys (simulation/docs)");
+  const config::YamlFile file = config::read_map_file(path, "the render configuration keys (simulation/docs)");
+  for (const auto& p : kParameters) {
+    if (file[p.key].absent()) {
+      throw ConfigError(path, std::string(p.key), "is missing", "",
+                        "every key of the render configuration (simulation/docs/rendering.md)");
+    }
+  }
+  config::ParameterValues v(kParameters, kWording);
+  v.load(file);
   RenderConfig c;
-  const auto leds = read_list(fs, path, "led_positions_hub_mm", 3, 48, -1000.0, 1000.0);
+  const auto leds = v.list("led_positions_hub_mm");
   for (std::size_t i = 0; i < leds.size(); i += 3)
     c.led_positions_hub_mm.emplace_back(leds[i], leds[i + 1], leds[i + 2]);
-  c.led_aim_hub_mm = read_vec3(fs, path, "led_aim_hub_mm", 1000.0);
+  c.led_aim_hub_mm = vec3(v, "led_aim_hub_mm");
   for (const auto& q : c.led_positions_hub_mm) {
-    if ((q - c.led_aim_hub_mm).norm() < 1.0) fail(path, "led_aim_hub_mm", "closer than 1 mm to an LED");
+    if ((q - c.led_aim_hub_mm).norm() < 1.0) {
+      throw ConfigError(path, "led_aim_hub_mm", "is closer than 1 mm to an LED",
+                        format_number((q - c.led_aim_hub_mm).norm()) + " mm", ">= 1 mm");
+    }
   }
-  c.led_beam_exponent = read_number(fs, path, "led_beam_exponent", 0.0, 50.0);
-  c.white_peak_dn = read_number(fs, path, "white_peak_dn", 50.0, 255.0);
-  c.reflectance_disk = read_number(fs, path, "reflectance_disk", 0.0, 1.0);
-  c.reflectance_plate = read_number(fs, path, "reflectance_plate", 0.0, 1.0);
+  c.led_beam_exponent = v.get("led_beam_exponent");
+  c.white_peak_dn = v.get("white_peak_dn");
+  c.reflectance_disk = v.get("reflectance_disk");
+  c.reflectance_plate = v.get("reflectance_plate");
   if (c.reflectance_plate <= c.reflectance_disk) {
-    fail(path, "reflectance_plate",
-         "value " + num(c.reflectance_plate) + " not above reflectance_disk " + num(c.reflectance_disk));
+    throw ConfigError(path, "reflectance_plate", "is not above reflectance_disk", format_number(c.reflectance_plate),
+                      "> " + format_number(c.reflectance_disk));
   }
-  c.background_dn = read_number(fs, path, "background_dn", 0.0, 255.0);
-  c.plate_margin_mm = read_number(fs, path, "plate_margin_mm", 0.0, 100.0);
-  c.sensor.psf_sigma_px = read_number(fs, path, "psf_sigma_px", 0.0, 5.0);
-  c.sensor.read_noise_dn = read_number(fs, path, "read_noise_dn", 0.0, 50.0);
-  c.sensor.dn_per_electron = read_number(fs, path, "dn_per_electron", 0.0, 1.0);
-  c.exposure_us = read_number(fs, path, "exposure_us", 0.0, 10000.0);
-  c.time_samples = static_cast<int>(read_number(fs, path, "time_samples", 1.0, 64.0));
-  c.jitter_translation_mm = read_number(fs, path, "jitter_translation_mm", 0.0, 5.0);
-  c.jitter_rotation_deg = read_number(fs, path, "jitter_rotation_deg", 0.0, 5.0);
-  c.sun_upper_irradiance = read_number(fs, path, "sun_upper_irradiance", 0.0, 100.0);
-  c.sun_upper_shadow_point_hub_mm = read_vec3(fs, path, "sun_upper_shadow_point_hub_mm", 1000.0);
-  c.sun_upper_lit_direction_hub = read_vec3(fs, path, "sun_upper_lit_direction_hub", 1.0 + 1e-9);
+  c.background_dn = v.get("background_dn");
+  c.plate_margin_mm = v.get("plate_margin_mm");
+  c.sensor.psf_sigma_px = v.get("psf_sigma_px");
+  c.sensor.read_noise_dn = v.get("read_noise_dn");
+  c.sensor.dn_per_electron = v.get("dn_per_electron");
+  c.exposure_us = v.get("exposure_us");
+  c.time_samples = static_cast<int>(v.get("time_samples"));
+  c.jitter_translation_mm = v.get("jitter_translation_mm");
+  c.jitter_rotation_deg = v.get("jitter_rotation_deg");
+  c.sun_upper_irradiance = v.get("sun_upper_irradiance");
+  c.sun_upper_shadow_point_hub_mm = vec3(v, "sun_upper_shadow_point_hub_mm");
+  c.sun_upper_lit_direction_hub = vec3(v, "sun_upper_lit_direction_hub");
   if (std::abs(c.sun_upper_lit_direction_hub.norm() - 1.0) > 1e-6) {
-    fail(path, "sun_upper_lit_direction_hub",
-         "not a unit vector (norm " + num(c.sun_upper_lit_direction_hub.norm()) + ")");
+    throw ConfigError(path, "sun_upper_lit_direction_hub", "is not a unit vector",
+                      "norm " + format_number(c.sun_upper_lit_direction_hub.norm()), "1 +/- 1e-06");
   }
-  c.sun_upper_penumbra_mm = read_number(fs, path, "sun_upper_penumbra_mm", 0.01, 50.0);
-  c.sun_middle_glare_dn = read_number(fs, path, "sun_middle_glare_dn", 0.0, 1000.0);
-  c.sun_middle_source_px[0] = read_vec2(fs, path, "sun_middle_source_px_left", -5000.0, 5000.0);
-  c.sun_middle_source_px[1] = read_vec2(fs, path, "sun_middle_source_px_right", -5000.0, 5000.0);
-  c.sun_middle_radius_px = read_number(fs, path, "sun_middle_radius_px", 1.0, 5000.0);
-  c.sun_middle_left_fraction = read_number(fs, path, "sun_middle_left_fraction", 0.0, 1.0);
-  c.sun_lower_centre_px[0] = read_vec2(fs, path, "sun_lower_centre_px_left", -5000.0, 5000.0);
-  c.sun_lower_centre_px[1] = read_vec2(fs, path, "sun_lower_centre_px_right", -5000.0, 5000.0);
-  c.sun_lower_core_radius_px = read_number(fs, path, "sun_lower_core_radius_px", 0.0, 1000.0);
-  c.sun_lower_halo_dn = read_number(fs, path, "sun_lower_halo_dn", 0.0, 5000.0);
-  c.sun_lower_halo_radius_px = read_number(fs, path, "sun_lower_halo_radius_px", 1.0, 5000.0);
-  c.sun_lower_silhouette_offset_px = read_vec2(fs, path, "sun_lower_silhouette_offset_px", -1000.0, 1000.0);
-  c.sun_lower_silhouette_axes_px = read_vec2(fs, path, "sun_lower_silhouette_axes_px", 0.5, 500.0);
-  c.sun_lower_silhouette_dn = read_number(fs, path, "sun_lower_silhouette_dn", 0.0, 255.0);
+  c.sun_upper_penumbra_mm = v.get("sun_upper_penumbra_mm");
+  c.sun_middle_glare_dn = v.get("sun_middle_glare_dn");
+  c.sun_middle_source_px[0] = vec2(v, "sun_middle_source_px_left");
+  c.sun_middle_source_px[1] = vec2(v, "sun_middle_source_px_right");
+  c.sun_middle_radius_px = v.get("sun_middle_radius_px");
+  c.sun_middle_left_fraction = v.get("sun_middle_left_fraction");
+  c.sun_lower_centre_px[0] = vec2(v, "sun_lower_centre_px_left");
+  c.sun_lower_centre_px[1] = vec2(v, "sun_lower_centre_px_right");
+  c.sun_lower_core_radius_px = v.get("sun_lower_core_radius_px");
+  c.sun_lower_halo_dn = v.get("sun_lower_halo_dn");
+  c.sun_lower_halo_radius_px = v.get("sun_lower_halo_radius_px");
+  c.sun_lower_silhouette_offset_px = vec2(v, "sun_lower_silhouette_offset_px");
+  c.sun_lower_silhouette_axes_px = vec2(v, "sun_lower_silhouette_axes_px");
+  c.sun_lower_silhouette_dn = v.get("sun_lower_silhouette_dn");
   return c;
 }
 

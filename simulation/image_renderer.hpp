@@ -10,11 +10,13 @@
 
 #include <array>
 #include <cstdint>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "components/estimation/target_model.hpp"
+#include "platform/config/parameter_table.hpp"
 #include "simulation/image_sensor.hpp"
 #include "simulation/pixel_ray_map.hpp"
 #include "simulation/virtual_installation.hpp"
@@ -27,39 +29,45 @@ enum class SunPosition { kNone, kUpper, kMiddle, kLower };
 SunPosition parse_sun_position(std::string_view text);
 std::string_view sun_position_name(SunPosition sun);
 
-// config/render.yaml, every key documented there with its unit and bound.
+// config/render.yaml's values, as load_render_config() reads them. No defaults here: they are the table's alone
+// (render_parameters(); the shipped file holds them), and every field is set by the loader. The initialisers here
+// once differed from the file (sun_middle_glare_dn 200 against 800, sun_middle_radius_px 140 against 160).
 struct RenderConfig {
   std::vector<Eigen::Vector3d> led_positions_hub_mm;
   Eigen::Vector3d led_aim_hub_mm = Eigen::Vector3d::Zero();
-  double led_beam_exponent = 1.0;
-  double white_peak_dn = 220.0;
-  double reflectance_disk = 0.05;
-  double reflectance_plate = 0.85;
-  double background_dn = 150.0;
-  double plate_margin_mm = 6.0;
+  double led_beam_exponent{};
+  double white_peak_dn{};
+  double reflectance_disk{};
+  double reflectance_plate{};
+  double background_dn{};
+  double plate_margin_mm{};
   SensorOptions sensor;  // seed unused here (RenderOptions::seed)
-  double exposure_us = 10.0;
-  int time_samples = 4;
-  double jitter_translation_mm = 0.05;
-  double jitter_rotation_deg = 0.01;
-  double sun_upper_irradiance = 12.0;
+  double exposure_us{};
+  int time_samples{};
+  double jitter_translation_mm{};
+  double jitter_rotation_deg{};
+  double sun_upper_irradiance{};
   Eigen::Vector3d sun_upper_shadow_point_hub_mm = Eigen::Vector3d::Zero();
-  Eigen::Vector3d sun_upper_lit_direction_hub = Eigen::Vector3d::UnitX();
-  double sun_upper_penumbra_mm = 1.0;
-  double sun_middle_glare_dn = 200.0;
-  std::array<Eigen::Vector2d, 2> sun_middle_source_px{};  // left, right
-  double sun_middle_radius_px = 140.0;
-  double sun_middle_left_fraction = 0.35;
-  std::array<Eigen::Vector2d, 2> sun_lower_centre_px{};  // left, right
-  double sun_lower_core_radius_px = 22.0;
-  double sun_lower_halo_dn = 400.0;
-  double sun_lower_halo_radius_px = 60.0;
+  Eigen::Vector3d sun_upper_lit_direction_hub = Eigen::Vector3d::Zero();
+  double sun_upper_penumbra_mm{};
+  double sun_middle_glare_dn{};
+  std::array<Eigen::Vector2d, 2> sun_middle_source_px{Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};  // left, right
+  double sun_middle_radius_px{};
+  double sun_middle_left_fraction{};
+  std::array<Eigen::Vector2d, 2> sun_lower_centre_px{Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};  // left, right
+  double sun_lower_core_radius_px{};
+  double sun_lower_halo_dn{};
+  double sun_lower_halo_radius_px{};
   Eigen::Vector2d sun_lower_silhouette_offset_px = Eigen::Vector2d::Zero();
-  Eigen::Vector2d sun_lower_silhouette_axes_px{12.0, 7.0};
-  double sun_lower_silhouette_dn = 25.0;
+  Eigen::Vector2d sun_lower_silhouette_axes_px = Eigen::Vector2d::Zero();
+  double sun_lower_silhouette_dn{};
 };
 
-// Reads `path`; throws std::runtime_error naming the file, the key, the value and the bound it breaks.
+// Every key of render.yaml with unit, default (the shipped file's value), bounds and meaning: the one declaration
+// (platform/config's parameter table; simulation/docs/rendering.md shows it).
+std::span<const config::Parameter> render_parameters();
+// Reads `path`, which must name every key of the table; throws config::ConfigError (a std::runtime_error) naming
+// the file, the key, the value and the bound it breaks.
 RenderConfig load_render_config(const std::string& path);
 // The shipped render.yaml (share/rsms/simulation/, found beside the executable: platform/runtime/data_paths.hpp).
 std::string default_render_config_path();

@@ -8,8 +8,11 @@ target_compile_definitions(rsms_simulation_tests PRIVATE
 rsms_add_test(rsms_rotor_model_tests SOURCES rotor_model_test.cpp DEPS rsms_rotor_model)
 rsms_add_test(rsms_simulated_camera_tests SOURCES simulated_camera_test.cpp DEPS rsms_simulated_cameras)
 rsms_add_test(rsms_image_renderer_tests
-  SOURCES chessboard_renderer_test.cpp image_renderer_test.cpp
+  SOURCES chessboard_renderer_test.cpp image_renderer_test.cpp render_config_test.cpp
   DEPS rsms_image_renderer opencv_calib3d opencv_imgproc)
+target_compile_definitions(rsms_image_renderer_tests PRIVATE
+  RSMS_RENDER_FILE="${PROJECT_SOURCE_DIR}/simulation/config/render.yaml"
+  RSMS_RENDERING_DOCS="${PROJECT_SOURCE_DIR}/simulation/docs/rendering.md")
 rsms_add_test(rsms_rendered_blob_source_tests SOURCES rendered_blob_source_test.cpp DEPS rsms_rendered_cameras rsms_simulation)
 
 # The fault campaign's plan file and the sunlight positions at centroid level (LLR-CMP-001, LLR-CMP-003).

@@ -370,7 +370,7 @@ TEST(ImageRenderer, ABadConfigurationNamesTheFileKeyValueAndBound) {
     }
   };
   expect_error("white_peak_dn: 220.0", "white_peak_dn: 300.0", {path, "white_peak_dn", "300", "[50, 255]"});
-  expect_error("time_samples: 4 ", "time_samples: 0 ", {path, "time_samples", "value 0", "[1, 64]"});
+  expect_error("time_samples: 4 ", "time_samples: 0 ", {path, "time_samples", "(0, expected [1, 64]"});
   expect_error("led_beam_exponent: 1.0", "led_beam_exponent: x", {path, "led_beam_exponent", "not a number"});
   expect_error("sun_upper_lit_direction_hub: [0.8, 0.6, 0.0]", "sun_upper_lit_direction_hub: [0.8, 0.5, 0.0]",
                {path, "sun_upper_lit_direction_hub", "not a unit vector"});

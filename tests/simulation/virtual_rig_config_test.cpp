@@ -9,6 +9,7 @@
 #include "platform/config/parameter_table.hpp"
 #include "simulation/virtual_installation.hpp"
 #include "tests/support/config_files.hpp"
+#include "tests/support/parameter_docs.hpp"
 #include "tests/support/requirement_tag.hpp"
 #include "tests/support/text_files.hpp"
 
@@ -93,20 +94,6 @@ TEST(VirtualRigConfig, EveryMistakeIsRefusedNamingTheFileKeyValueAndBound) {
 
 TEST(VirtualRigConfig, TheDocsTableIsTheCodesTable) {
   RSMS_VERIFIES("LLR-CFG-004");
-  const std::string docs = rsms::test::read_text_file(RSMS_SIMULATION_DOCS);
-  ASSERT_FALSE(docs.empty()) << RSMS_SIMULATION_DOCS;
-  const std::string section = docs.substr(docs.find("## virtual_rig.yaml keys"));
-  std::size_t rows = 0;
-  for (const auto& p : rsms::simulation::virtual_rig_parameters()) {
-    const std::string row = rsms::config::parameter_docs_row(p);
-    EXPECT_NE(section.find(row + "\n"), std::string::npos) << "simulation/docs/README.md lacks the row\n" << row;
-    ++rows;
-  }
-  // And no row for a key the code does not have: the section's table (after its header and rule) has exactly
-  // the table's rows.
-  std::size_t docs_rows = 0;
-  std::size_t at = section.find("| --- |");
-  ASSERT_NE(at, std::string::npos);
-  for (at = section.find('\n', at) + 1; section.compare(at, 2, "| ") == 0; at = section.find('\n', at) + 1) ++docs_rows;
-  EXPECT_EQ(docs_rows, rows);
+  rsms::test::expect_docs_table_is_the_codes(RSMS_SIMULATION_DOCS, "## virtual_rig.yaml keys",
+                                             rsms::simulation::virtual_rig_parameters());
 }
