@@ -12,7 +12,7 @@ rsms_add_library(rsms_rotor_state
 )
 
 # The stage on wire values (BladeState in, RotorState out): the data path's adapter around the core.
-rsms_add_library(rsms_rotor_state_stage SOURCES rotor_state_stage.cpp DEPS rsms_rotor_state rsms_idl rsms_platform_dds)
+rsms_add_library(rsms_rotor_state_stage SOURCES rotor_state_stage.cpp rotor_state_wire.cpp multi_blade_stage.cpp DEPS rsms_rotor_state rsms_idl rsms_platform_dds)
 
 # Its configuration (the parameter table, YAML through platform/config): apart, so that the core stays Eigen only.
 rsms_add_library(rsms_rotor_state_config SOURCES rotor_state_config.cpp DEPS rsms_rotor_state_stage rsms_platform_config)

@@ -3,6 +3,7 @@ rsms_add_test(rsms_rotor_state_tests
   SOURCES
     blade_filter_test.cpp
     filter_vs_revolution_fit_test.cpp
+    multi_blade_stage_test.cpp
     multi_blade_transform_test.cpp
     rotor_coordinates_test.cpp
     rotor_state_config_test.cpp
