@@ -14,6 +14,7 @@ cd "$(dirname "$0")/.."
 scripts/setup.sh
 
 phases=(suite sanitize fuzz)
+args="$*"  # for the results file: the command as run
 case "${1:-}" in
   "") [ "${RSMS_QUICK:-0}" = 1 ] && phases=(suite) ;;
   --quick) phases=(suite) ;;
@@ -85,7 +86,7 @@ done
 printf '%-8s %-7s %6d s\n' total "$([ $failed = 0 ] && echo passed || echo FAILED)" $((SECONDS - start_all))
 
 # The run's figures (phase times, test counts, fuzzer runs) with its commit: a results file a record can quote.
-results_args=(--out build/run-tests-results.json --total $((SECONDS - start_all)))
+results_args=(--out build/run-tests-results.json --total $((SECONDS - start_all)) --command "scripts/run-tests.sh${args:+ $args}")
 for phase in "${phases[@]}"; do
   results_args+=(--phase "$phase" "${result[$phase]}" "${took[$phase]}")
   case $phase in
