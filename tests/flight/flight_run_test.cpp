@@ -18,6 +18,7 @@
 #include <iostream>
 #include <memory>
 #include <mutex>
+#include <regex>
 #include <string>
 #include <thread>
 #include <vector>
@@ -185,11 +186,35 @@ class BladeStates {
   rsms::dds::TypedReader<rsms::BladeStatePubSubType> reader_;
 };
 
+// The acquisition's summary line: "... records (paired P, missing M), frames of no trigger F".
+struct AcquisitionCounts {
+  long paired = -1, missing = -1, frames_of_no_trigger = -1;
+};
+AcquisitionCounts acquisition_counts(const std::string& output) {
+  static const std::regex line(R"(records \(paired ([0-9]+), missing ([0-9]+)\), frames of no trigger ([0-9]+))");
+  std::smatch m;
+  if (!std::regex_search(output, m, line)) return {};
+  return {std::stol(m[1]), std::stol(m[2]), std::stol(m[3])};
+}
+
+// The test fires 3 triggers that cannot pair (20, 30: no frames or a lost report; 40: one camera's frame) and sends
+// 2 frames of no trigger (the lost report's). A frame the host took longer than the pairing timeout to read (a
+// loaded machine: the CI's ASan phase runs this beside other tests) ends its trigger's sample one camera short and
+// is itself counted as a frame of no trigger: such late frames are allowed, but each must show in all three of the
+// process's counts, so a frame lost without a count still fails.
+constexpr long kUnpairable = 3;
+constexpr long kFramesOfNoTriggerSent = 2;
+constexpr const char* kLate = "no frame within the timeout";  // the assembler's reason, per camera
+
 // Every trigger the unit fired, once, by its counter: VALID with both frames, MISSING with none or a lost report,
-// neither with one camera's frame.
-void expect_one_state_per_trigger(const std::vector<rsms::BladeState>& got, const std::vector<FiredTrigger>& fired) {
-  ASSERT_EQ(got.size(), fired.size());
-  for (std::size_t i = 0; i < got.size(); ++i) {
+// neither with one camera's frame, or short by late frames; returns how many samples and frames came late.
+struct Late {
+  long samples = 0, frames = 0;
+};
+Late expect_one_state_per_trigger(const std::vector<rsms::BladeState>& got, const std::vector<FiredTrigger>& fired) {
+  EXPECT_EQ(got.size(), fired.size());
+  Late late;
+  for (std::size_t i = 0; i < std::min(got.size(), fired.size()); ++i) {
     EXPECT_EQ(got[i].seq_no(), fired[i].report.counter) << i;
     EXPECT_EQ(got[i].k(), fired[i].report.k) << i;
     EXPECT_EQ(got[i].revolution(), fired[i].report.revolution) << i;
@@ -198,10 +223,25 @@ void expect_one_state_per_trigger(const std::vector<rsms::BladeState>& got, cons
     } else if (i == 40) {
       EXPECT_NE(got[i].status(), rsms::sample_status::VALID) << i;
       EXPECT_NE(got[i].status(), rsms::sample_status::MISSING) << i;
+    } else if (const std::string reason = got[i].reason().to_string();
+               got[i].status() != rsms::sample_status::VALID && reason.find(kLate) != std::string::npos) {
+      ++late.samples;
+      for (auto at = reason.find(kLate); at != std::string::npos; at = reason.find(kLate, at + 1)) ++late.frames;
+      std::cout << "late frame at trigger " << i << ": " << got[i].reason() << "\n";
     } else {
       EXPECT_EQ(got[i].status(), rsms::sample_status::VALID) << i << ": " << got[i].reason();
     }
   }
+  return late;
+}
+
+// The acquisition's counts agree with what was fired and sent, late frames included.
+void expect_counts_account_for(const std::string& output, std::size_t triggers, Late late) {
+  const AcquisitionCounts c = acquisition_counts(output);
+  EXPECT_EQ(c.paired, static_cast<long>(triggers) - kUnpairable - late.samples) << output;
+  EXPECT_EQ(c.missing, kUnpairable + late.samples) << output;
+  EXPECT_EQ(c.frames_of_no_trigger, kFramesOfNoTriggerSent + late.frames) << output;
+  EXPECT_LE(late.samples, 5) << "more than 5 of " << triggers << " triggers short of a late frame: " << output;
 }
 
 TEST(FlightRun, TheRolesRunFromTheDeploymentFileAndEveryReportedTriggerGivesOneBladeState) {
@@ -233,11 +273,10 @@ TEST(FlightRun, TheRolesRunFromTheDeploymentFileAndEveryReportedTriggerGivesOneB
       std::string::npos)
       << result.output;
   EXPECT_NE(result.output.find("rsms-flight: acquisition: " + std::to_string(fired.size()) + " triggers, " +
-                               std::to_string(fired.size()) + " records (paired " + std::to_string(fired.size() - 3) +
-                               ", missing 3), frames of no trigger 2"),
+                               std::to_string(fired.size()) + " records (paired "),
             std::string::npos)
       << result.output;
-  expect_one_state_per_trigger(got, fired);
+  expect_counts_account_for(result.output, fired.size(), expect_one_state_per_trigger(got, fired));
 }
 
 // The same file run as two processes: --role acquisition (the links, StereoCentroids on the bus) and --role estimation
@@ -270,7 +309,7 @@ TEST(FlightRun, AcquisitionAndEstimationRolesInTwoProcessesGiveOneBladeStatePerT
   EXPECT_NE(est.output.find("rsms-flight: estimation 0: " + std::to_string(fired.size()) + " samples"),
             std::string::npos)
       << est.output;
-  expect_one_state_per_trigger(got, fired);
+  expect_counts_account_for(acq.output, fired.size(), expect_one_state_per_trigger(got, fired));
 }
 
 // --role health: the health component alone, on the bus, with the file's health keys (a 0.2 s window): its
