@@ -36,5 +36,7 @@ void check_loaded(const HealthConfig& config, rsms::fuzz::FuzzInputFile& saved) 
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  return rsms::fuzz::fuzz_loader(data, size, load_health_config, check_loaded);
+  // The path overload (load_health_config also reads a section of another file, e.g. a deployment file).
+  const auto load = [](const std::string& path) { return load_health_config(path); };
+  return rsms::fuzz::fuzz_loader(data, size, load, check_loaded);
 }
