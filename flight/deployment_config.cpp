@@ -10,12 +10,12 @@
 #include <map>
 #include <utility>
 
+#include "flight/device_access.hpp"
+#include "flight/link_budget.hpp"
 #include "platform/config/config_error.hpp"
 #include "platform/config/parameter_sections.hpp"
 #include "platform/config/yaml_file.hpp"
 #include "platform/dds/participant.hpp"
-#include "flight/device_access.hpp"
-#include "flight/link_budget.hpp"
 
 namespace rsms::deployment {
 

@@ -10,8 +10,8 @@
 
 #include "components/acquisition/acquisition_component.hpp"
 #include "components/acquisition/link_trigger_input.hpp"
-#include "platform/dds/participant.hpp"
 #include "flight/deployment_config.hpp"
+#include "platform/dds/participant.hpp"
 
 namespace rsms::deployment {
 

@@ -87,8 +87,8 @@ TEST_F(RunResults, AnOutputThatIsMissingOrHasNoSummaryLeavesItsFiguresOut) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const nlohmann::json f = figures();
   EXPECT_EQ(f.at("suite.passed").get<int>(), 0) << f;
-  for (const char* key : {"suite.tests", "suite.tests_passed", "sanitize.tests", "sanitize.tests_passed", "fuzz.targets",
-                          "fuzz.findings"})
+  for (const char* key : {"suite.tests", "suite.tests_passed", "sanitize.tests", "sanitize.tests_passed",
+                          "fuzz.targets", "fuzz.findings"})
     EXPECT_FALSE(f.contains(key)) << key << " made up: " << f;
   EXPECT_NE(r.output.find("no CTest summary line"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("absent.txt"), std::string::npos) << r.output;

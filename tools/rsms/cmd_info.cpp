@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "tools/identity/text_digest.hpp"
 #include "tools/json/json.hpp"
 #include "tools/recording/recording_reader.hpp"
 #include "tools/recording/recording_schema.hpp"
@@ -72,14 +73,6 @@ struct RecordingInfo {
   }
 };
 
-std::string fnv1a_hex(const std::string& text) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (const char c : text) h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ull;
-  char hex[17];
-  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
-  return hex;
-}
-
 // The value of a top-level "key: value" line of an OpenCV FileStorage YAML text, quotes removed.
 std::optional<std::string> yaml_scalar(const std::string& text, const std::string& key) {
   std::istringstream lines(text);
@@ -96,7 +89,7 @@ std::optional<std::string> yaml_scalar(const std::string& text, const std::strin
 }
 
 TextIdentity identity_of(const std::string& text, std::initializer_list<const char*> keys) {
-  TextIdentity id{text.size(), fnv1a_hex(text), {}};
+  TextIdentity id{text.size(), rsms::tools::text_digest(text), {}};
   for (const char* key : keys) {
     if (auto value = yaml_scalar(text, key)) id.fields.emplace_back(key, *value);
   }

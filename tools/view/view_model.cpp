@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "platform/dds/wire_names.hpp"
+#include "tools/identity/text_digest.hpp"
 
 namespace rsms::view {
 
@@ -29,16 +30,6 @@ const char* to_string(BusState state) {
 }
 
 namespace {
-
-// A digest that tells two texts apart (FNV-1a 64, 16 hex digits), the identity the page shows of the
-// calibration and target files a session was made with (`rsms info` shows the same digest).
-std::string digest_of(const std::string& text) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (const char c : text) h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ull;
-  char hex[17];
-  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
-  return hex;
-}
 
 Json counts_json(const pai::StatusCounts& c) {
   return Json{{"VALID", c.valid},     {"RECOVERED", c.recovered}, {"DEGRADED", c.degraded},
@@ -126,8 +117,9 @@ void ViewModel::on_session(const rsms::SessionConfiguration& s) {
            {"start_wall_time_ns", s.start_wall_time_ns()},
            {"triggers_per_rev", s.triggers_per_rev()},
            {"nominal_rpm", s.nominal_rpm()},
-           {"calibration", Json{{"digest", digest_of(s.calibration_yaml())}, {"bytes", s.calibration_yaml().size()}}},
-           {"target", Json{{"digest", digest_of(s.target_yaml())}, {"bytes", s.target_yaml().size()}}}};
+           {"calibration",
+            Json{{"digest", rsms::tools::text_digest(s.calibration_yaml())}, {"bytes", s.calibration_yaml().size()}}},
+           {"target", Json{{"digest", rsms::tools::text_digest(s.target_yaml())}, {"bytes", s.target_yaml().size()}}}};
 }
 
 void ViewModel::on_bus_event(const BusEvent& event) {

@@ -53,8 +53,7 @@ Flow run_flow(const NetnsLab& lab, const std::vector<std::string>& env) {
   Flow flow;
   const auto acq_before = lab.switch_port_bytes("acquisition");
   const auto pai_before = lab.switch_port_bytes("pai");
-  auto estimation =
-      on("estimation", {"estimation", "--role", "primary", "--duration", "60", "--json", est_json});
+  auto estimation = on("estimation", {"estimation", "--role", "primary", "--duration", "60", "--json", est_json});
   auto pai = on("pai", {"pai", "--duration", "60", "--json", pai_json});
   EXPECT_TRUE(estimation->wait_for_output("rsms estimation: primary on DDS domain", 10)) << estimation->output_so_far();
   EXPECT_TRUE(pai->wait_for_output("rsms pai: listening", 10)) << pai->output_so_far();

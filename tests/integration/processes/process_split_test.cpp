@@ -83,14 +83,13 @@ TEST(ProcessSplit, AcquisitionEstimationHealthAndPaiRunAsFourProcessesAndStopCle
   // durations bound every process should a signal go astray; the test ends them with SIGTERM well before.
   rsms::test::ChildProcess estimation(
       RSMS_CLI_PATH, with_bus({"estimation", "--role", "primary", "--duration", "40", "--json", est_json}));
-  rsms::test::ChildProcess health(RSMS_CLI_PATH,
-                                  with_bus({"health", "--duration", "40", "--json", health_json}));
+  rsms::test::ChildProcess health(RSMS_CLI_PATH, with_bus({"health", "--duration", "40", "--json", health_json}));
   rsms::test::ChildProcess pai(RSMS_CLI_PATH, with_bus({"pai", "--duration", "40", "--json", pai_json}));
   ASSERT_TRUE(estimation.wait_for_output("rsms estimation: primary on DDS domain", 10)) << estimation.output_so_far();
   ASSERT_TRUE(health.wait_for_output("rsms health: on DDS domain", 10)) << health.output_so_far();
   ASSERT_TRUE(pai.wait_for_output("rsms pai: listening", 10)) << pai.output_so_far();
-  rsms::test::ChildProcess acquisition(RSMS_CLI_PATH, with_bus({"acquisition", "--simulate", "--publish", "--duration",
-                                                                "40", "--json", acq_json}));
+  rsms::test::ChildProcess acquisition(
+      RSMS_CLI_PATH, with_bus({"acquisition", "--simulate", "--publish", "--duration", "40", "--json", acq_json}));
 
   // 1.5 s of discovery, then about 6 s of triggers (about 205 at 293 rpm and 7 per revolution).
   ASSERT_TRUE(acquisition.wait_for_output("rsms acquisition: simulated cameras on", 10)) << acquisition.output_so_far();
